@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(topofuzz VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Verification and fuzzing test bed for topological mesh operators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TOPOFUZZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOPOFUZZ_WERROR "Treat warnings as errors" OFF)
+option(TOPOFUZZ_BUILD_TESTS "Build the test suite" ON)
+option(TOPOFUZZ_BUILD_CLI "Build the topofuzz command line" ON)
+
+add_library(topofuzz_warnings INTERFACE)
+target_compile_options(topofuzz_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${TOPOFUZZ_WERROR}>:-Werror>)
+# g++ 12 reports -Wrestrict on plain std::string concatenation at -O2/-O3, a known false
+# positive (GCC PR 105329); clang has no such warning.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(topofuzz_warnings INTERFACE -Wno-restrict)
+endif()
+
+if(TOPOFUZZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+
+add_subdirectory(kernel)
+add_subdirectory(oracles)
+if(TOPOFUZZ_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(TOPOFUZZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+// Deterministic cost counters: the complexity gates and benchmarks fit these, never time.
+#pragma once
+
+#include <cstdint>
+
+namespace topofuzz {
+
+struct CostCounters {
+  /// Darts stepped over while tracing or relabelling faces.
+  std::uint64_t darts_visited = 0;
+  /// Darts whose face id was rewritten.
+  std::uint64_t darts_relabelled = 0;
+
+  bool operator==(const CostCounters&) const = default;
+};
+
+}  // namespace topofuzz

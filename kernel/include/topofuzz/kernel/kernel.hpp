@@ -1,0 +1,21 @@
+// Umbrella header of the reference kernel.
+#pragma once
+
+#include "topofuzz/kernel/cost_counters.hpp"
+#include "topofuzz/kernel/error.hpp"
+#include "topofuzz/kernel/face_policy.hpp"
+#include "topofuzz/kernel/handles.hpp"
+#include "topofuzz/kernel/implicit_faces.hpp"
+#include "topofuzz/kernel/linear_faces.hpp"
+#include "topofuzz/kernel/mesh.hpp"
+#include "topofuzz/kernel/queries.hpp"
+#include "topofuzz/kernel/rotation_system.hpp"
+
+namespace topofuzz {
+
+/// O(1) operators, faces traced on demand.
+using ImplicitMesh = Mesh<ImplicitFaces>;
+/// Explicit face ids, O(min(s1, s2)) relabelling.
+using LinearMesh = Mesh<LinearFaces>;
+
+}  // namespace topofuzz

@@ -1,0 +1,117 @@
+// Mesh<Faces>: the four minimal operators of chapter 5 on a rotation system, with a face
+// policy kept in step. Every operator checks all of its preconditions first; a rejected call
+// throws TopologyError and leaves the mesh bit-for-bit unchanged.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "topofuzz/kernel/face_policy.hpp"
+#include "topofuzz/kernel/queries.hpp"
+#include "topofuzz/kernel/rotation_system.hpp"
+
+namespace topofuzz {
+
+/// Result of INSERTEDGE.
+struct InsertResult {
+  EdgeId edge;       ///< the new edge; its dart k+ leaves c1's vertex, k- leaves c2's
+  InsertCase kind;   ///< what happened to the faces, as far as the policy knows
+};
+
+/// Result of DELETEEDGE.
+struct DeleteResult {
+  DeleteCase kind;  ///< what happened to the faces, as far as the policy knows
+  /// The corners the edge's darts left (see DeleteContext). insert_edge(left_plus,
+  /// left_minus) restores every rotation, with one exception: a self-loop whose darts sat
+  /// side by side as k-, k+ in a rotation with other darts comes back as k+, k- — the
+  /// same surface with the loop's orientation reversed.
+  Corner left_plus, left_minus;
+};
+
+template <class Faces>
+class Mesh {
+  static_assert(FacePolicy<Faces>, "Faces must model the FacePolicy concept");
+
+ public:
+  using FacePolicyType = Faces;
+
+  /// CREATEVERTEX: a new point-sphere. Ids are 0, 1, 2, … in creation order.
+  VertexId create_vertex() {
+    rot_.reserve_vertex();
+    faces_.prepare_vertex(rot_);
+    VertexId v = rot_.add_vertex();
+    faces_.after_create_vertex(rot_, v);
+    return v;
+  }
+
+  /// DELETEVERTEX: removes an isolated vertex and its point-sphere.
+  void delete_vertex(VertexId v) {
+    rot_.require_vertex(v);
+    if (!rot_.is_isolated(v))
+      throw TopologyError(ErrorCode::vertex_not_isolated,
+                          "cannot delete vertex " + to_string(v) + ": it has " +
+                              std::to_string(rot_.valence(v)) +
+                              " darts (delete its edges first)");
+    faces_.before_delete_vertex(rot_, v);
+    rot_.remove_vertex(v);
+  }
+
+  /// INSERTEDGE between two corners: k+ goes right after c1's dart (or becomes the only dart
+  /// of c1's isolated vertex), k- right after c2's dart. When both corners are the same gap,
+  /// the rotation reads: the naming dart (if any), k+, k-, the former successor.
+  InsertResult insert_edge(Corner c1, Corner c2) {
+    rot_.require_corner(c1);
+    rot_.require_corner(c2);
+    rot_.reserve_edge();
+    auto plan = faces_.prepare_insert(rot_, c1, c2);
+    faces_.before_insert(rot_, plan);
+    EdgeId e = rot_.add_edge(c1, c2);
+    InsertCase kind = faces_.after_insert(rot_, e, plan);
+    return {e, kind};
+  }
+
+  /// DELETEEDGE: removes both darts of `e` from their rotations.
+  DeleteResult delete_edge(EdgeId e) {
+    rot_.require_edge(e);
+    const DeleteContext ctx{e, left_corner(Dart::plus(e)), left_corner(Dart::minus(e))};
+    auto plan = faces_.prepare_delete(rot_, ctx);
+    faces_.before_delete(rot_, ctx, plan);
+    rot_.remove_edge(e);
+    DeleteCase kind = faces_.after_delete(rot_, ctx, plan);
+    return {kind, ctx.left_plus, ctx.left_minus};
+  }
+
+  // ---- queries ------------------------------------------------------------------------
+  [[nodiscard]] const RotationSystem& rotations() const { return rot_; }
+  [[nodiscard]] const Faces& faces() const { return faces_; }
+  [[nodiscard]] std::size_t vertex_count() const { return rot_.vertex_count(); }
+  [[nodiscard]] std::size_t edge_count() const { return rot_.edge_count(); }
+  /// Faces of the closed surface, point-spheres included. O(1) for policies that store
+  /// faces, O(V + E) by tracing otherwise.
+  [[nodiscard]] std::size_t face_count() const {
+    if constexpr (Faces::stores_faces)
+      return faces_.face_count();
+    else
+      return count_faces(rot_);
+  }
+  /// Connected components, each point-sphere one. O(V + E).
+  [[nodiscard]] std::size_t component_count() const { return count_components(rot_); }
+
+  /// Bit-for-bit equality of the whole state.
+  bool operator==(const Mesh&) const = default;
+
+ private:
+  /// The corner that dart `d` leaves behind when its edge is deleted.
+  [[nodiscard]] Corner left_corner(Dart d) const {
+    const Dart other = d.rev();
+    Dart p = rot_.prev(d);
+    if (p == other) p = rot_.prev(other);
+    if (p == d || p == other) return Corner::at_vertex(rot_.origin(d));
+    return Corner::after(p);
+  }
+
+  RotationSystem rot_;
+  Faces faces_;
+};
+
+}  // namespace topofuzz

@@ -1,0 +1,141 @@
+// RotationSystem: vertices, edges and, for every vertex, the counter-clockwise cyclic order
+// of the darts leaving it (book ch. 3 and 19). Faces are the orbits of phi(d) = next(rev(d));
+// an isolated vertex is a point-sphere with one face. Every state is a closed orientable
+// 2-manifold (Theorem 19.3.1), so the structure cannot represent an invalid mesh.
+//
+// This class holds only the rotations. Face bookkeeping is a policy layered on top
+// (see mesh.hpp); operators are applied through Mesh<Policy>, which validates arguments
+// and keeps the policy in step.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "topofuzz/kernel/error.hpp"
+#include "topofuzz/kernel/handles.hpp"
+
+namespace topofuzz {
+
+template <class Faces>
+class Mesh;
+
+class RotationSystem {
+ public:
+  // ---- counts -------------------------------------------------------------------------
+  [[nodiscard]] std::size_t vertex_count() const { return live_vertices_; }
+  [[nodiscard]] std::size_t edge_count() const { return live_edges_; }
+  [[nodiscard]] std::size_t dart_count() const { return 2 * live_edges_; }
+  /// Isolated vertices, i.e. point-spheres.
+  [[nodiscard]] std::size_t isolated_vertex_count() const { return isolated_vertices_; }
+
+  /// One past the largest vertex id ever created (ids below may be deleted).
+  [[nodiscard]] Index vertex_id_bound() const { return static_cast<Index>(first_.size()); }
+  /// One past the largest edge id ever created (ids below may be deleted).
+  [[nodiscard]] Index edge_id_bound() const { return static_cast<Index>(next_.size() / 2); }
+  /// One past the largest dart id ever created.
+  [[nodiscard]] Index dart_id_bound() const { return static_cast<Index>(next_.size()); }
+
+  // ---- liveness -----------------------------------------------------------------------
+  [[nodiscard]] bool has_vertex(VertexId v) const {
+    return v.value < first_.size() && first_[v.value] != kDeadVertex;
+  }
+  [[nodiscard]] bool has_edge(EdgeId e) const {
+    return e.value < edge_id_bound() && origin_[2 * std::size_t{e.value}] != kNoIndex;
+  }
+  [[nodiscard]] bool has_dart(Dart d) const {
+    return d.value < next_.size() && origin_[d.value] != kNoIndex;
+  }
+
+  // ---- navigation (arguments must be live; checked variants throw) ---------------------
+  /// The dart after `d` in the rotation at its origin.
+  [[nodiscard]] Dart next(Dart d) const { return Dart{next_[d.value]}; }
+  /// The dart before `d` in the rotation at its origin.
+  [[nodiscard]] Dart prev(Dart d) const { return Dart{prev_[d.value]}; }
+  [[nodiscard]] VertexId origin(Dart d) const { return VertexId{origin_[d.value]}; }
+  [[nodiscard]] VertexId target(Dart d) const { return origin(d.rev()); }
+  /// The face successor of `d`: next(rev(d)).
+  [[nodiscard]] Dart phi(Dart d) const { return next(d.rev()); }
+  /// The face predecessor of `d`: rev(prev(d)).
+  [[nodiscard]] Dart phi_inverse(Dart d) const { return prev(d).rev(); }
+  /// Some dart leaving `v`, or an invalid dart when `v` is isolated.
+  [[nodiscard]] Dart first_dart(VertexId v) const {
+    Index d = first_[v.value];
+    return d == kNoDartAtVertex ? Dart{} : Dart{d};
+  }
+  [[nodiscard]] bool is_isolated(VertexId v) const { return first_[v.value] == kNoDartAtVertex; }
+  /// Number of darts leaving `v` (a self-loop counts twice).
+  [[nodiscard]] std::size_t valence(VertexId v) const { return valence_[v.value]; }
+
+  /// The vertex a corner lies at.
+  [[nodiscard]] VertexId corner_vertex(Corner c) const {
+    return c.is_vertex() ? c.vertex() : origin(c.dart());
+  }
+
+  // ---- argument checks: throw TopologyError naming the element --------------------------
+  void require_vertex(VertexId v) const;
+  void require_edge(EdgeId e) const;
+  void require_dart(Dart d) const;
+  /// A corner must name an isolated live vertex or a live dart.
+  void require_corner(Corner c) const;
+
+  // ---- ranges -------------------------------------------------------------------------
+  /// Visits the darts of the rotation at `v`, starting at first_dart(v).
+  template <class F>
+  void for_each_dart_at(VertexId v, F&& f) const {
+    Dart start = first_dart(v);
+    if (!start.valid()) return;
+    Dart d = start;
+    do {
+      f(d);
+      d = next(d);
+    } while (d != start);
+  }
+  /// Visits the boundary of the face containing `d`, starting at `d`, following phi.
+  template <class F>
+  void for_each_dart_of_face(Dart start, F&& f) const {
+    Dart d = start;
+    do {
+      f(d);
+      d = phi(d);
+    } while (d != start);
+  }
+  /// The number of darts on the boundary of the face containing `d`, by tracing.
+  [[nodiscard]] std::size_t face_degree_by_tracing(Dart d) const;
+
+  /// Bit-for-bit equality of the whole state, including dead ids.
+  bool operator==(const RotationSystem&) const = default;
+
+ private:
+  template <class Faces>
+  friend class Mesh;
+
+  static constexpr Index kDeadVertex = 0xFFFFFFFEu;
+  static constexpr Index kNoDartAtVertex = kNoIndex;
+
+  // Unchecked mutations, called by Mesh after validation. Each either throws before
+  // changing anything (allocation) or cannot fail.
+  void reserve_vertex();
+  VertexId add_vertex() noexcept;
+  void remove_vertex(VertexId v) noexcept;
+  void reserve_edge();
+  /// Splices a new edge: k+ right after the dart of c1, k- right after the dart of c2;
+  /// when both corners are the same gap the rotation reads d, k+, k-, old next(d).
+  EdgeId add_edge(Corner c1, Corner c2) noexcept;
+  void remove_edge(EdgeId e) noexcept;
+
+  void link_after(Dart d, Dart after, VertexId at) noexcept;
+  void unlink(Dart d) noexcept;
+
+  // Per vertex: a dart leaving it, kNoDartAtVertex when isolated, kDeadVertex when deleted.
+  std::vector<Index> first_;
+  std::vector<Index> valence_;
+  // Per dart: rotation successor, predecessor, origin (kNoIndex once the edge is deleted).
+  std::vector<Index> next_;
+  std::vector<Index> prev_;
+  std::vector<Index> origin_;
+  std::size_t live_vertices_ = 0;
+  std::size_t live_edges_ = 0;
+  std::size_t isolated_vertices_ = 0;
+};
+
+}  // namespace topofuzz

@@ -1,0 +1,203 @@
+#include "topofuzz/kernel/linear_faces.hpp"
+
+#include "topofuzz/kernel/detail/reserve.hpp"
+
+namespace topofuzz {
+
+// ---- face records ---------------------------------------------------------------------
+
+void LinearFaces::reserve_face() {
+  if (free_faces_.empty()) detail::reserve_more(faces_, 1);
+  // Invariant: free_faces_ can hold every id, so free_face() never allocates.
+  if (free_faces_.capacity() < faces_.capacity()) free_faces_.reserve(faces_.capacity());
+}
+
+FaceId LinearFaces::allocate_face() noexcept {
+  Index id;
+  if (!free_faces_.empty()) {
+    id = free_faces_.back();
+    free_faces_.pop_back();
+  } else {
+    id = static_cast<Index>(faces_.size());
+    faces_.emplace_back();  // reserved by reserve_face()
+  }
+  faces_[id] = FaceRecord{0, kNoIndex, true, false};
+  ++live_faces_;
+  return FaceId{id};
+}
+
+void LinearFaces::free_face(FaceId f) noexcept {
+  faces_[f.value] = FaceRecord{};
+  free_faces_.push_back(f.value);  // capacity kept >= faces_.size()
+  --live_faces_;
+}
+
+void LinearFaces::make_point_sphere(FaceId f, VertexId v) noexcept {
+  faces_[f.value].degree = 0;
+  faces_[f.value].rep = v.value;
+  faces_[f.value].point_sphere = true;
+  vertex_face_[v.value] = f.value;
+}
+
+void LinearFaces::make_polygon(FaceId f, Dart rep, Index degree) noexcept {
+  faces_[f.value].degree = degree;
+  faces_[f.value].rep = rep.value;
+  faces_[f.value].point_sphere = false;
+}
+
+void LinearFaces::relabel_run(const RotationSystem& rs, Dart first, Dart stop,
+                              FaceId f) noexcept {
+  for (Dart d = first; d != stop; d = rs.phi(d)) {
+    dart_face_[d.value] = f.value;
+    ++counters_.darts_visited;
+    ++counters_.darts_relabelled;
+  }
+}
+
+bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b,
+                        VertexId vb, Index total) noexcept {
+  // Walk both orbits in lockstep until one closes: O(min(s1, s2)).
+  bool a_smaller;
+  Index small = 0;
+  if (!a.valid()) {
+    a_smaller = true;
+  } else if (!b.valid()) {
+    a_smaller = false;
+  } else {
+    Dart x = a, y = b;
+    for (;;) {
+      ++small;
+      x = rs.phi(x);
+      y = rs.phi(y);
+      counters_.darts_visited += 2;
+      if (x == a) {
+        a_smaller = true;
+        break;
+      }
+      if (y == b) {
+        a_smaller = false;
+        break;
+      }
+    }
+  }
+  const Dart small_dart = a_smaller ? a : b, large_dart = a_smaller ? b : a;
+  const VertexId small_vertex = a_smaller ? va : vb, large_vertex = a_smaller ? vb : va;
+
+  const FaceId fresh = allocate_face();
+  if (small_dart.valid()) {
+    dart_face_[small_dart.value] = fresh.value;
+    ++counters_.darts_relabelled;
+    relabel_run(rs, rs.phi(small_dart), small_dart, fresh);
+    make_polygon(fresh, small_dart, small);
+  } else {
+    make_point_sphere(fresh, small_vertex);
+  }
+  if (large_dart.valid())
+    make_polygon(old, large_dart, total - small);
+  else
+    make_point_sphere(old, large_vertex);
+  return !small_dart.valid() || !large_dart.valid();
+}
+
+// ---- vertices -------------------------------------------------------------------------
+
+void LinearFaces::prepare_vertex(const RotationSystem&) {
+  reserve_face();
+  detail::reserve_more(vertex_face_, 1);
+}
+
+void LinearFaces::after_create_vertex(const RotationSystem&, VertexId v) noexcept {
+  vertex_face_.push_back(kNoIndex);  // reserved
+  make_point_sphere(allocate_face(), v);
+}
+
+void LinearFaces::before_delete_vertex(const RotationSystem&, VertexId v) noexcept {
+  free_face(FaceId{vertex_face_[v.value]});
+  vertex_face_[v.value] = kNoIndex;
+}
+
+// ---- INSERTEDGE -----------------------------------------------------------------------
+
+LinearFaces::InsertPlan LinearFaces::prepare_insert(const RotationSystem& rs, Corner c1,
+                                                    Corner c2) {
+  InsertPlan plan{face_of(rs, c1), face_of(rs, c2)};
+  detail::reserve_more(dart_face_, 2);
+  if (plan.face1 == plan.face2) reserve_face();
+  return plan;
+}
+
+InsertCase LinearFaces::after_insert(const RotationSystem& rs, EdgeId e,
+                                     InsertPlan& plan) noexcept {
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  dart_face_.push_back(plan.face1.value);  // reserved
+  dart_face_.push_back(plan.face1.value);
+  const bool had_point_sphere = is_point_sphere(plan.face1) || is_point_sphere(plan.face2);
+  // The ends are no longer isolated.
+  vertex_face_[rs.origin(plus).value] = kNoIndex;
+  vertex_face_[rs.origin(minus).value] = kNoIndex;
+
+  if (plan.face1 == plan.face2) {
+    // One face becomes the orbits of k+ and k-.
+    split(rs, plan.face1, plus, VertexId{}, minus, VertexId{},
+          static_cast<Index>(degree(plan.face1) + 2));
+    return InsertCase::split_face;
+  }
+  // Two faces become one: rev(d1) k+ [face2's darts] k- [face1's darts].
+  const Index d1 = faces_[plan.face1.value].degree, d2 = faces_[plan.face2.value].degree;
+  const bool keep1 = d1 >= d2;
+  const FaceId kept = keep1 ? plan.face1 : plan.face2, gone = keep1 ? plan.face2 : plan.face1;
+  if (keep1)
+    relabel_run(rs, rs.phi(plus), minus, kept);  // face2's darts
+  else
+    relabel_run(rs, rs.phi(minus), plus, kept);  // face1's darts
+  dart_face_[plus.value] = dart_face_[minus.value] = kept.value;
+  free_face(gone);
+  make_polygon(kept, plus, d1 + d2 + 2);
+  return had_point_sphere ? InsertCase::join_components : InsertCase::merge_faces;
+}
+
+// ---- DELETEEDGE -----------------------------------------------------------------------
+
+LinearFaces::DeletePlan LinearFaces::prepare_delete(const RotationSystem&,
+                                                    const DeleteContext& ctx) {
+  DeletePlan plan{face_of(Dart::plus(ctx.edge)), face_of(Dart::minus(ctx.edge)), FaceId{}};
+  if (plan.face_plus == plan.face_minus) reserve_face();
+  return plan;
+}
+
+void LinearFaces::before_delete(const RotationSystem& rs, const DeleteContext& ctx,
+                                DeletePlan& plan) noexcept {
+  if (plan.face_plus == plan.face_minus) return;
+  // Merge: relabel the smaller face while it is still its own orbit.
+  const bool keep_plus = degree(plan.face_plus) >= degree(plan.face_minus);
+  plan.kept = keep_plus ? plan.face_plus : plan.face_minus;
+  const Dart start = keep_plus ? Dart::minus(ctx.edge) : Dart::plus(ctx.edge);
+  dart_face_[start.value] = plan.kept.value;
+  ++counters_.darts_relabelled;
+  relabel_run(rs, rs.phi(start), start, plan.kept);
+}
+
+DeleteCase LinearFaces::after_delete(const RotationSystem& rs, const DeleteContext& ctx,
+                                     DeletePlan& plan) noexcept {
+  const auto seed = [&](Corner c) { return c.is_vertex() ? Dart{} : rs.next(c.dart()); };
+  const Dart a = seed(ctx.left_plus), b = seed(ctx.left_minus);
+  dart_face_[Dart::plus(ctx.edge).value] = kNoIndex;
+  dart_face_[Dart::minus(ctx.edge).value] = kNoIndex;
+
+  if (plan.face_plus != plan.face_minus) {
+    const Index total =
+        faces_[plan.face_plus.value].degree + faces_[plan.face_minus.value].degree - 2;
+    free_face(plan.kept == plan.face_plus ? plan.face_minus : plan.face_plus);
+    if (total == 0)  // a lone self-loop went: its vertex is a point-sphere again
+      make_point_sphere(plan.kept, ctx.left_plus.vertex());
+    else
+      make_polygon(plan.kept, a.valid() ? a : b, total);
+    return DeleteCase::merge_faces;
+  }
+  const Index total = faces_[plan.face_plus.value].degree - 2;
+  const bool point_sphere = split(rs, plan.face_plus, a, ctx.left_plus.vertex(), b,
+                                  ctx.left_minus.vertex(), total);
+  return point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
+}
+
+}  // namespace topofuzz

@@ -1,0 +1,169 @@
+#include "topofuzz/kernel/rotation_system.hpp"
+
+#include <limits>
+
+#include "topofuzz/kernel/detail/reserve.hpp"
+
+namespace topofuzz {
+
+namespace {
+// Written with append: g++ 12 warns falsely (-Wrestrict, PR 105329) on "x" + std::string.
+std::string prefixed(char prefix, Index value) {
+  std::string s(1, prefix);
+  s.append(value == kNoIndex ? std::string("?") : std::to_string(value));
+  return s;
+}
+}  // namespace
+
+std::string to_string(VertexId v) { return prefixed('v', v.value); }
+std::string to_string(EdgeId e) { return prefixed('e', e.value); }
+std::string to_string(FaceId f) { return prefixed('f', f.value); }
+std::string to_string(Dart d) {
+  if (!d.valid()) return "?";
+  return std::to_string(d.edge().value) + (d.is_plus() ? "+" : "-");
+}
+std::string to_string(Corner c) {
+  return c.is_vertex() ? to_string(c.vertex()) : to_string(c.dart());
+}
+
+std::string_view error_code_name(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::no_such_vertex: return "no_such_vertex";
+    case ErrorCode::vertex_deleted: return "vertex_deleted";
+    case ErrorCode::no_such_edge: return "no_such_edge";
+    case ErrorCode::edge_deleted: return "edge_deleted";
+    case ErrorCode::vertex_not_isolated: return "vertex_not_isolated";
+    case ErrorCode::corner_not_isolated: return "corner_not_isolated";
+    case ErrorCode::id_space_exhausted: return "id_space_exhausted";
+  }
+  return "unknown_error";
+}
+
+void RotationSystem::require_vertex(VertexId v) const {
+  if (!v.valid() || v.value >= first_.size())
+    throw TopologyError(ErrorCode::no_such_vertex, "vertex " + to_string(v) + " does not exist");
+  if (first_[v.value] == kDeadVertex)
+    throw TopologyError(ErrorCode::vertex_deleted, "vertex " + to_string(v) + " was deleted");
+}
+
+void RotationSystem::require_edge(EdgeId e) const {
+  if (!e.valid() || e.value >= edge_id_bound())
+    throw TopologyError(ErrorCode::no_such_edge, "edge " + std::to_string(e.value) +
+                                                     " does not exist");
+  if (origin_[2 * std::size_t{e.value}] == kNoIndex)
+    throw TopologyError(ErrorCode::edge_deleted,
+                        "edge " + std::to_string(e.value) + " was deleted");
+}
+
+void RotationSystem::require_dart(Dart d) const {
+  if (!d.valid() || d.value >= next_.size())
+    throw TopologyError(ErrorCode::no_such_edge,
+                        "dart " + to_string(d) + " does not exist (no such edge)");
+  if (origin_[d.value] == kNoIndex)
+    throw TopologyError(ErrorCode::edge_deleted,
+                        "dart " + to_string(d) + " belongs to a deleted edge");
+}
+
+void RotationSystem::require_corner(Corner c) const {
+  if (!c.is_vertex()) {
+    require_dart(c.dart());
+    return;
+  }
+  require_vertex(c.vertex());
+  if (!is_isolated(c.vertex()))
+    throw TopologyError(ErrorCode::corner_not_isolated,
+                        "corner " + to_string(c.vertex()) + " names a vertex that has darts; "
+                        "name the corner by the dart before it instead");
+}
+
+std::size_t RotationSystem::face_degree_by_tracing(Dart d) const {
+  std::size_t n = 0;
+  for_each_dart_of_face(d, [&](Dart) { ++n; });
+  return n;
+}
+
+void RotationSystem::reserve_vertex() {
+  if (first_.size() >= kDeadVertex)
+    throw TopologyError(ErrorCode::id_space_exhausted, "no more vertex ids");
+  detail::reserve_more(first_, 1);
+  detail::reserve_more(valence_, 1);
+}
+
+VertexId RotationSystem::add_vertex() noexcept {
+  VertexId v{static_cast<Index>(first_.size())};
+  first_.push_back(kNoDartAtVertex);  // capacity reserved: cannot throw
+  valence_.push_back(0);
+  ++live_vertices_;
+  ++isolated_vertices_;
+  return v;
+}
+
+void RotationSystem::remove_vertex(VertexId v) noexcept {
+  first_[v.value] = kDeadVertex;
+  --live_vertices_;
+  --isolated_vertices_;
+}
+
+void RotationSystem::reserve_edge() {
+  // Dart ids 2k+1 must stay below kNoIndex.
+  if (next_.size() + 2 >= std::numeric_limits<Index>::max())
+    throw TopologyError(ErrorCode::id_space_exhausted, "no more edge ids");
+  detail::reserve_more(next_, 2);
+  detail::reserve_more(prev_, 2);
+  detail::reserve_more(origin_, 2);
+}
+
+void RotationSystem::link_after(Dart d, Dart after, VertexId at) noexcept {
+  origin_[d.value] = at.value;
+  if (!after.valid()) {  // at was isolated: d becomes its only dart
+    next_[d.value] = prev_[d.value] = d.value;
+    first_[at.value] = d.value;
+    --isolated_vertices_;
+  } else {
+    Index succ = next_[after.value];
+    next_[after.value] = d.value;
+    prev_[d.value] = after.value;
+    next_[d.value] = succ;
+    prev_[succ] = d.value;
+  }
+  ++valence_[at.value];
+}
+
+EdgeId RotationSystem::add_edge(Corner c1, Corner c2) noexcept {
+  EdgeId e{edge_id_bound()};
+  for (int i = 0; i < 2; ++i) {  // capacity reserved: cannot throw
+    next_.push_back(kNoIndex);
+    prev_.push_back(kNoIndex);
+    origin_.push_back(kNoIndex);
+  }
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  const VertexId u = corner_vertex(c1), w = corner_vertex(c2);
+  link_after(plus, c1.dart(), u);
+  // Same gap (same dart, or the same isolated vertex): k- goes right after k+.
+  Dart after2 = (c1 == c2) ? plus : c2.dart();
+  link_after(minus, after2, w);
+  ++live_edges_;
+  return e;
+}
+
+void RotationSystem::unlink(Dart d) noexcept {
+  const Index v = origin_[d.value];
+  if (next_[d.value] == d.value) {
+    first_[v] = kNoDartAtVertex;
+    ++isolated_vertices_;
+  } else {
+    if (first_[v] == d.value) first_[v] = next_[d.value];
+    next_[prev_[d.value]] = next_[d.value];
+    prev_[next_[d.value]] = prev_[d.value];
+  }
+  --valence_[v];
+  next_[d.value] = prev_[d.value] = origin_[d.value] = kNoIndex;
+}
+
+void RotationSystem::remove_edge(EdgeId e) noexcept {
+  unlink(Dart::plus(e));
+  unlink(Dart::minus(e));
+  --live_edges_;
+}
+
+}  // namespace topofuzz

@@ -1,0 +1,14 @@
+# Oracles: depend on the kernel only.
+add_library(topofuzz_oracles STATIC
+  src/adjacency_model.cpp
+  src/euler.cpp
+  src/exports.cpp
+  src/facing.cpp
+  src/known_meshes.cpp
+  src/postconditions.cpp
+  src/snapshot.cpp
+  src/validity.cpp)
+add_library(topofuzz::oracles ALIAS topofuzz_oracles)
+target_include_directories(topofuzz_oracles PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(topofuzz_oracles PUBLIC topofuzz::kernel PRIVATE topofuzz_warnings)

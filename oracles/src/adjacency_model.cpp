@@ -1,0 +1,144 @@
+#include "topofuzz/oracles/adjacency_model.hpp"
+
+#include <algorithm>
+
+namespace topofuzz::model {
+
+namespace {
+int key(End d) { return 2 * d.edge + (d.plus ? 0 : 1); }
+}  // namespace
+
+int AdjacencyModel::create_vertex() {
+  data_.lists.emplace_back(std::vector<End>{});
+  ++vertices_;
+  return vertex_bound() - 1;
+}
+
+bool AdjacencyModel::has_vertex(int v) const {
+  return v >= 0 && v < vertex_bound() && data_.lists[static_cast<std::size_t>(v)].has_value();
+}
+
+bool AdjacencyModel::has_edge(int e) const {
+  return e >= 0 && e < edge_bound() && data_.ends[static_cast<std::size_t>(e)].first >= 0;
+}
+
+int AdjacencyModel::origin(End d) const {
+  const auto& ends = data_.ends.at(static_cast<std::size_t>(d.edge));
+  return d.plus ? ends.first : ends.second;
+}
+
+const std::vector<End>& AdjacencyModel::rotation(int v) const {
+  return *data_.lists.at(static_cast<std::size_t>(v));
+}
+
+std::size_t AdjacencyModel::position(End d) const {
+  const auto& list = rotation(origin(d));
+  auto it = std::find(list.begin(), list.end(), d);
+  return static_cast<std::size_t>(it - list.begin());
+}
+
+End AdjacencyModel::next(End d) const {
+  const auto& list = rotation(origin(d));
+  return list[(position(d) + 1) % list.size()];
+}
+
+void AdjacencyModel::delete_vertex(int v) {
+  if (!has_vertex(v)) throw ModelError("no vertex " + std::to_string(v));
+  if (!rotation(v).empty()) throw ModelError("vertex " + std::to_string(v) + " has edges");
+  data_.lists[static_cast<std::size_t>(v)].reset();
+  --vertices_;
+}
+
+void AdjacencyModel::check_gap(const Gap& g, const char* which) const {
+  if (g.isolated) {
+    if (!has_vertex(g.vertex))
+      throw ModelError(std::string(which) + ": no vertex " + std::to_string(g.vertex));
+    if (!rotation(g.vertex).empty())
+      throw ModelError(std::string(which) + ": vertex " + std::to_string(g.vertex) +
+                       " is not isolated");
+  } else if (!has_edge(g.after.edge)) {
+    throw ModelError(std::string(which) + ": no edge " + std::to_string(g.after.edge));
+  }
+}
+
+int AdjacencyModel::insert_edge(Gap a, Gap b) {
+  check_gap(a, "first corner");
+  check_gap(b, "second corner");
+  const int e = edge_bound();
+  const End first{e, true}, second{e, false};
+  const int u = a.isolated ? a.vertex : origin(a.after);
+  const int w = b.isolated ? b.vertex : origin(b.after);
+  data_.ends.emplace_back(u, w);
+  auto insert_after = [&](int v, const Gap& g, End item) {
+    auto& list = list_of(v);
+    if (g.isolated && list.empty()) {
+      list.push_back(item);
+      return;
+    }
+    std::size_t at = g.isolated ? list.size() - 1 : position(g.after);
+    list.insert(list.begin() + static_cast<std::ptrdiff_t>(at + 1), item);
+  };
+  insert_after(u, a, first);
+  if (a == b)  // same gap: the second end follows the first
+    insert_after(w, Gap{false, -1, first}, second);
+  else
+    insert_after(w, b, second);
+  ++edges_;
+  return e;
+}
+
+void AdjacencyModel::delete_edge(int e) {
+  if (!has_edge(e)) throw ModelError("no edge " + std::to_string(e));
+  for (End d : {End{e, true}, End{e, false}}) {
+    auto& list = list_of(origin(d));
+    list.erase(std::find(list.begin(), list.end(), d));
+  }
+  data_.ends[static_cast<std::size_t>(e)] = {-1, -1};
+  --edges_;
+}
+
+std::vector<std::vector<End>> AdjacencyModel::faces(std::vector<int>* point_spheres) const {
+  std::vector<std::vector<End>> result;
+  std::vector<bool> seen(static_cast<std::size_t>(2 * edge_bound()), false);
+  for (int e = 0; e < edge_bound(); ++e) {
+    if (!has_edge(e)) continue;
+    for (End start : {End{e, true}, End{e, false}}) {
+      if (seen[static_cast<std::size_t>(key(start))]) continue;
+      std::vector<End> walk;
+      End d = start;
+      do {  // the face successor of d is the directed edge after its reverse
+        seen[static_cast<std::size_t>(key(d))] = true;
+        walk.push_back(d);
+        d = next(End{d.edge, !d.plus});
+      } while (!(d == start));
+      result.push_back(std::move(walk));
+    }
+  }
+  for (int v = 0; v < vertex_bound(); ++v)
+    if (has_vertex(v) && rotation(v).empty()) {
+      result.emplace_back();
+      if (point_spheres) point_spheres->push_back(v);
+    }
+  return result;
+}
+
+int AdjacencyModel::face_count() const { return static_cast<int>(faces().size()); }
+
+int AdjacencyModel::component_count() const {
+  std::vector<int> parent(static_cast<std::size_t>(vertex_bound()));
+  for (int v = 0; v < vertex_bound(); ++v) parent[static_cast<std::size_t>(v)] = v;
+  auto find = [&](int v) {
+    while (parent[static_cast<std::size_t>(v)] != v)
+      v = parent[static_cast<std::size_t>(v)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  for (int e = 0; e < edge_bound(); ++e)
+    if (has_edge(e)) parent[static_cast<std::size_t>(find(origin({e, true})))] = find(origin({e, false}));
+  int c = 0;
+  for (int v = 0; v < vertex_bound(); ++v)
+    if (has_vertex(v) && find(v) == v) ++c;
+  return c;
+}
+
+}  // namespace topofuzz::model
