@@ -1,1 +1,117 @@
+// Every rejected call: the right error code, a message naming the element, and a mesh left
+// bit-for-bit as it was — under every policy, and through CheckedMesh (the model must reject
+// the same call).
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include "topofuzz/kernel/kernel.hpp"
+#include "topofuzz/oracles/checked_mesh.hpp"
+
+namespace topofuzz {
+namespace {
+
+Dart P(Index e) { return Dart::plus(EdgeId{e}); }
+Dart M(Index e) { return Dart::minus(EdgeId{e}); }
+Corner after(Dart d) { return Corner::after(d); }
+Corner at(Index v) { return Corner::at_vertex(VertexId{v}); }
+
+/// v0 -e0- v1 (a line), v2 isolated, v3 deleted, e1 (a self-loop at v1) deleted.
+template <class AnyMesh>
+void build(AnyMesh& m) {
+  for (int i = 0; i < 4; ++i) m.create_vertex();
+  m.insert_edge(at(0), at(1));
+  m.insert_edge(after(M(0)), after(M(0)));
+  m.delete_edge(EdgeId{1});
+  m.delete_vertex(VertexId{3});
+}
+
+struct Rejection {
+  const char* name;
+  ErrorCode code;
+  const char* names;  // the element the message must name
+  std::function<void(Mesh<LinearFaces>&)> linear;
+  std::function<void(Mesh<ImplicitFaces>&)> implicit;
+  std::function<void(CheckedMesh<LinearFaces>&)> checked;
+};
+
+#define CALL(expr)                                                                   \
+  [](Mesh<LinearFaces>& m) { (void)m.expr; }, [](Mesh<ImplicitFaces>& m) { (void)m.expr; }, \
+      [](CheckedMesh<LinearFaces>& m) { (void)m.expr; }
+
+const Rejection kRejections[] = {
+    {"delete a vertex never created", ErrorCode::no_such_vertex, "v9", CALL(delete_vertex(VertexId{9}))},
+    {"delete the null vertex", ErrorCode::no_such_vertex, "v?", CALL(delete_vertex(VertexId{}))},
+    {"delete a deleted vertex", ErrorCode::vertex_deleted, "v3", CALL(delete_vertex(VertexId{3}))},
+    {"delete a vertex with darts", ErrorCode::vertex_not_isolated, "v0", CALL(delete_vertex(VertexId{0}))},
+    {"delete an edge never created", ErrorCode::no_such_edge, "edge 7", CALL(delete_edge(EdgeId{7}))},
+    {"delete the null edge", ErrorCode::no_such_edge, "edge", CALL(delete_edge(EdgeId{}))},
+    {"delete a deleted edge", ErrorCode::edge_deleted, "edge 1", CALL(delete_edge(EdgeId{1}))},
+    {"corner at a vertex never created", ErrorCode::no_such_vertex, "v8", CALL(insert_edge(at(8), at(2)))},
+    {"corner at a deleted vertex", ErrorCode::vertex_deleted, "v3", CALL(insert_edge(at(2), at(3)))},
+    {"vertex corner on a vertex with darts", ErrorCode::corner_not_isolated, "v1", CALL(insert_edge(at(2), at(1)))},
+    {"vertex corner on a vertex with darts, first", ErrorCode::corner_not_isolated, "v0", CALL(insert_edge(at(0), after(P(0))))},
+    {"corner after a dart of an edge never created", ErrorCode::no_such_edge, "5+", CALL(insert_edge(after(P(5)), at(2)))},
+    {"corner after a dart of a deleted edge", ErrorCode::edge_deleted, "1-", CALL(insert_edge(after(P(0)), after(M(1))))},
+    {"corner after the null dart", ErrorCode::no_such_edge, "?", CALL(insert_edge(after(Dart{}), at(2)))},
+    {"corner after a dart id far out of range", ErrorCode::no_such_edge, "2147483646-", CALL(insert_edge(at(2), after(Dart{0xFFFFFFFDu})))},
+};
+
+template <class MeshT, class Call>
+void expect_rejected(const Rejection& r, Call&& call) {
+  MeshT m;
+  build(m);
+  const MeshT before = m;
+  try {
+    call(m);
+    ADD_FAILURE() << r.name << ": was accepted";
+  } catch (const TopologyError& e) {
+    EXPECT_EQ(e.code(), r.code) << r.name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(r.names), std::string::npos)
+        << r.name << ": the message '" << e.what() << "' does not name " << r.names;
+  }
+  EXPECT_TRUE(m == before) << r.name << ": the mesh changed";
+}
+
+TEST(Errors, EveryRejectionLeavesTheMeshUnchanged) {
+  for (const auto& r : kRejections) {
+    expect_rejected<Mesh<LinearFaces>>(r, r.linear);
+    expect_rejected<Mesh<ImplicitFaces>>(r, r.implicit);
+  }
+}
+
+TEST(Errors, TheModelRejectsTheSameCalls) {
+  for (const auto& r : kRejections) {
+    CheckedMesh<LinearFaces> m;
+    build(m);
+    const auto before = m.mesh();
+    // CheckedMesh throws OracleFailure if the model accepted what the kernel rejected, or if
+    // the rejection changed the mesh; otherwise it rethrows the kernel's error.
+    EXPECT_THROW(r.checked(m), TopologyError) << r.name;
+    EXPECT_TRUE(m.mesh() == before) << r.name;
+    EXPECT_NO_THROW(m.check_now()) << r.name;
+  }
+}
+
+TEST(Errors, ErrorCodesHaveStableNames) {
+  EXPECT_EQ(error_code_name(ErrorCode::no_such_vertex), "no_such_vertex");
+  EXPECT_EQ(error_code_name(ErrorCode::vertex_deleted), "vertex_deleted");
+  EXPECT_EQ(error_code_name(ErrorCode::no_such_edge), "no_such_edge");
+  EXPECT_EQ(error_code_name(ErrorCode::edge_deleted), "edge_deleted");
+  EXPECT_EQ(error_code_name(ErrorCode::vertex_not_isolated), "vertex_not_isolated");
+  EXPECT_EQ(error_code_name(ErrorCode::corner_not_isolated), "corner_not_isolated");
+  EXPECT_EQ(error_code_name(ErrorCode::id_space_exhausted), "id_space_exhausted");
+}
+
+TEST(Errors, AMeshStaysUsableAfterRejections) {
+  Mesh<LinearFaces> m;
+  build(m);
+  for (const auto& r : kRejections) EXPECT_THROW(r.linear(m), TopologyError);
+  const auto e = m.insert_edge(at(2), after(P(0))).edge;
+  EXPECT_EQ(e, EdgeId{2});
+  EXPECT_EQ(m.face_count(), 1u);
+}
+
+}  // namespace
+}  // namespace topofuzz

@@ -97,6 +97,13 @@ class Mesh {
   /// Connected components, each point-sphere one. O(V + E).
   [[nodiscard]] std::size_t component_count() const { return count_components(rot_); }
 
+  /// Zeroes the policy's deterministic cost counters (policies that keep them).
+  void reset_cost_counters()
+    requires requires(Faces f) { f.reset_counters(); }
+  {
+    faces_.reset_counters();
+  }
+
   /// Bit-for-bit equality of the whole state.
   bool operator==(const Mesh&) const = default;
 
