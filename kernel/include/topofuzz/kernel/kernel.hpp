@@ -1,6 +1,7 @@
 // Umbrella header of the reference kernel.
 #pragma once
 
+#include "topofuzz/kernel/builders.hpp"
 #include "topofuzz/kernel/cost_counters.hpp"
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/face_policy.hpp"
@@ -10,6 +11,7 @@
 #include "topofuzz/kernel/mesh.hpp"
 #include "topofuzz/kernel/queries.hpp"
 #include "topofuzz/kernel/rotation_system.hpp"
+#include "topofuzz/kernel/script.hpp"
 
 namespace topofuzz {
 
