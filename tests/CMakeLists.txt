@@ -10,6 +10,6 @@ add_executable(topofuzz_tests
   test_model.cpp
   test_random_sequences.cpp
   test_validators.cpp)
-target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles GTest::gtest GTest::gtest_main
+target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::fuzz GTest::gtest GTest::gtest_main
                       topofuzz_warnings)
 gtest_discover_tests(topofuzz_tests DISCOVERY_TIMEOUT 60)

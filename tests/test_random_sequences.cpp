@@ -7,7 +7,7 @@
 #include <map>
 #include <optional>
 
-#include "random_ops.hpp"
+#include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 
 namespace topofuzz {

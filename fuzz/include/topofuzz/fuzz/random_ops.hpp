@@ -1,6 +1,7 @@
 // A seeded random generator of operators for the current state of a mesh: corners drawn from
 // isolated vertices and every dart gap, with same-gap pairs and same-face pairs on purpose,
-// and occasionally an invalid call. Plain PRNG; the fuzzing engines live in fuzz/.
+// and occasionally an invalid call. A plain seeded PRNG: used by the random-sequence tests
+// and `topofuzz demo`; the coverage-guided engines come with the fuzzing issue.
 #pragma once
 
 #include <cstdint>

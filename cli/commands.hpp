@@ -1,0 +1,11 @@
+// Subcommands of `topofuzz`. Each registers itself on the app and sets the exit code
+// (contracts §3: 0 all checks held, 1 a check failed, 2 usage or input error).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace topofuzz::cli {
+
+void add_demo(CLI::App& app, int& exit_code);
+
+}  // namespace topofuzz::cli
