@@ -283,3 +283,35 @@ TYPED_TEST(KernelTest, EqualHistoriesGiveEqualMeshes) {
 
 }  // namespace
 }  // namespace topofuzz
+
+namespace topofuzz {
+namespace {
+
+// The worked example of the README, statement by statement.
+TEST(ReadmeExample, HoldsAsWritten) {
+  LinearMesh m;
+  VertexId v0 = m.create_vertex();
+  EXPECT_EQ(m.face_count(), 1u);
+  EdgeId loop = m.insert_edge(Corner::at_vertex(v0), Corner::at_vertex(v0)).edge;
+  EXPECT_EQ(m.face_count(), 2u);
+  VertexId v1 = m.create_vertex();
+  auto r = m.insert_edge(Corner::after(Dart::plus(loop)), Corner::at_vertex(v1));
+  EXPECT_EQ(r.kind, InsertCase::join_components);
+  EXPECT_EQ(m.face_count(), 2u);
+  EXPECT_EQ(m.component_count(), 1u);
+  m.insert_edge(Corner::after(Dart::plus(r.edge)), Corner::after(Dart::plus(r.edge)));
+  EXPECT_EQ(m.face_count(), 3u);
+  EXPECT_EQ(rotation_from(m.rotations(), P(0)),
+            (std::vector<Dart>{P(0), P(1), P(2), M(2), M(0)}));
+  const LinearMesh before = m;
+  try {
+    m.delete_vertex(v0);
+    ADD_FAILURE() << "accepted";
+  } catch (const TopologyError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::vertex_not_isolated);
+  }
+  EXPECT_TRUE(m == before);
+}
+
+}  // namespace
+}  // namespace topofuzz
