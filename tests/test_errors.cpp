@@ -115,3 +115,49 @@ TEST(Errors, AMeshStaysUsableAfterRejections) {
 
 }  // namespace
 }  // namespace topofuzz
+
+namespace topofuzz {
+namespace {
+
+// Queries are total: dead, null and out-of-range arguments give null handles, never UB
+// (the sanitizer build turns any out-of-bounds read into a failure).
+TEST(TotalQueries, BadArgumentsGiveNullHandles) {
+  LinearMesh m;
+  build(m);
+  const auto& rs = m.rotations();
+  for (Dart d : {Dart{}, Dart{0xFFFFFFFEu}, Dart::plus(EdgeId{1}), Dart::minus(EdgeId{99})}) {
+    EXPECT_FALSE(rs.next(d).valid());
+    EXPECT_FALSE(rs.prev(d).valid());
+    EXPECT_FALSE(rs.phi(d).valid());
+    EXPECT_FALSE(rs.phi_inverse(d).valid());
+    EXPECT_FALSE(rs.origin(d).valid());
+    EXPECT_FALSE(rs.target(d).valid());
+    EXPECT_FALSE(rs.has_dart(d));
+    EXPECT_EQ(rs.face_degree_by_tracing(d), 0u);
+    EXPECT_FALSE(m.faces().face_of(d).valid());
+    int visits = 0;
+    rs.for_each_dart_of_face(d, [&](Dart) { ++visits; });
+    EXPECT_EQ(visits, 0);
+  }
+  for (VertexId v : {VertexId{}, VertexId{3}, VertexId{1000}}) {
+    EXPECT_FALSE(rs.first_dart(v).valid());
+    EXPECT_FALSE(rs.is_isolated(v));
+    EXPECT_EQ(rs.valence(v), 0u);
+    EXPECT_FALSE(m.faces().point_sphere_face(v).valid());
+    int visits = 0;
+    rs.for_each_dart_at(v, [&](Dart) { ++visits; });
+    EXPECT_EQ(visits, 0);
+  }
+  for (FaceId f : {FaceId{}, FaceId{500}}) {
+    EXPECT_FALSE(m.faces().has_face(f));
+    EXPECT_EQ(m.faces().degree(f), 0u);
+    EXPECT_FALSE(m.faces().some_dart(f).valid());
+    EXPECT_FALSE(m.faces().point_sphere_vertex(f).valid());
+    EXPECT_FALSE(m.faces().is_point_sphere(f));
+  }
+  EXPECT_FALSE(rs.has_edge(EdgeId{}));
+  EXPECT_FALSE(rs.has_vertex(VertexId{}));
+}
+
+}  // namespace
+}  // namespace topofuzz

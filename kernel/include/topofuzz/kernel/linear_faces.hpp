@@ -36,24 +36,31 @@ class LinearFaces {
   [[nodiscard]] bool has_face(FaceId f) const {
     return f.value < faces_.size() && faces_[f.value].alive;
   }
-  /// The face whose boundary contains `d` (d must be live).
-  [[nodiscard]] FaceId face_of(Dart d) const { return FaceId{dart_face_[d.value]}; }
-  /// The point-sphere face of an isolated vertex; invalid if `v` has darts.
-  [[nodiscard]] FaceId point_sphere_face(VertexId v) const { return FaceId{vertex_face_[v.value]}; }
-  /// The face a (valid) corner lies on.
+  // Total functions: a dead or out-of-range argument gives a null handle, 0 or false.
+  /// The face whose boundary contains `d`.
+  [[nodiscard]] FaceId face_of(Dart d) const {
+    return FaceId{d.value < dart_face_.size() ? dart_face_[d.value] : kNoIndex};
+  }
+  /// The point-sphere face of an isolated vertex; null if `v` has darts or is not live.
+  [[nodiscard]] FaceId point_sphere_face(VertexId v) const {
+    return FaceId{v.value < vertex_face_.size() ? vertex_face_[v.value] : kNoIndex};
+  }
+  /// The face a corner lies on.
   [[nodiscard]] FaceId face_of(const RotationSystem& rs, Corner c) const {
     return c.is_vertex() ? point_sphere_face(c.vertex()) : face_of(rs.next(c.dart()));
   }
   /// Darts on the boundary of `f`; 0 for a point-sphere.
-  [[nodiscard]] std::size_t degree(FaceId f) const { return faces_[f.value].degree; }
-  [[nodiscard]] bool is_point_sphere(FaceId f) const { return faces_[f.value].point_sphere; }
-  /// A dart on the boundary of `f` (invalid for a point-sphere).
-  [[nodiscard]] Dart some_dart(FaceId f) const {
-    return faces_[f.value].point_sphere ? Dart{} : Dart{faces_[f.value].rep};
+  [[nodiscard]] std::size_t degree(FaceId f) const { return has_face(f) ? faces_[f.value].degree : 0; }
+  [[nodiscard]] bool is_point_sphere(FaceId f) const {
+    return has_face(f) && faces_[f.value].point_sphere;
   }
-  /// The vertex of a point-sphere face (invalid otherwise).
+  /// A dart on the boundary of `f` (null for a point-sphere).
+  [[nodiscard]] Dart some_dart(FaceId f) const {
+    return has_face(f) && !faces_[f.value].point_sphere ? Dart{faces_[f.value].rep} : Dart{};
+  }
+  /// The vertex of a point-sphere face (null otherwise).
   [[nodiscard]] VertexId point_sphere_vertex(FaceId f) const {
-    return faces_[f.value].point_sphere ? VertexId{faces_[f.value].rep} : VertexId{};
+    return is_point_sphere(f) ? VertexId{faces_[f.value].rep} : VertexId{};
   }
   [[nodiscard]] const CostCounters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }

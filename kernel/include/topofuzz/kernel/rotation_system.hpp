@@ -46,25 +46,32 @@ class RotationSystem {
     return d.value < next_.size() && origin_[d.value] != kNoIndex;
   }
 
-  // ---- navigation (arguments must be live; checked variants throw) ---------------------
+  // ---- navigation -----------------------------------------------------------------------
+  // Total functions: a dead or out-of-range argument gives a null handle (or 0), never
+  // undefined behaviour. Use require_* to turn a bad argument into a TopologyError.
+
   /// The dart after `d` in the rotation at its origin.
-  [[nodiscard]] Dart next(Dart d) const { return Dart{next_[d.value]}; }
+  [[nodiscard]] Dart next(Dart d) const { return Dart{at(next_, d.value)}; }
   /// The dart before `d` in the rotation at its origin.
-  [[nodiscard]] Dart prev(Dart d) const { return Dart{prev_[d.value]}; }
-  [[nodiscard]] VertexId origin(Dart d) const { return VertexId{origin_[d.value]}; }
+  [[nodiscard]] Dart prev(Dart d) const { return Dart{at(prev_, d.value)}; }
+  [[nodiscard]] VertexId origin(Dart d) const { return VertexId{at(origin_, d.value)}; }
   [[nodiscard]] VertexId target(Dart d) const { return origin(d.rev()); }
   /// The face successor of `d`: next(rev(d)).
   [[nodiscard]] Dart phi(Dart d) const { return next(d.rev()); }
   /// The face predecessor of `d`: rev(prev(d)).
-  [[nodiscard]] Dart phi_inverse(Dart d) const { return prev(d).rev(); }
-  /// Some dart leaving `v`, or an invalid dart when `v` is isolated.
-  [[nodiscard]] Dart first_dart(VertexId v) const {
-    Index d = first_[v.value];
-    return d == kNoDartAtVertex ? Dart{} : Dart{d};
+  [[nodiscard]] Dart phi_inverse(Dart d) const {
+    const Dart p = prev(d);
+    return p.valid() ? p.rev() : Dart{};
   }
-  [[nodiscard]] bool is_isolated(VertexId v) const { return first_[v.value] == kNoDartAtVertex; }
-  /// Number of darts leaving `v` (a self-loop counts twice).
-  [[nodiscard]] std::size_t valence(VertexId v) const { return valence_[v.value]; }
+  /// Some dart leaving `v`, or a null dart when `v` is isolated or not a live vertex.
+  [[nodiscard]] Dart first_dart(VertexId v) const {
+    const Index d = at(first_, v.value);
+    return d == kDeadVertex ? Dart{} : Dart{d};
+  }
+  /// A live vertex without darts (a point-sphere).
+  [[nodiscard]] bool is_isolated(VertexId v) const { return at(first_, v.value) == kNoDartAtVertex && has_vertex(v); }
+  /// Number of darts leaving `v` (a self-loop counts twice); 0 for a dead vertex.
+  [[nodiscard]] std::size_t valence(VertexId v) const { return has_vertex(v) ? valence_[v.value] : 0; }
 
   /// The vertex a corner lies at.
   [[nodiscard]] VertexId corner_vertex(Corner c) const {
@@ -82,7 +89,7 @@ class RotationSystem {
   /// Visits the darts of the rotation at `v`, starting at first_dart(v).
   template <class F>
   void for_each_dart_at(VertexId v, F&& f) const {
-    Dart start = first_dart(v);
+    const Dart start = first_dart(v);
     if (!start.valid()) return;
     Dart d = start;
     do {
@@ -93,6 +100,7 @@ class RotationSystem {
   /// Visits the boundary of the face containing `d`, starting at `d`, following phi.
   template <class F>
   void for_each_dart_of_face(Dart start, F&& f) const {
+    if (!has_dart(start)) return;
     Dart d = start;
     do {
       f(d);
@@ -100,6 +108,7 @@ class RotationSystem {
     } while (d != start);
   }
   /// The number of darts on the boundary of the face containing `d`, by tracing.
+  /// 0 for a dead dart.
   [[nodiscard]] std::size_t face_degree_by_tracing(Dart d) const;
 
   /// Bit-for-bit equality of the whole state, including dead ids.
@@ -111,6 +120,11 @@ class RotationSystem {
 
   static constexpr Index kDeadVertex = 0xFFFFFFFEu;
   static constexpr Index kNoDartAtVertex = kNoIndex;
+
+  /// `v[i]`, or kNoIndex when `i` is out of range.
+  static Index at(const std::vector<Index>& v, Index i) {
+    return i < v.size() ? v[i] : kNoIndex;
+  }
 
   // Unchecked mutations, called by Mesh after validation. Each either throws before
   // changing anything (allocation) or cannot fail.
