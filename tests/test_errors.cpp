@@ -3,6 +3,8 @@
 // the same call).
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <functional>
 #include <string>
 
@@ -12,10 +14,7 @@
 namespace topofuzz {
 namespace {
 
-Dart P(Index e) { return Dart::plus(EdgeId{e}); }
-Dart M(Index e) { return Dart::minus(EdgeId{e}); }
-Corner after(Dart d) { return Corner::after(d); }
-Corner at(Index v) { return Corner::at_vertex(VertexId{v}); }
+using namespace test_names;
 
 /// v0 -e0- v1 (a line), v2 isolated, v3 deleted, e1 (a self-loop at v1) deleted.
 template <class AnyMesh>

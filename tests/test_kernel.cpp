@@ -2,6 +2,8 @@
 // same-gap rule, the worked examples, left corners of DELETEEDGE, and the queries.
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <vector>
 
 #include "topofuzz/kernel/kernel.hpp"
@@ -10,10 +12,7 @@
 namespace topofuzz {
 namespace {
 
-Dart P(Index e) { return Dart::plus(EdgeId{e}); }
-Dart M(Index e) { return Dart::minus(EdgeId{e}); }
-Corner after(Dart d) { return Corner::after(d); }
-Corner at(Index v) { return Corner::at_vertex(VertexId{v}); }
+using namespace test_names;
 
 /// The rotation at `v` starting from `start`.
 std::vector<Dart> rotation_from(const RotationSystem& rs, Dart start) {

@@ -2,16 +2,15 @@
 // measured on its deterministic counters (never on time).
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include "topofuzz/kernel/kernel.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 
 namespace topofuzz {
 namespace {
 
-Dart P(Index e) { return Dart::plus(EdgeId{e}); }
-Dart M(Index e) { return Dart::minus(EdgeId{e}); }
-Corner after(Dart d) { return Corner::after(d); }
-Corner at(Index v) { return Corner::at_vertex(VertexId{v}); }
+using namespace test_names;
 
 /// A two-sided n-gon: vertices 0…n-1, edge i from v_i to v_{i+1}, edge n-1 closing it.
 LinearMesh polygon(Index n) {

@@ -56,6 +56,24 @@ std::string n(std::size_t x) { return std::to_string(x); }
 
 Counts counts_of(const RotationSystem& rs) { return euler_summary(rs).totals; }
 
+namespace {
+/// The checks both operators share: the counts as predicted, the policy's report
+/// compatible with the truth.
+template <class Case>
+Verdict check_counts_and_case(const RotationSystem& rs, const std::string& what, Case truth,
+                              Case reported, const Counts& predicted) {
+  const Counts now = counts_of(rs);
+  if (now != predicted)
+    return fail("counts", what + " (" + std::string(to_string(truth)) + ") should give " +
+                              to_string(predicted) + ", gave " + to_string(now));
+  if (!compatible(reported, truth))
+    return fail("reported_case", what + " is a " + std::string(to_string(truth)) +
+                                     " but the policy reported " + std::string(to_string(reported)));
+  return std::nullopt;
+}
+
+}  // namespace
+
 InsertPrediction predict_insert(const RotationSystem& rs, Corner c1, Corner c2) {
   InsertPrediction p;
   p.c1 = c1;
@@ -90,14 +108,8 @@ InsertPrediction predict_insert(const RotationSystem& rs, Corner c1, Corner c2) 
 }
 
 Verdict check_insert(const RotationSystem& rs, const InsertPrediction& p, const InsertResult& r) {
-  const Counts now = counts_of(rs);
   const std::string what = "INSERTEDGE " + to_string(p.c1) + " " + to_string(p.c2);
-  if (now != p.after)
-    return fail("counts", what + " (" + std::string(to_string(p.kind)) + ") should give " +
-                              to_string(p.after) + ", gave " + to_string(now));
-  if (!compatible(r.kind, p.kind))
-    return fail("reported_case", what + " is a " + std::string(to_string(p.kind)) +
-                                     " but the policy reported " + std::string(to_string(r.kind)));
+  if (auto v = check_counts_and_case(rs, what, p.kind, r.kind, p.after)) return v;
   const Dart plus = Dart::plus(r.edge), minus = Dart::minus(r.edge);
   bool together = false;
   const std::size_t dp = trace_degree(rs, plus, minus, &together);
@@ -141,14 +153,8 @@ DeletePrediction predict_delete(const RotationSystem& rs, EdgeId e) {
 }
 
 Verdict check_delete(const RotationSystem& rs, const DeletePrediction& p, const DeleteResult& r) {
-  const Counts now = counts_of(rs);
   const std::string what = "DELETEEDGE " + std::to_string(p.edge.value);
-  if (now != p.after)
-    return fail("counts", what + " (" + std::string(to_string(p.kind)) + ") should give " +
-                              to_string(p.after) + ", gave " + to_string(now));
-  if (!compatible(r.kind, p.kind))
-    return fail("reported_case", what + " is a " + std::string(to_string(p.kind)) +
-                                     " but the policy reported " + std::string(to_string(r.kind)));
+  if (auto v = check_counts_and_case(rs, what, p.kind, r.kind, p.after)) return v;
   const Dart a = corner_seed(rs, r.left_plus), b = corner_seed(rs, r.left_minus);
   bool together = false;
   const std::size_t da = trace_degree(rs, a, b, &together);
