@@ -29,6 +29,7 @@ endif()
 
 add_subdirectory(kernel)
 add_subdirectory(oracles)
+add_subdirectory(formats)
 add_subdirectory(fuzz)
 if(TOPOFUZZ_BUILD_CLI)
   add_subdirectory(cli)

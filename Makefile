@@ -3,6 +3,8 @@
 JOBS ?= $(shell nproc)
 
 .PHONY: all deps demo test test-release test-debug test-clang format clean
+# keep the configured build trees between runs
+.PRECIOUS: build/%/build.ninja
 
 all: demo
 

@@ -51,7 +51,7 @@ RotationTarget rotations_from_polygons(Index vertex_count,
   return t;
 }
 
-Script script_from_rotations(const RotationTarget& target) {
+Script script_from_rotations(const RotationTarget& target, std::vector<Index>* reversed) {
   const auto n = static_cast<Index>(target.rotation.size());
   // position of every dart in its vertex's target rotation
   std::vector<std::pair<Index, std::size_t>> where(2 * std::size_t{target.edge_count},
@@ -66,7 +66,7 @@ Script script_from_rotations(const RotationTarget& target) {
   for (const auto& w : where)
     if (w.first == kNoIndex) throw BuildError("a dart appears in no rotation");
 
-  std::vector<bool> inserted(where.size(), false);
+  std::vector<bool> inserted(where.size(), false), flipped(target.edge_count, false);
   // The corner for dart d: right after its nearest inserted predecessor in the target.
   auto corner_for = [&](Dart d) {
     const auto [v, i] = where[d.value];
@@ -77,6 +77,11 @@ Script script_from_rotations(const RotationTarget& target) {
     }
     return Corner::at_vertex(VertexId{v});
   };
+  // How the script names a target dart: swapped on reversed edges.
+  auto named = [&](Corner c) {
+    if (c.is_vertex() || !flipped[c.dart().edge().value]) return c;
+    return Corner::after(c.dart().rev());
+  };
   Script s(n, Op::create_vertex());
   for (Index k = 0; k < target.edge_count; ++k) {
     const Dart plus = Dart::plus(EdgeId{k}), minus = Dart::minus(EdgeId{k});
@@ -86,11 +91,15 @@ Script script_from_rotations(const RotationTarget& target) {
     if (c2 == Corner::after(plus)) {
       c2 = c1;  // the same gap: the rotation reads c1's dart, k+, k-
     } else if (where[plus.value].first == where[minus.value].first && c1 == c2 && !c1.is_vertex()) {
-      throw BuildError("self-loop " + std::to_string(k) +
-                       " must sit as k-, k+ in one gap; INSERTEDGE in id order cannot do that");
+      // the target wants c1's dart, k-, k+: insert the loop reversed
+      if (!reversed)
+        throw BuildError("self-loop " + std::to_string(k) +
+                         " must sit as k-, k+ in one gap; INSERTEDGE in id order cannot do that");
+      flipped[k] = true;
+      reversed->push_back(k);
     }
     inserted[minus.value] = true;
-    s.push_back(Op::insert_edge(c1, c2));
+    s.push_back(Op::insert_edge(named(c1), named(c2)));
   }
   return s;
 }

@@ -99,6 +99,29 @@ bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId v
   return !small_dart.valid() || !large_dart.valid();
 }
 
+void LinearFaces::rebuild(const RotationSystem& rs) {
+  *this = LinearFaces{};
+  dart_face_.assign(rs.dart_id_bound(), kNoIndex);
+  vertex_face_.assign(rs.vertex_id_bound(), kNoIndex);
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.is_isolated(VertexId{v})) {
+      reserve_face();
+      make_point_sphere(allocate_face(), VertexId{v});
+    }
+  for (Index i = 0; i < rs.dart_id_bound(); ++i) {
+    const Dart start{i};
+    if (!rs.has_dart(start) || dart_face_[i] != kNoIndex) continue;
+    reserve_face();
+    const FaceId f = allocate_face();
+    Index degree = 0;
+    rs.for_each_dart_of_face(start, [&](Dart d) {
+      dart_face_[d.value] = f.value;
+      ++degree;
+    });
+    make_polygon(f, start, degree);
+  }
+}
+
 // ---- vertices -------------------------------------------------------------------------
 
 void LinearFaces::prepare_vertex(const RotationSystem&) {

@@ -1,5 +1,6 @@
 #include "topofuzz/kernel/rotation_system.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "topofuzz/kernel/detail/reserve.hpp"
@@ -74,6 +75,47 @@ void RotationSystem::require_corner(Corner c) const {
     throw TopologyError(ErrorCode::corner_not_isolated,
                         "corner " + to_string(c.vertex()) + " names a vertex that has darts; "
                         "name the corner by the dart before it instead");
+}
+
+RotationSystem RotationSystem::from_arrays(Index vertex_count, const std::vector<Index>& origin,
+                                          const std::vector<Index>& next) {
+  const std::size_t n = next.size();
+  auto bad = [](const std::string& msg) { throw std::invalid_argument("bulk build: " + msg); };
+  if (origin.size() != n || n % 2 != 0) bad("origin and next must cover both darts of every edge");
+  if (vertex_count >= kDeadVertex || n >= kNoIndex) bad("too many vertices or darts");
+  RotationSystem rs;
+  rs.first_.assign(vertex_count, kNoDartAtVertex);
+  rs.valence_.assign(vertex_count, 0);
+  rs.next_ = next;
+  rs.origin_ = origin;
+  rs.prev_.assign(n, kNoIndex);
+  for (std::size_t d = 0; d < n; ++d) {
+    if (origin[d] >= vertex_count) bad("dart " + to_string(Dart{static_cast<Index>(d)}) + " leaves a missing vertex");
+    if (next[d] >= n || rs.prev_[next[d]] != kNoIndex)
+      bad("next is not a permutation at dart " + to_string(Dart{static_cast<Index>(d)}));
+    if (origin[next[d]] != origin[d])
+      bad("next(" + to_string(Dart{static_cast<Index>(d)}) + ") leaves another vertex");
+    rs.prev_[next[d]] = static_cast<Index>(d);
+    if (rs.first_[origin[d]] == kNoDartAtVertex) rs.first_[origin[d]] = static_cast<Index>(d);
+    ++rs.valence_[origin[d]];
+  }
+  for (Index v = 0; v < vertex_count; ++v) {
+    if (rs.first_[v] == kNoDartAtVertex) continue;
+    std::size_t cycle = 0;
+    Index d = rs.first_[v];
+    do {
+      ++cycle;
+      d = next[d];
+    } while (d != rs.first_[v]);
+    if (cycle != rs.valence_[v])
+      bad("the darts at v" + std::to_string(v) + " form more than one cycle (" +
+          std::to_string(cycle) + " of " + std::to_string(rs.valence_[v]) + ")");
+  }
+  rs.live_vertices_ = vertex_count;
+  rs.live_edges_ = n / 2;
+  rs.isolated_vertices_ = static_cast<std::size_t>(
+      std::count(rs.first_.begin(), rs.first_.end(), kNoDartAtVertex));
+  return rs;
 }
 
 std::size_t RotationSystem::face_degree_by_tracing(Dart d) const {

@@ -32,9 +32,11 @@ RotationTarget rotations_from_polygons(Index vertex_count,
 
 /// A script that creates the vertices and inserts edges 0…m-1 in order, each dart right
 /// after its nearest already-inserted predecessor in the target rotation, so the result is
-/// exactly `target`. Throws BuildError for the one shape a single INSERTEDGE cannot make in
-/// id order: a self-loop whose darts are to sit side by side as k-, k+ among darts already
-/// inserted.
-Script script_from_rotations(const RotationTarget& target);
+/// exactly `target`. One shape cannot be made by INSERTEDGE in id order: a self-loop whose
+/// darts are to sit side by side as k-, k+ among darts already inserted. Without `reversed`
+/// that throws BuildError; with it, such a loop is inserted reversed (its k+ takes the place
+/// of the target's k-), its id is appended to `*reversed`, and later corners are named
+/// accordingly, so the result is `target` with those edges' darts swapped.
+Script script_from_rotations(const RotationTarget& target, std::vector<Index>* reversed = nullptr);
 
 }  // namespace topofuzz

@@ -10,6 +10,7 @@
 //   3. policy.before_*(…)   noexcept, sees the rotations before the change.
 //   4. the RotationSystem is spliced (noexcept).
 //   5. policy.after_*(…)    noexcept, sees the rotations after the change; reports the case.
+// A policy also rebuilds itself from scratch for a bulk-built RotationSystem (rebuild).
 // A new policy (for example the balanced DLFL) implements these hooks and nothing else
 // has to change.
 #pragma once
@@ -65,6 +66,7 @@ concept FacePolicy =
              typename P::InsertPlan& ip, typename P::DeletePlan& dp, const DeleteContext& ctx) {
       { P::name } -> std::convertible_to<std::string_view>;
       { P::stores_faces } -> std::convertible_to<bool>;
+      p.rebuild(rs);
       p.prepare_vertex(rs);
       p.after_create_vertex(rs, v);
       p.before_delete_vertex(rs, v);

@@ -16,6 +16,7 @@ class ImplicitFaces {
   struct InsertPlan {};
   struct DeletePlan {};
 
+  void rebuild(const RotationSystem&) {}
   void prepare_vertex(const RotationSystem&) {}
   void after_create_vertex(const RotationSystem&, VertexId) noexcept {}
   void before_delete_vertex(const RotationSystem&, VertexId) noexcept {}

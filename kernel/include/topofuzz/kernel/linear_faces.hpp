@@ -66,6 +66,8 @@ class LinearFaces {
   void reset_counters() { counters_ = {}; }
 
   // ---- policy hooks (see face_policy.hpp) -----------------------------------------------
+  /// Labels every face of `rs` from scratch, O(V + E).
+  void rebuild(const RotationSystem& rs);
   void prepare_vertex(const RotationSystem& rs);
   void after_create_vertex(const RotationSystem& rs, VertexId v) noexcept;
   void before_delete_vertex(const RotationSystem& rs, VertexId v) noexcept;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "topofuzz/kernel/face_policy.hpp"
 #include "topofuzz/kernel/queries.hpp"
@@ -34,6 +35,11 @@ class Mesh {
 
  public:
   using FacePolicyType = Faces;
+
+  Mesh() = default;
+  /// Adopts a bulk-built rotation system (RotationSystem::from_arrays) and builds the
+  /// policy's records for it.
+  explicit Mesh(RotationSystem rs) : rot_(std::move(rs)) { faces_.rebuild(rot_); }
 
   /// CREATEVERTEX: a new point-sphere. Ids are 0, 1, 2, … in creation order.
   VertexId create_vertex() {

@@ -21,6 +21,15 @@ class Mesh;
 
 class RotationSystem {
  public:
+  RotationSystem() = default;
+
+  /// The bulk builder: a rotation system set directly from arrays over darts 0 … 2m-1 (edge
+  /// k's darts are 2k and 2k+1): `origin[d]` below `vertex_count`, `next[d]` the rotation
+  /// successor. Throws std::invalid_argument naming the first dart or vertex where `next` is
+  /// not a permutation, leaves its vertex, or splits a vertex's darts into several cycles.
+  static RotationSystem from_arrays(Index vertex_count, const std::vector<Index>& origin,
+                                    const std::vector<Index>& next);
+
   // ---- counts -------------------------------------------------------------------------
   [[nodiscard]] std::size_t vertex_count() const { return live_vertices_; }
   [[nodiscard]] std::size_t edge_count() const { return live_edges_; }

@@ -1,0 +1,282 @@
+#include "topofuzz/formats/ops.hpp"
+
+#include "topofuzz/formats/manifold.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+namespace topofuzz {
+
+namespace {
+
+constexpr std::string_view kHeader = "topofuzz-ops";
+
+std::vector<std::string_view> split_words(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+/// A decimal number that fits `T`, or nullopt.
+template <class T>
+std::optional<T> number(std::string_view s) {
+  if (s.empty() || s.front() == '+') return std::nullopt;
+  T value{};
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+
+/// An id below kNoIndex (and, for edges, below 2^31 so both dart ids fit).
+std::optional<Index> id(std::string_view s, Index limit) {
+  auto v = number<std::uint64_t>(s);
+  if (!v || *v >= limit) return std::nullopt;
+  return static_cast<Index>(*v);
+}
+
+constexpr Index kVertexLimit = 0xFFFFFFFEu;
+constexpr Index kEdgeLimit = 0x7FFFFFFFu;
+
+struct LineParser {
+  const std::string& file;
+  int line;
+
+  [[noreturn]] void fail(const std::string& msg) const { throw FormatError(file, line, msg); }
+
+  VertexId vertex(std::string_view w) const {
+    if (w.size() < 2 || w.front() != 'v') fail("'" + std::string(w) + "' is not a vertex (v<i>)");
+    auto i = id(w.substr(1), kVertexLimit);
+    if (!i) fail("'" + std::string(w) + "' is not a vertex id");
+    return VertexId{*i};
+  }
+
+  EdgeId edge(std::string_view w) const {
+    auto i = id(w, kEdgeLimit);
+    if (!i) fail("'" + std::string(w) + "' is not an edge id");
+    return EdgeId{*i};
+  }
+
+  Corner corner(std::string_view w) const {
+    if (!w.empty() && w.front() == 'v') return Corner::at_vertex(vertex(w));
+    if (w.size() < 2 || (w.back() != '+' && w.back() != '-'))
+      fail("'" + std::string(w) + "' is not a corner (v<i>, <k>+ or <k>-)");
+    const EdgeId e = edge(w.substr(0, w.size() - 1));
+    return Corner::after(w.back() == '+' ? Dart::plus(e) : Dart::minus(e));
+  }
+
+  void arity(const std::vector<std::string_view>& words, std::size_t n, const char* usage) const {
+    if (words.size() < n) fail(std::string("missing fields: expected '") + usage + "'");
+    if (words.size() > n) fail(std::string("extra fields: expected '") + usage + "'");
+  }
+
+  Expectation expectation(const std::vector<std::string_view>& words) const {
+    if (words.size() < 2) fail("'?' needs at least one KEY=VALUE (keys V E F C G chi)");
+    Expectation x;
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      const auto eq = words[i].find('=');
+      if (eq == std::string_view::npos) fail("'" + std::string(words[i]) + "' is not KEY=VALUE");
+      const auto key = words[i].substr(0, eq);
+      const auto value = number<long long>(words[i].substr(eq + 1));
+      if (!value) fail("'" + std::string(words[i].substr(eq + 1)) + "' is not an integer");
+      std::optional<long long>* slot = key == "V"   ? &x.V
+                                       : key == "E" ? &x.E
+                                       : key == "F" ? &x.F
+                                       : key == "C" ? &x.C
+                                       : key == "G" ? &x.G
+                                       : key == "chi" ? &x.chi
+                                                      : nullptr;
+      if (!slot) fail("unknown key '" + std::string(key) + "' (keys are V E F C G chi)");
+      if (*slot) fail("key '" + std::string(key) + "' given twice");
+      if (key != "chi" && *value < 0) fail("'" + std::string(key) + "' cannot be negative");
+      *slot = *value;
+    }
+    return x;
+  }
+};
+
+void append_expectation(std::string& out, const Expectation& x) {
+  out += "?";
+  auto put = [&](const char* k, const std::optional<long long>& v) {
+    if (v) out += std::string(" ") + k + "=" + std::to_string(*v);
+  };
+  put("V", x.V);
+  put("E", x.E);
+  put("F", x.F);
+  put("C", x.C);
+  put("G", x.G);
+  put("chi", x.chi);
+  out += "\n";
+}
+
+}  // namespace
+
+Script OpsProgram::script() const {
+  Script s;
+  for (const auto& st : statements)
+    if (!st.is_expectation) s.push_back(st.op);
+  return s;
+}
+
+OpsProgram parse_ops(std::string_view text, const std::string& file) {
+  OpsProgram program;
+  bool header = false;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (line.find('\0') != std::string_view::npos)
+      throw FormatError(file, line_no, "a NUL byte: this is not a text file");
+    if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    const auto words = split_words(line);
+    if (words.empty()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    const LineParser p{file, line_no};
+    if (!header) {
+      if (words[0] != kHeader)
+        p.fail("the first statement must be the header 'topofuzz-ops 1', not '" +
+               std::string(words[0]) + "'");
+      p.arity(words, 2, "topofuzz-ops 1");
+      if (words[1] != "1") p.fail("unsupported .ops version '" + std::string(words[1]) + "' (this reads 1)");
+      header = true;
+      continue;
+    }
+    OpsStatement st;
+    st.line = line_no;
+    const std::string_view w = words[0];
+    if (w == "V") {
+      p.arity(words, 1, "V");
+      st.op = Op::create_vertex();
+    } else if (w == "X") {
+      p.arity(words, 2, "X v<i>");
+      st.op = Op::delete_vertex(p.vertex(words[1]));
+    } else if (w == "E") {
+      p.arity(words, 3, "E <corner> <corner>");
+      st.op = Op::insert_edge(p.corner(words[1]), p.corner(words[2]));
+    } else if (w == "D") {
+      p.arity(words, 2, "D <k>");
+      st.op = Op::delete_edge(p.edge(words[1]));
+    } else if (w == "?") {
+      st.is_expectation = true;
+      st.expect = p.expectation(words);
+    } else {
+      p.fail("unknown statement '" + std::string(w) + "' (statements are V X E D ?)");
+    }
+    program.statements.push_back(st);
+    if (end == text.size()) break;
+  }
+  if (!header) throw FormatError(file, line_no, "no header 'topofuzz-ops 1': empty .ops file");
+  return program;
+}
+
+OpsProgram read_ops_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, 0, "cannot open the file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw FormatError(path, 0, "cannot read the file");
+  return parse_ops(buffer.str(), path);
+}
+
+std::string write_ops(const OpsProgram& program) {
+  std::string out = "topofuzz-ops 1\n";
+  for (const auto& st : program.statements) {
+    if (st.is_expectation)
+      append_expectation(out, st.expect);
+    else
+      out += to_string(st.op) + "\n";
+  }
+  return out;
+}
+
+std::string write_ops(const Script& script, const std::optional<Expectation>& final_check) {
+  OpsProgram p;
+  for (const Op& op : script) p.statements.push_back(OpsStatement{false, op, {}, 0});
+  if (final_check) p.statements.push_back(OpsStatement{true, {}, *final_check, 0});
+  return write_ops(p);
+}
+
+Expectation expectation_of(const RotationSystem& rs) {
+  Expectation x;
+  x.V = static_cast<long long>(rs.vertex_count());
+  x.E = static_cast<long long>(rs.edge_count());
+  x.F = static_cast<long long>(count_faces(rs));
+  x.C = static_cast<long long>(count_components(rs));
+  x.chi = *x.V - *x.E + *x.F;
+  x.G = *x.C - *x.chi / 2;
+  return x;
+}
+
+std::string expectation_mismatch(const Expectation& expected, const Expectation& actual) {
+  std::string out;
+  auto cmp = [&](const char* k, const std::optional<long long>& want, const std::optional<long long>& got) {
+    if (want && want != got) {
+      if (!out.empty()) out += ", ";
+      out += std::string(k) + "=" + std::to_string(*want) + " (got " +
+             (got ? std::to_string(*got) : std::string("?")) + ")";
+    }
+  };
+  cmp("V", expected.V, actual.V);
+  cmp("E", expected.E, actual.E);
+  cmp("F", expected.F, actual.F);
+  cmp("C", expected.C, actual.C);
+  cmp("G", expected.G, actual.G);
+  cmp("chi", expected.chi, actual.chi);
+  return out;
+}
+
+std::string write_rebuild_ops(const RotationSystem& rs, std::vector<Index>* vertex_map,
+                              std::vector<Index>* edge_map, std::vector<Index>* reversed) {
+  std::vector<Index> vmap(rs.vertex_id_bound(), kNoIndex), emap(rs.edge_id_bound(), kNoIndex);
+  Index nv = 0, ne = 0;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v})) vmap[v] = nv++;
+  for (Index e = 0; e < rs.edge_id_bound(); ++e)
+    if (rs.has_edge(EdgeId{e})) emap[e] = ne++;
+  const RotationTarget target = rotation_target(rs);  // the same dense renumbering
+  std::vector<Index> flipped;
+  const Script script = script_from_rotations(target, &flipped);
+
+  std::string out = "topofuzz-ops 1\n# rebuilds a mesh of V=" + std::to_string(nv) + " E=" +
+                    std::to_string(ne) + " from point-spheres, every rotation as it was\n";
+  bool renumbered = nv != rs.vertex_id_bound() || ne != rs.edge_id_bound();
+  if (renumbered) {
+    out += "# deleted ids are dropped; renamed here:";
+    for (Index v = 0; v < vmap.size(); ++v)
+      if (vmap[v] != kNoIndex && vmap[v] != v)
+        out += " v" + std::to_string(v) + "->v" + std::to_string(vmap[v]);
+    for (Index e = 0; e < emap.size(); ++e)
+      if (emap[e] != kNoIndex && emap[e] != e)
+        out += " e" + std::to_string(e) + "->e" + std::to_string(emap[e]);
+    out += "\n";
+  }
+  std::vector<Index> old_of_new(ne);
+  for (Index e = 0; e < emap.size(); ++e)
+    if (emap[e] != kNoIndex) old_of_new[emap[e]] = e;
+  for (Index k : flipped)
+    out += "# edge " + std::to_string(k) + " (was " + std::to_string(old_of_new[k]) +
+           ") is written reversed: its + dart is the original's - dart\n";
+  for (const Op& op : script) out += to_string(op) + "\n";
+  append_expectation(out, expectation_of(rs));
+  if (vertex_map) *vertex_map = vmap;
+  if (edge_map) *edge_map = emap;
+  if (reversed) {
+    reversed->clear();
+    for (Index k : flipped) reversed->push_back(old_of_new[k]);
+  }
+  return out;
+}
+
+}  // namespace topofuzz
