@@ -1,6 +1,8 @@
 # The `topofuzz` command line. Depends on the kernel, the oracles and the engines.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
-add_executable(topofuzz main.cpp demo.cpp)
-target_link_libraries(topofuzz PRIVATE topofuzz::oracles topofuzz::fuzz CLI11::CLI11 fmt::fmt
+find_package(nlohmann_json REQUIRED)
+add_executable(topofuzz main.cpp check.cpp convert.cpp demo.cpp load.cpp replay.cpp)
+target_link_libraries(topofuzz PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz CLI11::CLI11
+                      fmt::fmt nlohmann_json::nlohmann_json
                       topofuzz_warnings)

@@ -7,5 +7,8 @@
 namespace topofuzz::cli {
 
 void add_demo(CLI::App& app, int& exit_code);
+void add_check(CLI::App& app, int& exit_code);
+void add_replay(CLI::App& app, int& exit_code);
+void add_convert(CLI::App& app, int& exit_code);
 
 }  // namespace topofuzz::cli

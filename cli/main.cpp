@@ -8,6 +8,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "topofuzz 0.1.0");
   app.require_subcommand(1);
   int exit_code = 0;
+  topofuzz::cli::add_check(app, exit_code);
+  topofuzz::cli::add_replay(app, exit_code);
+  topofuzz::cli::add_convert(app, exit_code);
   topofuzz::cli::add_demo(app, exit_code);
   try {
     app.parse(argc, argv);

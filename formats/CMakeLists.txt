@@ -1,10 +1,13 @@
 # Readers and writers: .ops, OFF, OBJ, PLY, STL; strict validation and the builders.
-# Depends on the kernel only.
+# Depends on the kernel only (and fmt).
+find_package(fmt REQUIRED)
 add_library(topofuzz_formats STATIC
+  src/export.cpp
   src/manifold.cpp
   src/ops.cpp
+  src/repair.cpp
   src/soup.cpp)
 add_library(topofuzz::formats ALIAS topofuzz_formats)
 target_include_directories(topofuzz_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(topofuzz_formats PUBLIC topofuzz::kernel PRIVATE topofuzz_warnings)
+target_link_libraries(topofuzz_formats PUBLIC topofuzz::kernel PRIVATE fmt::fmt topofuzz_warnings)

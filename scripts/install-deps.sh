@@ -6,7 +6,7 @@ packages=(
   cmake ninja-build g++ clang clang-format libclang-rt-14-dev
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
-  libcgal-dev libopenmesh-dev
+  libcgal-dev libcgal-demo libopenmesh-dev
   afl++ gcovr python3-matplotlib
 )
 

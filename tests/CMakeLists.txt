@@ -1,15 +1,42 @@
-# Tests: depend on the kernel and the oracles (and GoogleTest).
+# Tests: depend on the kernel, the oracles, the formats and the engines (and GoogleTest).
 find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 add_executable(topofuzz_tests
   test_errors.cpp
+  test_formats.cpp
   test_kernel.cpp
   test_known_meshes.cpp
   test_linear_policy.cpp
   test_model.cpp
   test_random_sequences.cpp
   test_validators.cpp)
-target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::fuzz GTest::gtest GTest::gtest_main
-                      topofuzz_warnings)
-gtest_discover_tests(topofuzz_tests DISCOVERY_TIMEOUT 60)
+target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz
+                      GTest::gtest GTest::gtest_main topofuzz_warnings)
+target_compile_definitions(topofuzz_tests PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Debian's libcgal-demo ships real meshes; they are unpacked at test time, never committed.
+set(TOPOFUZZ_CGAL_DATA "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+    "data.tar.gz of Debian's libcgal-demo")
+set(cgal_dir ${CMAKE_CURRENT_BINARY_DIR}/cgal-data)
+add_test(NAME unpack_cgal_data
+         COMMAND ${CMAKE_COMMAND} -E tar xzf ${TOPOFUZZ_CGAL_DATA} data/meshes
+         WORKING_DIRECTORY ${cgal_dir})
+file(MAKE_DIRECTORY ${cgal_dir})
+set_tests_properties(unpack_cgal_data PROPERTIES FIXTURES_SETUP cgal_data)
+
+gtest_discover_tests(topofuzz_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED cgal_data
+             ENVIRONMENT "TOPOFUZZ_CGAL_MESHES=${cgal_dir}/data/meshes")
+
+if(TOPOFUZZ_BUILD_CLI)
+  # `topofuzz check --json` on every CGAL mesh against an independent count in Python
+  add_test(NAME real_data_cgal_check_json
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/real_data_check.py
+                   $<TARGET_FILE:topofuzz> ${TOPOFUZZ_CGAL_DATA} ${CMAKE_CURRENT_BINARY_DIR}/cgal-json)
+  # the command line's contract: exit codes and FILE:LINE diagnostics
+  add_test(NAME cli_contract
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.py
+                   $<TARGET_FILE:topofuzz> ${PROJECT_SOURCE_DIR})
+endif()

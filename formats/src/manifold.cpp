@@ -12,7 +12,8 @@ std::string vname(Index v) { return "vertex " + std::to_string(v); }
 
 }  // namespace
 
-SoupManifold analyse_soup(const Soup& soup) {
+namespace {
+SoupManifold analyse(const Soup& soup) {
   SoupManifold m;
   const auto n = static_cast<Index>(soup.positions.size());
   m.vertex_count = n;
@@ -207,6 +208,15 @@ SoupManifold analyse_soup(const Soup& soup) {
   }
   m.point_spheres = static_cast<std::size_t>(std::count(valence.begin(), valence.end(), 0u));
   m.valid = true;
+  return m;
+}
+
+}  // namespace
+
+SoupManifold analyse_soup(const Soup& soup) {
+  SoupManifold m = analyse(soup);
+  std::stable_sort(m.problems.begin(), m.problems.end(),
+                   [](const SoupProblem& a, const SoupProblem& b) { return a.line < b.line; });
   return m;
 }
 

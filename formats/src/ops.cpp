@@ -177,7 +177,7 @@ OpsProgram parse_ops(std::string_view text, const std::string& file) {
     program.statements.push_back(st);
     if (end == text.size()) break;
   }
-  if (!header) throw FormatError(file, line_no, "no header 'topofuzz-ops 1': empty .ops file");
+  if (!header) throw FormatError(file, 0, "no header 'topofuzz-ops 1': the file has no statements");
   return program;
 }
 

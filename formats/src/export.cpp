@@ -1,0 +1,100 @@
+#include "topofuzz/formats/export.hpp"
+
+#include <fmt/core.h>
+
+#include <map>
+#include <stdexcept>
+
+namespace topofuzz {
+
+std::vector<std::vector<Index>> export_polygons(const RotationSystem& rs, const PolygonExport& extra) {
+  std::vector<Index> dense(rs.vertex_id_bound(), kNoIndex);
+  Index n = 0;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v})) dense[v] = n++;
+  std::map<std::pair<Index, Index>, Index> edge_of_pair;
+  for (Index e = 0; e < rs.edge_id_bound(); ++e) {
+    if (!rs.has_edge(EdgeId{e})) continue;
+    const Index a = rs.origin(Dart::plus(EdgeId{e})).value, b = rs.origin(Dart::minus(EdgeId{e})).value;
+    if (a == b)
+      throw std::invalid_argument("edge " + std::to_string(e) + " is a self-loop at v" +
+                                  std::to_string(a) + "; a polygon file cannot express it");
+    auto [it, fresh] = edge_of_pair.emplace(std::minmax(a, b), e);
+    if (!fresh)
+      throw std::invalid_argument("edges " + std::to_string(it->second) + " and " + std::to_string(e) +
+                                  " both join v" + std::to_string(a) + " and v" + std::to_string(b) +
+                                  "; a polygon file cannot tell them apart");
+  }
+  std::vector<std::vector<Index>> polygons;
+  std::vector<bool> traced(rs.dart_id_bound(), false);
+  for (Index i = 0; i < rs.dart_id_bound(); ++i) {
+    if (!rs.has_dart(Dart{i}) || traced[i]) continue;
+    std::vector<Index> polygon;
+    const bool hole = i < extra.hole_dart.size() && extra.hole_dart[i];
+    rs.for_each_dart_of_face(Dart{i}, [&](Dart d) {
+      traced[d.value] = true;
+      polygon.push_back(dense[rs.origin(d).value]);
+    });
+    if (!hole) polygons.push_back(std::move(polygon));
+  }
+  return polygons;
+}
+
+namespace {
+
+std::array<double, 3> position(const PolygonExport& extra, Index i) {
+  return i < extra.positions.size() ? extra.positions[i] : std::array<double, 3>{0, 0, 0};
+}
+
+}  // namespace
+
+std::string write_off(const RotationSystem& rs, const PolygonExport& extra) {
+  const auto polygons = export_polygons(rs, extra);
+  std::string out = fmt::format("OFF\n{} {} {}\n", rs.vertex_count(), polygons.size(), rs.edge_count());
+  for (Index i = 0; i < rs.vertex_count(); ++i) {
+    const auto p = position(extra, i);
+    out += fmt::format("{} {} {}\n", p[0], p[1], p[2]);
+  }
+  for (const auto& poly : polygons) {
+    out += std::to_string(poly.size());
+    for (Index v : poly) out += " " + std::to_string(v);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string write_obj(const RotationSystem& rs, const PolygonExport& extra) {
+  const auto polygons = export_polygons(rs, extra);
+  std::string out = "# written by topofuzz\n";
+  for (Index i = 0; i < rs.vertex_count(); ++i) {
+    const auto p = position(extra, i);
+    out += fmt::format("v {} {} {}\n", p[0], p[1], p[2]);
+  }
+  for (const auto& poly : polygons) {
+    out += "f";
+    for (Index v : poly) out += " " + std::to_string(v + 1);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string write_ply(const RotationSystem& rs, const PolygonExport& extra) {
+  const auto polygons = export_polygons(rs, extra);
+  std::string out = fmt::format(
+      "ply\nformat ascii 1.0\ncomment written by topofuzz\nelement vertex {}\nproperty double x\n"
+      "property double y\nproperty double z\nelement face {}\nproperty list int int vertex_indices\n"
+      "end_header\n",
+      rs.vertex_count(), polygons.size());
+  for (Index i = 0; i < rs.vertex_count(); ++i) {
+    const auto p = position(extra, i);
+    out += fmt::format("{} {} {}\n", p[0], p[1], p[2]);
+  }
+  for (const auto& poly : polygons) {
+    out += std::to_string(poly.size());
+    for (Index v : poly) out += " " + std::to_string(v);
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace topofuzz

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""The command line against contracts.md §3 and §4: exit codes, FILE:LINE diagnostics on
+stderr, JSON Lines, replay naming the failing statement, convert round trips.
+
+usage: cli_contract.py TOPOFUZZ PROJECT_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+passed = failed = 0
+
+
+def check(name, ok, detail=""):
+    global passed, failed
+    if ok:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL {name}: {detail}")
+
+
+def run(*args):
+    return subprocess.run([TOPOFUZZ, *args], capture_output=True, text=True)
+
+
+TOPOFUZZ, PROJECT = sys.argv[1], sys.argv[2]
+work = tempfile.mkdtemp()
+
+
+def write(name, text):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+good = write("good.ops", "topofuzz-ops 1\nV\nE v0 v0\n? V=1 E=1 F=2 C=1 G=0\n")
+bad = write("bad.ops", "topofuzz-ops 1\nV\nE v0 v1\n")
+mismatch = write("mismatch.ops", "topofuzz-ops 1\nV\n? F=2\n")
+syntax = write("syntax.ops", "topofuzz-ops 1\nV\nQ 1\n")
+cube = write("cube.off", "OFF\n8 6 12\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+             "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+bowtie = write("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n")
+
+r = run("replay", good)
+check("replay good exits 0", r.returncode == 0, r.stderr)
+r = run("replay", bad)
+check("replay bad statement exits 2", r.returncode == 2, r.returncode)
+check("replay names FILE:LINE", r.stderr.startswith(f"{bad}:3: "), r.stderr)
+r = run("replay", mismatch)
+check("replay mismatch exits 1", r.returncode == 1, r.returncode)
+check("replay mismatch names FILE:LINE", r.stderr.startswith(f"{mismatch}:3: "), r.stderr)
+r = run("replay", syntax)
+check("replay syntax error exits 2", r.returncode == 2 and r.stderr.startswith(f"{syntax}:3: "), r.stderr)
+r = run("replay", os.path.join(work, "missing.ops"))
+check("replay missing file exits 2", r.returncode == 2 and "cannot open" in r.stderr, r.stderr)
+
+r = run("check", "--json", good, cube, bowtie)
+rows = [json.loads(l) for l in r.stdout.splitlines()]
+check("check --json: one line per file", len(rows) == 3, r.stdout)
+check("check --json: exit 1 when a file is invalid", r.returncode == 1, r.returncode)
+keys = {"file", "valid", "vertices", "edges", "faces", "holes", "point_spheres", "components",
+        "euler_characteristic", "genus", "problems"}
+check("check --json: keys", keys <= set(rows[1]), rows[1])
+check("check --json: cube counts",
+      (rows[1]["vertices"], rows[1]["edges"], rows[1]["faces"], rows[1]["genus"]) == (8, 12, 6, 0), rows[1])
+check("check --json: bowtie invalid", rows[2]["valid"] is False and rows[2]["problems"][0]["kind"] == "non_manifold_vertex", rows[2])
+check("check: diagnostics FILE:LINE on stderr", f"{bowtie}:8: non_manifold_vertex" in r.stderr, r.stderr)
+r = run("check", "--repair", "--json", bowtie)
+row = json.loads(r.stdout)
+check("check --repair makes a manifold", r.returncode == 0 and row["valid"] and row["vertices"] == 5, r.stdout)
+r = run("check", cube)
+check("check readable default", r.returncode == 0 and "valid V=8 E=12 F=6" in r.stdout, r.stdout)
+r = run("check", syntax)
+check("check malformed exits 2", r.returncode == 2, r.returncode)
+r = run("check")
+check("check without files is a usage error", r.returncode == 2, r.returncode)
+r = run("frobnicate")
+check("unknown subcommand is a usage error", r.returncode == 2, r.returncode)
+for sub in ("check", "replay", "convert", "demo"):
+    r = run(sub, "--help")
+    check(f"{sub} --help", r.returncode == 0 and "Usage" in r.stdout, r.stdout[:200])
+
+out_ops = os.path.join(work, "cube.ops")
+r = run("convert", cube, out_ops)
+check("convert off -> ops", r.returncode == 0, r.stderr)
+r = run("replay", out_ops)
+check("converted .ops replays with its expectation", r.returncode == 0, r.stderr)
+out_obj = os.path.join(work, "cube.obj")
+r = run("convert", out_ops, out_obj)
+check("convert ops -> obj", r.returncode == 0, r.stderr)
+r = run("check", "--json", out_obj)
+row = json.loads(r.stdout)
+check("obj keeps the cube", (row["vertices"], row["edges"], row["faces"]) == (8, 12, 6), row)
+r = run("convert", good, os.path.join(work, "loop.off"))
+check("a self-loop cannot be written as OFF (exit 1)", r.returncode == 1, r.returncode)
+
+examples = os.path.join(PROJECT, "..", "shared", "docs", "examples")
+if os.path.isdir(examples):
+    for name in sorted(os.listdir(examples)):
+        if name.endswith(".ops"):
+            r = run("replay", os.path.join(examples, name))
+            check(f"shared example {name}", r.returncode == 0, r.stderr)
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)
