@@ -1,6 +1,7 @@
 #include "topofuzz/formats/manifold.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace topofuzz {
 
@@ -23,71 +24,87 @@ SoupManifold analyse(const Soup& soup) {
   auto line_of = [&](std::size_t f) { return f < soup.face_lines.size() ? soup.face_lines[f] : 0; };
 
   // 1. faces on their own
-  std::vector<bool> good(soup.faces.size(), true);
+  std::vector<std::uint8_t> good(soup.faces.size(), 1);
   std::size_t half_edges = 0;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     const auto& face = soup.faces[f];
-    const std::string fn = "face " + std::to_string(f);
+    const auto fn = [f] { return "face " + std::to_string(f); };
     if (face.empty()) {
-      problem("empty_face", line_of(f), fn + " has no vertices");
-      good[f] = false;
+      problem("empty_face", line_of(f), fn() + " has no vertices");
+      good[f] = 0;
       continue;
     }
     for (long long i : face)
       if (i < 0 || i >= static_cast<long long>(n)) {
         problem("index_out_of_range", line_of(f),
-                fn + " uses vertex index " + std::to_string(i) + " but there are " +
+                fn() + " uses vertex index " + std::to_string(i) + " but there are " +
                     std::to_string(n) + " vertices");
-        good[f] = false;
+        good[f] = 0;
         break;
       }
     if (!good[f]) continue;
     for (std::size_t i = 0; i < face.size(); ++i)
       if (face[i] == face[(i + 1) % face.size()]) {
         problem("repeated_consecutive_vertex", line_of(f),
-                fn + " repeats " + vname(static_cast<Index>(face[i])) +
+                fn() + " repeats " + vname(static_cast<Index>(face[i])) +
                     (face.size() == 1 ? " (a one-vertex face)" : " at consecutive corners"));
-        good[f] = false;
+        good[f] = 0;
         break;
       }
     if (good[f]) half_edges += face.size();
   }
 
-  // 2. half-edges grouped by origin, sorted by target (CSR)
-  std::vector<Index> from(half_edges), to(half_edges), face_of(half_edges);
-  std::vector<std::size_t> start_of_face(soup.faces.size(), 0);
+  // 2. half-edges grouped by origin, sorted by target (CSR). Half-edge h is corner i of a
+  //    good face f: h = start_of_face[f] + i, running from face[i] to face[i+1].
+  std::vector<std::size_t> start_of_face(soup.faces.size() + 1, 0);
   {
     std::size_t h = 0;
     for (std::size_t f = 0; f < soup.faces.size(); ++f) {
       start_of_face[f] = h;
+      if (good[f]) h += soup.faces[f].size();
+    }
+    start_of_face[soup.faces.size()] = h;
+  }
+  // Visits every half-edge of the good faces: f(h, from, to, face).
+  auto for_each_half_edge = [&](auto&& visit) {
+    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
       if (!good[f]) continue;
       const auto& face = soup.faces[f];
-      for (std::size_t i = 0; i < face.size(); ++i, ++h) {
-        from[h] = static_cast<Index>(face[i]);
-        to[h] = static_cast<Index>(face[(i + 1) % face.size()]);
-        face_of[h] = static_cast<Index>(f);
-      }
+      const std::size_t k = face.size(), s0 = start_of_face[f];
+      for (std::size_t i = 0; i < k; ++i)
+        visit(s0 + i, static_cast<Index>(face[i]), static_cast<Index>(face[i + 1 == k ? 0 : i + 1]), f);
     }
-  }
+  };
+  // the face of a half-edge (for messages only)
+  auto face_of = [&](std::size_t h) {
+    return static_cast<std::size_t>(std::upper_bound(start_of_face.begin(), start_of_face.end() - 1, h) -
+                                    start_of_face.begin() - 1);
+  };
   std::vector<std::size_t> offset(std::size_t{n} + 1, 0);
-  for (std::size_t h = 0; h < half_edges; ++h) ++offset[from[h] + 1];
+  for_each_half_edge([&](std::size_t, Index a, Index, std::size_t) { ++offset[a + 1]; });
   for (Index v = 0; v < n; ++v) offset[v + 1] += offset[v];
-  std::vector<Index> out(half_edges);
+  struct Out {
+    Index to, h;  // the half-edge h = v->to
+  };
+  std::vector<Out> out(half_edges);
   {
     std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-    for (std::size_t h = 0; h < half_edges; ++h) out[fill[from[h]]++] = static_cast<Index>(h);
+    for_each_half_edge([&](std::size_t h, Index a, Index b, std::size_t) {
+      out[fill[a]++] = Out{b, static_cast<Index>(h)};
+    });
   }
   for (Index v = 0; v < n; ++v)
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(offset[v]),
               out.begin() + static_cast<std::ptrdiff_t>(offset[v + 1]),
-              [&](Index a, Index b) { return to[a] != to[b] ? to[a] < to[b] : a < b; });
+              [](const Out& a, const Out& b) { return a.to != b.to ? a.to < b.to : a.h < b.h; });
   // the half-edges a->b, as a range of `out`
   auto range = [&](Index a, Index b) {
     auto first = out.begin() + static_cast<std::ptrdiff_t>(offset[a]);
     auto last = out.begin() + static_cast<std::ptrdiff_t>(offset[a + 1]);
-    auto lo = std::lower_bound(first, last, b, [&](Index h, Index x) { return to[h] < x; });
-    auto hi = std::upper_bound(lo, last, b, [&](Index x, Index h) { return x < to[h]; });
-    return std::pair{lo, hi};
+    while (first != last && first->to < b) ++first;  // segments are short: scan
+    auto hi = first;
+    while (hi != last && hi->to == b) ++hi;
+    return std::pair{first, hi};
   };
 
   // 3. edges: each undirected edge used at most twice, once in each direction
@@ -95,33 +112,34 @@ SoupManifold analyse(const Soup& soup) {
   bool edges_ok = true;
   for (Index a = 0; a < n; ++a) {
     for (std::size_t i = offset[a]; i < offset[a + 1];) {
-      const Index b = to[out[i]];
+      const Index b = out[i].to;
       std::size_t j = i;
-      while (j < offset[a + 1] && to[out[j]] == b) ++j;
+      while (j < offset[a + 1] && out[j].to == b) ++j;
       const std::size_t ab = j - i;
       auto [lo, hi] = range(b, a);
       const auto ba = static_cast<std::size_t>(hi - lo);
-      const std::string en = "edge " + std::to_string(a) + "-" + std::to_string(b);
       if (ab + ba >= 3) {
+        const std::string en = "edge " + std::to_string(a) + "-" + std::to_string(b);
         if (a < b || ba == 0) {
           // the third use, in face order
-          std::vector<Index> uses(out.begin() + static_cast<std::ptrdiff_t>(i), out.begin() + static_cast<std::ptrdiff_t>(j));
-          uses.insert(uses.end(), lo, hi);
+          std::vector<Index> uses;
+          for (std::size_t k = i; k < j; ++k) uses.push_back(out[k].h);
+          for (auto it = lo; it != hi; ++it) uses.push_back(it->h);
           std::sort(uses.begin(), uses.end());
-          problem("non_manifold_edge", line_of(face_of[uses[2]]),
+          problem("non_manifold_edge", line_of(face_of(uses[2])),
                   en + " is used by " + std::to_string(ab + ba) + " faces (faces " +
-                      std::to_string(face_of[uses[0]]) + ", " + std::to_string(face_of[uses[1]]) +
-                      ", " + std::to_string(face_of[uses[2]]) + (ab + ba > 3 ? ", …)" : ")"));
+                      std::to_string(face_of(uses[0])) + ", " + std::to_string(face_of(uses[1])) +
+                      ", " + std::to_string(face_of(uses[2])) + (ab + ba > 3 ? ", …)" : ")"));
         }
         edges_ok = false;
       } else if (ab == 2) {
-        problem("inconsistent_orientation", line_of(face_of[out[i + 1]]),
+        problem("inconsistent_orientation", line_of(face_of(out[i + 1].h)),
                 "directed edge " + std::to_string(a) + "->" + std::to_string(b) + " is used by faces " +
-                    std::to_string(face_of[out[i]]) + " and " + std::to_string(face_of[out[i + 1]]) +
+                    std::to_string(face_of(out[i].h)) + " and " + std::to_string(face_of(out[i + 1].h)) +
                     ": their orientations disagree");
         edges_ok = false;
       } else if (ba == 1) {
-        twin[out[i]] = *lo;
+        twin[out[i].h] = lo->h;
       }
       i = j;
     }
@@ -143,17 +161,17 @@ SoupManifold analyse(const Soup& soup) {
   m.hole_dart.assign(darts, false);
   std::vector<Index> hole_out(n, kNone), gaps(n, 0);
   std::vector<int> vertex_line(n, 0);
-  for (std::size_t h = 0; h < half_edges; ++h) {
-    m.origin[dart[h]] = from[h];
-    if (vertex_line[from[h]] == 0) vertex_line[from[h]] = line_of(face_of[h]);
-    if (twin[h] == kNone) {  // a boundary half-edge: its reverse is a hole dart leaving `to`
+  for_each_half_edge([&](std::size_t h, Index a, Index b, std::size_t f) {
+    m.origin[dart[h]] = a;
+    if (vertex_line[a] == 0) vertex_line[a] = line_of(f);
+    if (twin[h] == kNone) {  // a boundary half-edge: its reverse is a hole dart leaving b
       const Index hole = dart[h] ^ 1u;
-      m.origin[hole] = to[h];
+      m.origin[hole] = b;
       m.hole_dart[hole] = true;
-      hole_out[to[h]] = hole;
-      ++gaps[to[h]];
+      hole_out[b] = hole;
+      ++gaps[b];
     }
-  }
+  });
   for (Index v = 0; v < n; ++v)
     if (gaps[v] > 1)
       problem("non_manifold_vertex", vertex_line[v],
@@ -163,46 +181,46 @@ SoupManifold analyse(const Soup& soup) {
   //    continue from a boundary half-edge a->b to the hole dart leaving a.
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     if (!good[f]) continue;
-    const std::size_t k = soup.faces[f].size(), s = start_of_face[f];
+    const std::size_t k = soup.faces[f].size(), s0 = start_of_face[f];
     for (std::size_t i = 0; i < k; ++i) {
-      const std::size_t h_in = s + i, h_out = s + (i + 1) % k;
+      const std::size_t h_in = s0 + i, h_out = s0 + (i + 1 == k ? 0 : i + 1);
       m.next[dart[h_in] ^ 1u] = dart[h_out];
     }
   }
-  for (std::size_t h = 0; h < half_edges; ++h)
-    if (twin[h] == kNone) m.next[dart[h]] = hole_out[from[h]];
+  for_each_half_edge([&](std::size_t h, Index a, Index, std::size_t) {
+    if (twin[h] == kNone) m.next[dart[h]] = hole_out[a];
+  });
   // one cycle per vertex
   std::vector<Index> valence(n, 0);
   for (std::size_t d = 0; d < darts; ++d) ++valence[m.origin[d]];
-  std::vector<bool> seen(darts, false);
-  std::vector<bool> vertex_done(n, false);
+  std::vector<std::uint8_t> seen(darts, 0), vertex_done(n, 0);
   for (std::size_t d0 = 0; d0 < darts; ++d0) {
     const Index v = m.origin[d0];
     if (vertex_done[v]) {
       if (!seen[d0]) {
         problem("non_manifold_vertex", vertex_line[v], vname(v) + " has more than one fan of faces");
-        seen[d0] = true;
+        seen[d0] = 1;
         // mark this fan too so the vertex is reported once
-        for (Index d = m.next[d0]; d != d0; d = m.next[d]) seen[d] = true;
+        for (Index d = m.next[d0]; d != d0; d = m.next[d]) seen[d] = 1;
       }
       continue;
     }
-    vertex_done[v] = true;
+    vertex_done[v] = 1;
     Index d = static_cast<Index>(d0);
     do {
-      seen[d] = true;
+      seen[d] = 1;
       d = m.next[d];
     } while (d != d0);
   }
   if (!m.problems.empty()) return m;
   // 6. holes and point-spheres
-  std::vector<bool> traced(darts, false);
+  std::vector<std::uint8_t> traced(darts, 0);
   for (std::size_t d0 = 0; d0 < darts; ++d0) {
     if (!m.hole_dart[d0] || traced[d0]) continue;
     ++m.holes;
     Index d = static_cast<Index>(d0);
     do {
-      traced[d] = true;
+      traced[d] = 1;
       d = m.next[d ^ 1u];
     } while (d != d0);
   }
@@ -222,6 +240,10 @@ SoupManifold analyse_soup(const Soup& soup) {
 
 RotationSystem bulk_build(const SoupManifold& m) {
   return RotationSystem::from_arrays(m.vertex_count, m.origin, m.next);
+}
+
+RotationSystem bulk_build(SoupManifold&& m) {
+  return RotationSystem::from_arrays(m.vertex_count, std::move(m.origin), std::move(m.next));
 }
 
 RotationTarget rotation_target(const SoupManifold& m) {

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <unordered_map>
 
 namespace topofuzz {
@@ -33,22 +32,71 @@ std::vector<std::string_view> words_of(std::string_view s) {
   return w;
 }
 
-/// The non-empty lines after cutting `#` comments (when `comments`).
+/// Walks the non-empty lines (after cutting `#` comments when `comments`), splitting each
+/// into words in a reused buffer: no allocation per line.
+class LineCursor {
+ public:
+  LineCursor(std::string_view text, bool comments) : text_(text), comments_(comments) {}
+
+  /// The next line with a word on it, comment cut, not split; false at the end.
+  bool next_raw(std::string_view& line, int& number) {
+    while (pos_ < text_.size()) {
+      std::size_t end = text_.find('\n', pos_);
+      if (end == std::string_view::npos) end = text_.size();
+      line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
+      ++number_;
+      if (comments_)
+        if (auto h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
+      for (char c : line)
+        if (!is_space(c)) {
+          number = number_;
+          return true;
+        }
+    }
+    return false;
+  }
+
+  /// The next non-empty line; false at the end.
+  bool next(Line& out) {
+    while (pos_ < text_.size()) {
+      std::size_t end = text_.find('\n', pos_);
+      if (end == std::string_view::npos) end = text_.size();
+      std::string_view line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
+      ++number_;
+      if (comments_)
+        if (auto h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
+      out.words.clear();
+      std::size_t i = 0;
+      while (i < line.size()) {
+        while (i < line.size() && is_space(line[i])) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !is_space(line[i])) ++i;
+        if (i > start) out.words.push_back(line.substr(start, i - start));
+      }
+      if (!out.words.empty()) {
+        out.number = number_;
+        return true;
+      }
+    }
+    return false;
+  }
+  [[nodiscard]] int line_number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  bool comments_;
+  std::size_t pos_ = 0;
+  int number_ = 0;
+};
+
+/// All non-empty lines (small inputs: headers, STL).
 std::vector<Line> lines_of(std::string_view text, bool comments) {
   std::vector<Line> out;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++number;
-    if (comments)
-      if (auto h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
-    auto w = words_of(line);
-    if (!w.empty()) out.push_back(Line{number, std::move(w)});
-  }
+  LineCursor cursor(text, comments);
+  Line l;
+  while (cursor.next(l)) out.push_back(l);
   return out;
 }
 
@@ -58,6 +106,21 @@ bool parse_number(std::string_view s, T& out) {
   if (s.empty()) return false;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   return ec == std::errc() && end == s.data() + s.size();
+}
+
+/// Scans the next whitespace-separated number of `line` from `pos`; false when none is left.
+template <class T>
+bool scan(std::string_view line, std::size_t& pos, T& out, bool& malformed) {
+  while (pos < line.size() && is_space(line[pos])) ++pos;
+  if (pos >= line.size()) return false;
+  const char* first = line.data() + pos;
+  const char* last = line.data() + line.size();
+  if (*first == '+') ++first;
+  auto [end, ec] = std::from_chars(first, last, out);
+  const std::size_t stop = static_cast<std::size_t>(end - line.data());
+  malformed = ec != std::errc() || (stop < line.size() && !is_space(line[stop]));
+  pos = stop;
+  return true;
 }
 
 double real(std::string_view s, const std::string& file, int line, const char* what) {
@@ -111,27 +174,23 @@ Soup read_off(std::string_view bytes, const std::string& file) {
   no_nul(bytes, file, "OFF");
   Soup s;
   s.format = "off";
-  const auto lines = lines_of(bytes, true);
-  if (lines.empty()) throw FormatError(file, 0, "empty OFF file");
-  std::size_t li = 0;
-  std::vector<std::string_view> counts(lines[0].words.begin(), lines[0].words.end());
-  int count_line = lines[0].number;
+  LineCursor cursor(bytes, true);
+  Line l;
+  if (!cursor.next(l)) throw FormatError(file, 0, "empty OFF file");
+  std::vector<std::string_view> counts(l.words.begin(), l.words.end());
+  int count_line = l.number;
   const std::string_view head = counts.front();
   if (head.size() >= 3 && head.substr(head.size() - 3) == "OFF") {
     if (head.find('4') != std::string_view::npos || head.find('n') != std::string_view::npos)
-      throw FormatError(file, lines[0].number, "'" + std::string(head) + "': only 3-D OFF is supported");
+      throw FormatError(file, l.number, "'" + std::string(head) + "': only 3-D OFF is supported");
     counts.erase(counts.begin());
     if (!counts.empty() && counts.front() == "BINARY")
-      throw FormatError(file, lines[0].number, "binary OFF is not supported");
-    ++li;
+      throw FormatError(file, l.number, "binary OFF is not supported");
     if (counts.empty()) {
-      if (li >= lines.size()) throw FormatError(file, lines[0].number, "missing the vertex, face and edge counts");
-      counts.assign(lines[li].words.begin(), lines[li].words.end());
-      count_line = lines[li].number;
-      ++li;
+      if (!cursor.next(l)) throw FormatError(file, count_line, "missing the vertex, face and edge counts");
+      counts.assign(l.words.begin(), l.words.end());
+      count_line = l.number;
     }
-  } else {
-    ++li;  // no keyword: the first line holds the counts
   }
   if (counts.size() < 2 || counts.size() > 3)
     throw FormatError(file, count_line, "expected the counts 'vertices faces [edges]'");
@@ -139,30 +198,50 @@ Soup read_off(std::string_view bytes, const std::string& file) {
   const long long nf = integer(counts[1], file, count_line, "face count");
   if (counts.size() == 3) (void)integer(counts[2], file, count_line, "edge count");
   if (nv < 0 || nf < 0) throw FormatError(file, count_line, "negative counts");
-  if (static_cast<unsigned long long>(nv) + static_cast<unsigned long long>(nf) > lines.size() - li)
+  // every vertex and face takes at least two bytes: reject impossible counts before reserving
+  if (static_cast<unsigned long long>(nv) + static_cast<unsigned long long>(nf) > bytes.size() / 2 + 1)
     throw FormatError(file, count_line, "the counts promise " + std::to_string(nv) + " vertices and " +
-                                            std::to_string(nf) + " faces but the file has only " +
-                                            std::to_string(lines.size() - li) + " more lines");
+                                            std::to_string(nf) + " faces, more than the file can hold");
+  auto too_short = [&] {
+    return FormatError(file, count_line,
+                       "the counts promise " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                           " faces but the file ends before");
+  };
   s.positions.reserve(static_cast<std::size_t>(nv));
-  for (long long i = 0; i < nv; ++i, ++li) {
-    const Line& l = lines[li];
-    if (l.words.size() < 3) throw FormatError(file, l.number, "a vertex needs x y z");
-    s.positions.push_back({real(l.words[0], file, l.number, "x"), real(l.words[1], file, l.number, "y"),
-                           real(l.words[2], file, l.number, "z")});
+  std::string_view line;
+  int number = 0;
+  for (long long i = 0; i < nv; ++i) {
+    if (!cursor.next_raw(line, number)) throw too_short();
+    std::array<double, 3> p{};
+    std::size_t pos = 0;
+    for (int c = 0; c < 3; ++c) {
+      bool malformed = false;
+      if (!scan(line, pos, p[static_cast<std::size_t>(c)], malformed))
+        throw FormatError(file, number, "a vertex needs x y z");
+      if (malformed) throw FormatError(file, number, "'" + std::string(line) + "' is not a vertex x y z");
+    }
+    s.positions.push_back(p);  // anything after x y z is a colour, a normal, …
   }
   s.faces.reserve(static_cast<std::size_t>(nf));
-  for (long long i = 0; i < nf; ++i, ++li) {
-    const Line& l = lines[li];
-    const long long n = integer(l.words[0], file, l.number, "face size");
-    if (n < 0 || static_cast<std::size_t>(n) + 1 > l.words.size())
-      throw FormatError(file, l.number, "the face promises " + std::to_string(n) + " vertices but lists " +
-                                            std::to_string(l.words.size() - 1) + " numbers");
-    std::vector<long long> face;
-    face.reserve(static_cast<std::size_t>(n));
-    for (long long k = 1; k <= n; ++k)
-      face.push_back(integer(l.words[static_cast<std::size_t>(k)], file, l.number, "vertex index"));
+  s.face_lines.reserve(static_cast<std::size_t>(nf));
+  for (long long i = 0; i < nf; ++i) {
+    if (!cursor.next_raw(line, number)) throw too_short();
+    std::size_t pos = 0;
+    long long n = 0;
+    bool malformed = false;
+    if (!scan(line, pos, n, malformed) || malformed)
+      throw FormatError(file, number, "a face must start with its number of vertices");
+    if (n < 0 || static_cast<std::size_t>(n) > line.size())
+      throw FormatError(file, number, "the face promises " + std::to_string(n) + " vertices");
+    std::vector<long long> face(static_cast<std::size_t>(n));
+    for (long long k = 0; k < n; ++k) {
+      if (!scan(line, pos, face[static_cast<std::size_t>(k)], malformed))
+        throw FormatError(file, number, "the face promises " + std::to_string(n) + " vertices but lists " +
+                                            std::to_string(k));
+      if (malformed) throw FormatError(file, number, "a vertex index that is not an integer");
+    }
     s.faces.push_back(std::move(face));  // anything after the indices is a colour
-    s.face_lines.push_back(l.number);
+    s.face_lines.push_back(number);
   }
   return s;
 }
@@ -173,7 +252,9 @@ Soup read_obj(std::string_view bytes, const std::string& file) {
   no_nul(bytes, file, "OBJ");
   Soup s;
   s.format = "obj";
-  for (const Line& l : lines_of(bytes, true)) {
+  LineCursor cursor(bytes, true);
+  Line l;
+  while (cursor.next(l)) {
     const auto& w = l.words;
     if (w[0] == "v") {
       if (w.size() < 4) throw FormatError(file, l.number, "a vertex needs x y z");
@@ -487,12 +568,14 @@ std::string format_of_path(const std::string& path) {
 }
 
 std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw FormatError(path, 0, "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw FormatError(path, 0, "cannot read the file");
-  return buffer.str();
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw FormatError(path, 0, "cannot read the file");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) throw FormatError(path, 0, "cannot read the file");
+  return bytes;
 }
 
 Soup read_soup_file(const std::string& path) {

@@ -77,8 +77,8 @@ void RotationSystem::require_corner(Corner c) const {
                         "name the corner by the dart before it instead");
 }
 
-RotationSystem RotationSystem::from_arrays(Index vertex_count, const std::vector<Index>& origin,
-                                          const std::vector<Index>& next) {
+RotationSystem RotationSystem::from_arrays(Index vertex_count, std::vector<Index> origin,
+                                          std::vector<Index> next) {
   const std::size_t n = next.size();
   auto bad = [](const std::string& msg) { throw std::invalid_argument("bulk build: " + msg); };
   if (origin.size() != n || n % 2 != 0) bad("origin and next must cover both darts of every edge");
@@ -86,18 +86,20 @@ RotationSystem RotationSystem::from_arrays(Index vertex_count, const std::vector
   RotationSystem rs;
   rs.first_.assign(vertex_count, kNoDartAtVertex);
   rs.valence_.assign(vertex_count, 0);
-  rs.next_ = next;
-  rs.origin_ = origin;
+  rs.next_ = std::move(next);
+  rs.origin_ = std::move(origin);
+  const auto& nx = rs.next_;
+  const auto& org = rs.origin_;
   rs.prev_.assign(n, kNoIndex);
   for (std::size_t d = 0; d < n; ++d) {
-    if (origin[d] >= vertex_count) bad("dart " + to_string(Dart{static_cast<Index>(d)}) + " leaves a missing vertex");
-    if (next[d] >= n || rs.prev_[next[d]] != kNoIndex)
+    if (org[d] >= vertex_count) bad("dart " + to_string(Dart{static_cast<Index>(d)}) + " leaves a missing vertex");
+    if (nx[d] >= n || rs.prev_[nx[d]] != kNoIndex)
       bad("next is not a permutation at dart " + to_string(Dart{static_cast<Index>(d)}));
-    if (origin[next[d]] != origin[d])
+    if (org[nx[d]] != org[d])
       bad("next(" + to_string(Dart{static_cast<Index>(d)}) + ") leaves another vertex");
-    rs.prev_[next[d]] = static_cast<Index>(d);
-    if (rs.first_[origin[d]] == kNoDartAtVertex) rs.first_[origin[d]] = static_cast<Index>(d);
-    ++rs.valence_[origin[d]];
+    rs.prev_[nx[d]] = static_cast<Index>(d);
+    if (rs.first_[org[d]] == kNoDartAtVertex) rs.first_[org[d]] = static_cast<Index>(d);
+    ++rs.valence_[org[d]];
   }
   for (Index v = 0; v < vertex_count; ++v) {
     if (rs.first_[v] == kNoDartAtVertex) continue;
@@ -105,7 +107,7 @@ RotationSystem RotationSystem::from_arrays(Index vertex_count, const std::vector
     Index d = rs.first_[v];
     do {
       ++cycle;
-      d = next[d];
+      d = nx[d];
     } while (d != rs.first_[v]);
     if (cycle != rs.valence_[v])
       bad("the darts at v" + std::to_string(v) + " form more than one cycle (" +

@@ -39,6 +39,8 @@ SoupManifold analyse_soup(const Soup& soup);
 
 /// The bulk builder: sets the rotations directly (RotationSystem::from_arrays).
 RotationSystem bulk_build(const SoupManifold& m);
+/// The same, taking over the arrays.
+RotationSystem bulk_build(SoupManifold&& m);
 
 /// The operator-only builder (chapter 5): CREATEVERTEX and INSERTEDGE only.
 Script operator_build_script(const SoupManifold& m);

@@ -27,8 +27,8 @@ class RotationSystem {
   /// k's darts are 2k and 2k+1): `origin[d]` below `vertex_count`, `next[d]` the rotation
   /// successor. Throws std::invalid_argument naming the first dart or vertex where `next` is
   /// not a permutation, leaves its vertex, or splits a vertex's darts into several cycles.
-  static RotationSystem from_arrays(Index vertex_count, const std::vector<Index>& origin,
-                                    const std::vector<Index>& next);
+  static RotationSystem from_arrays(Index vertex_count, std::vector<Index> origin,
+                                    std::vector<Index> next);
 
   // ---- counts -------------------------------------------------------------------------
   [[nodiscard]] std::size_t vertex_count() const { return live_vertices_; }
