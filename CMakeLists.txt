@@ -22,6 +22,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(topofuzz_warnings INTERFACE -Wno-restrict)
 endif()
 
+option(TOPOFUZZ_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# Instrumentation of the fuzz build; OSS-Fuzz passes its own in CXXFLAGS and sets this empty.
+set(TOPOFUZZ_FUZZ_INSTRUMENT "-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined"
+    CACHE STRING "compile flags of the fuzz build")
+if(TOPOFUZZ_FUZZ AND TOPOFUZZ_FUZZ_INSTRUMENT)
+  add_compile_options(${TOPOFUZZ_FUZZ_INSTRUMENT} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(TOPOFUZZ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
@@ -43,4 +52,7 @@ endif()
 if(TOPOFUZZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TOPOFUZZ_FUZZ OR TOPOFUZZ_BUILD_TESTS)
+  add_subdirectory(fuzz/targets)
 endif()

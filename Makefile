@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo test test-release test-debug test-clang format clean
+.PHONY: all deps demo test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-afl format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -29,8 +29,28 @@ test-debug: build-debug
 test-clang: build-clang
 	ctest --preset clang -j $(JOBS)
 
-# The whole suite: g++ release, g++ with ASan + UBSan, clang 14; every build with -Werror.
-test: test-release test-debug test-clang
+# The libFuzzer targets, built by the OSS-Fuzz build script with OSS-Fuzz's own variables
+# (ASan + UBSan, -fsanitize=fuzzer-no-link; $LIB_FUZZING_ENGINE = -fsanitize=fuzzer).
+OSS_FLAGS = -O1 -fno-omit-frame-pointer -gline-tables-only -fsanitize=address,undefined \
+  -fno-sanitize-recover=undefined -fsanitize-address-use-after-scope -fsanitize=fuzzer-no-link
+fuzz-build: deps
+	CC=clang CXX=clang++ CFLAGS="$(OSS_FLAGS)" CXXFLAGS="$(OSS_FLAGS)" \
+	  LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=$(CURDIR)/build/oss-fuzz-out fuzz/oss-fuzz-build.sh
+
+# Every fuzz target for FUZZ_SECONDS on its seeds and regressions; a finding fails.
+FUZZ_SECONDS ?= 20
+fuzz-smoke: fuzz-build
+	TOPOFUZZ_FUZZ_BIN=build/oss-fuzz-out fuzz/run-smoke.sh $(FUZZ_SECONDS)
+
+# The same harnesses under AFL++ (afl-clang-fast++ with -fsanitize=fuzzer).
+fuzz-afl: deps
+	CC=afl-clang-fast CXX=afl-clang-fast++ CFLAGS="-O1 -g" CXXFLAGS="-O1 -g" \
+	  LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=$(CURDIR)/build/afl-out \
+	  TOPOFUZZ_OSS_BUILD_DIR=$(CURDIR)/build/afl fuzz/oss-fuzz-build.sh
+
+# The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),
+# then every libFuzzer target for a bounded time.
+test: test-release test-debug test-clang fuzz-smoke
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

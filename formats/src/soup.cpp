@@ -385,6 +385,7 @@ Soup read_ply(std::string_view bytes, const std::string& file) {
     }
   }
   if (!ended) throw FormatError(file, line_no, "the header has no end_header");
+  pos = std::min(pos, bytes.size());  // end_header may be the last bytes, with no newline
 
   // ascii body: a token stream with line numbers
   std::vector<std::pair<std::string_view, int>> tokens;
@@ -392,10 +393,10 @@ Soup read_ply(std::string_view bytes, const std::string& file) {
   if (ascii) {
     no_nul(bytes.substr(pos), file, "PLY");
     int body_line = line_no;
-    for (const Line& l : lines_of(bytes.substr(std::min(pos, bytes.size())), false))
+    for (const Line& l : lines_of(bytes.substr(pos), false))
       for (auto t : l.words) tokens.emplace_back(t, body_line + l.number);
   }
-  Bytes bin{bytes, std::min(pos, bytes.size()), file};
+  Bytes bin{bytes, pos, file};
   auto value = [&](PlyType t, int& where) -> double {
     if (!ascii) return read_binary(bin, t);
     if (next_token >= tokens.size()) throw FormatError(file, line_no, "the file ends before all elements are read");
@@ -430,12 +431,13 @@ Soup read_ply(std::string_view bytes, const std::string& file) {
         if (p.list) {
           const double n = value(p.count_type, where);
           if (first_line == 0) first_line = where;
-          if (n < 0 || n > static_cast<double>(bytes.size()))
-            throw FormatError(file, ascii ? where : 0, "a list of " + std::to_string(static_cast<long long>(n)) + " entries");
+          if (!(n >= 0 && n <= static_cast<double>(bytes.size())))  // NaN fails too
+            throw FormatError(file, ascii ? where : 0, "a list of " + std::to_string(n) + " entries");
           for (long long k = 0; k < static_cast<long long>(n); ++k) {
             const double x = value(p.type, where);
             if (static_cast<int>(i) == list_index) {
-              if (x != static_cast<double>(static_cast<long long>(x)))
+              // in range before the cast (which is undefined beyond long long), then integral
+              if (!(x >= -9.0e18 && x <= 9.0e18) || x != static_cast<double>(static_cast<long long>(x)))
                 throw FormatError(file, ascii ? where : 0, "a vertex index that is not an integer");
               face.push_back(static_cast<long long>(x));
             }

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets the OSS-Fuzz / ClusterFuzzLite way: honours $CC $CXX $CFLAGS
+# $CXXFLAGS $LIB_FUZZING_ENGINE $OUT (and $SRC, the folder that holds the checkout), and
+# puts each target with its seed corpus (<target>_seed_corpus.zip), dictionary and .options
+# file into $OUT. .clusterfuzzlite/build.sh calls it; `make fuzz-smoke` runs it locally with
+# the variables set the way OSS-Fuzz sets them.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+: "${CXX:?}" "${LIB_FUZZING_ENGINE:?}" "${OUT:?}"
+build=${TOPOFUZZ_OSS_BUILD_DIR:-$here/build/oss-fuzz}
+cmake -S "$here" -B "$build" -G Ninja \
+  -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_COMPILER="${CC:-clang}" -DCMAKE_CXX_COMPILER="$CXX" \
+  -DCMAKE_C_FLAGS="${CFLAGS:-}" -DCMAKE_CXX_FLAGS="${CXXFLAGS:-}" \
+  -DTOPOFUZZ_FUZZ=ON -DTOPOFUZZ_FUZZ_INSTRUMENT="" -DTOPOFUZZ_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" \
+  -DTOPOFUZZ_BUILD_TESTS=OFF -DTOPOFUZZ_BUILD_CLI=OFF -DTOPOFUZZ_BUILD_ADAPTERS=OFF \
+  -DTOPOFUZZ_WERROR=OFF > "$build.configure.log"
+cmake --build "$build" --parallel "$(nproc)"
+mkdir -p "$OUT"
+for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer; do
+  cp "$build/fuzz/targets/$target" "$OUT/"
+  name=${target#parse_}
+  name=${name%_fuzzer}
+  [ "$target" = ops_fuzzer ] && name=ops_fuzzer
+  [ -f "$here/fuzz/dict/$name.dict" ] && cp "$here/fuzz/dict/$name.dict" "$OUT/$target.dict"
+  [ -f "$here/fuzz/dict/$target.options" ] && cp "$here/fuzz/dict/$target.options" "$OUT/$target.options"
+  python3 - "$here" "$name" "$OUT/${target}_seed_corpus.zip" <<'PY'
+import os, sys, zipfile
+here, name, zip_path = sys.argv[1:4]
+with zipfile.ZipFile(zip_path, "w") as z:
+    for kind in ("seeds", "regressions"):
+        folder = os.path.join(here, "corpus", kind, name)
+        if os.path.isdir(folder):
+            for f in sorted(os.listdir(folder)):
+                z.write(os.path.join(folder, f), f"{kind}-{f}")
+PY
+done
+echo "oss-fuzz-build: targets in $OUT"

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of build/fuzz for SECONDS (default 20) on a scratch copy of its
+# seed corpus plus the regression reproducers. Any crash, leak, timeout or oracle finding
+# fails, and the reproducer is printed in the log (and kept under build/fuzz/findings/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+bin=${TOPOFUZZ_FUZZ_BIN:-build/fuzz/fuzz/targets}
+out=build/fuzz/findings
+mkdir -p "$out"
+status=0
+summary=""
+for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer; do
+  name=${target#parse_}
+  name=${name%_fuzzer}
+  [ "$target" = ops_fuzzer ] && name=ops_fuzzer
+  work=$(mktemp -d)
+  cp -r corpus/seeds/"$name"/. "$work"/ 2>/dev/null || true
+  [ -d corpus/regressions/"$name" ] && cp -r corpus/regressions/"$name"/. "$work"/
+  dict=()
+  [ -f fuzz/dict/"$name".dict ] && dict=(-dict=fuzz/dict/"$name".dict)
+  log="$out/$target.log"
+  if "$bin/$target" "${dict[@]}" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+       -artifact_prefix="$out/$target-" -print_final_stats=1 "$work" > "$log" 2>&1; then
+    runs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' || echo 0)
+    summary+=$(printf '%-18s ok   %8s runs in %ss (%s exec/s)' "$target" "$runs" "$seconds" "$((runs / seconds))")$'\n'
+  else
+    status=1
+    summary+=$(printf '%-18s FINDING (see %s)' "$target" "$log")$'\n'
+    echo "== $target found something; its log:"
+    tail -n 60 "$log"
+    for a in "$out/$target"-*; do
+      [ -f "$a" ] && { echo "== reproducer $a (base64):"; base64 "$a"; }
+    done
+  fi
+  rm -rf "$work"
+done
+printf '%s' "$summary"
+exit $status

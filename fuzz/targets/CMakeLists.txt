@@ -1,0 +1,35 @@
+# The fuzz targets. With TOPOFUZZ_FUZZ (the `fuzz` preset, clang) they link a fuzzing engine:
+# -fsanitize=fuzzer by default, $LIB_FUZZING_ENGINE under OSS-Fuzz / ClusterFuzzLite
+# (fuzz/oss-fuzz-build.sh). Otherwise each is linked with replay_main.cpp as <name>_replay,
+# and ctest replays the seed corpora and every regression reproducer through it.
+set(TOPOFUZZ_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "link flags of the fuzzing engine")
+separate_arguments(fuzz_engine UNIX_COMMAND "${TOPOFUZZ_FUZZ_ENGINE}")
+
+function(topofuzz_fuzz_target name source format)
+  if(TOPOFUZZ_FUZZ)
+    add_executable(${name} ${source})
+    target_link_options(${name} PRIVATE ${fuzz_engine})
+  else()
+    set(name ${name}_replay)
+    add_executable(${name} ${source} replay_main.cpp)
+  endif()
+  target_link_libraries(${name} PRIVATE topofuzz::fuzz topofuzz::formats topofuzz::oracles topofuzz_warnings)
+  if(NOT "${format}" STREQUAL "")
+    target_compile_definitions(${name} PRIVATE TOPOFUZZ_FORMAT=${format})
+  endif()
+  if(NOT TOPOFUZZ_FUZZ AND TOPOFUZZ_BUILD_TESTS)
+    set(dirs "")
+    foreach(d seeds regressions)
+      set(folder ${PROJECT_SOURCE_DIR}/corpus/${d}/${ARGN})
+      if(EXISTS ${folder})
+        list(APPEND dirs ${folder})
+      endif()
+    endforeach()
+    add_test(NAME ${name}_corpus COMMAND ${name} ${dirs})
+  endif()
+endfunction()
+
+topofuzz_fuzz_target(ops_fuzzer ops_fuzzer.cpp "" ops_fuzzer)
+foreach(format ops off obj ply stl)
+  topofuzz_fuzz_target(parse_${format}_fuzzer parse_fuzzer.cpp ${format} ${format})
+endforeach()

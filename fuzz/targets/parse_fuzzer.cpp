@@ -1,0 +1,98 @@
+// Parser targets, one per format (TOPOFUZZ_FORMAT = ops, off, obj, ply or stl): any bytes in,
+// a clean result or a clean FormatError out, never a crash, a leak or a hang. A parsed mesh is
+// re-validated: .ops programs run under every oracle and round-trip through the writer; a
+// valid soup is built by both builders, which must agree, and every soup goes through the
+// chapter-9 reader, whose result must be a valid rotation system.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "topofuzz/formats/manifold.hpp"
+#include "topofuzz/formats/ops.hpp"
+#include "topofuzz/formats/repair.hpp"
+#include "topofuzz/oracles/checked_mesh.hpp"
+
+#ifndef TOPOFUZZ_FORMAT
+#error "define TOPOFUZZ_FORMAT"
+#endif
+#define TOPOFUZZ_STR2(x) #x
+#define TOPOFUZZ_STR(x) TOPOFUZZ_STR2(x)
+
+namespace {
+
+using namespace topofuzz;
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "parse_fuzzer(%s): %s\n", TOPOFUZZ_STR(TOPOFUZZ_FORMAT), what.c_str());
+  std::abort();
+}
+
+void fuzz_ops(std::string_view bytes) {
+  OpsProgram p;
+  try {
+    p = parse_ops(bytes, "input.ops");
+  } catch (const FormatError&) {
+    return;
+  }
+  if (parse_ops(write_ops(p), "again.ops").script() != p.script()) fail("write/read round trip differs");
+  CheckedMesh<LinearFaces> m(CheckOptions{false, true});
+  for (const auto& st : p.statements) {
+    if (st.is_expectation) continue;
+    try {
+      apply_op(m, st.op);
+    } catch (const TopologyError&) {
+      // an invalid statement: rejected, mesh unchanged (CheckedMesh verifies that)
+    } catch (const OracleFailure& e) {
+      fail(e.what());
+    }
+  }
+  try {
+    m.check_now();
+  } catch (const OracleFailure& e) {
+    fail(e.what());
+  }
+}
+
+Soup read(std::string_view bytes) {
+  const std::string name = std::string("input.") + TOPOFUZZ_STR(TOPOFUZZ_FORMAT);
+  const std::string_view f = TOPOFUZZ_STR(TOPOFUZZ_FORMAT);
+  if (f == "off") return read_off(bytes, name);
+  if (f == "obj") return read_obj(bytes, name);
+  if (f == "ply") return read_ply(bytes, name);
+  return read_stl(bytes, name);
+}
+
+void fuzz_soup(std::string_view bytes) {
+  Soup soup;
+  try {
+    soup = read(bytes);
+  } catch (const FormatError&) {
+    return;
+  }
+  const SoupManifold m = analyse_soup(soup);
+  if (m.valid) {
+    const RotationSystem bulk = bulk_build(m);
+    if (auto v = check_rotation_system(bulk)) fail(v->to_string());
+    ImplicitMesh ops;
+    apply_script(ops, operator_build_script(m));
+    if (!(snapshot(ops.rotations()) == snapshot(bulk))) fail("the bulk and operator-only builders disagree");
+  } else if (m.problems.empty()) {
+    fail("invalid without a problem");
+  }
+  ImplicitMesh repaired;
+  apply_script(repaired, repair_soup(soup).script);
+  if (auto v = check_rotation_system(repaired.rotations())) fail(v->to_string());
+  if (repaired.vertex_count() != soup.positions.size()) fail("the chapter-9 reader lost a vertex");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  if (std::string_view(TOPOFUZZ_STR(TOPOFUZZ_FORMAT)) == "ops")
+    fuzz_ops(bytes);
+  else
+    fuzz_soup(bytes);
+  return 0;
+}
