@@ -48,33 +48,44 @@ std::array<double, 3> position(const PolygonExport& extra, Index i) {
 
 }  // namespace
 
+namespace {
+
+/// Appends one line per vertex: `prefix` x y z.
+void append_vertices(std::string& out, const RotationSystem& rs, const PolygonExport& extra,
+                     const char* prefix) {
+  for (Index i = 0; i < rs.vertex_count(); ++i) {
+    const auto p = position(extra, i);
+    out += fmt::format("{}{} {} {}\n", prefix, p[0], p[1], p[2]);
+  }
+}
+
+/// Appends one line per polygon: `prefix`, then the size (if `with_size`), then the indices
+/// plus `base`.
+void append_polygons(std::string& out, const std::vector<std::vector<Index>>& polygons,
+                     const char* prefix, bool with_size, Index base) {
+  for (const auto& poly : polygons) {
+    out += prefix;
+    if (with_size) out += std::to_string(poly.size());
+    for (Index v : poly) out += " " + std::to_string(v + base);
+    out += "\n";
+  }
+}
+
+}  // namespace
+
 std::string write_off(const RotationSystem& rs, const PolygonExport& extra) {
   const auto polygons = export_polygons(rs, extra);
   std::string out = fmt::format("OFF\n{} {} {}\n", rs.vertex_count(), polygons.size(), rs.edge_count());
-  for (Index i = 0; i < rs.vertex_count(); ++i) {
-    const auto p = position(extra, i);
-    out += fmt::format("{} {} {}\n", p[0], p[1], p[2]);
-  }
-  for (const auto& poly : polygons) {
-    out += std::to_string(poly.size());
-    for (Index v : poly) out += " " + std::to_string(v);
-    out += "\n";
-  }
+  append_vertices(out, rs, extra, "");
+  append_polygons(out, polygons, "", true, 0);
   return out;
 }
 
 std::string write_obj(const RotationSystem& rs, const PolygonExport& extra) {
   const auto polygons = export_polygons(rs, extra);
   std::string out = "# written by topofuzz\n";
-  for (Index i = 0; i < rs.vertex_count(); ++i) {
-    const auto p = position(extra, i);
-    out += fmt::format("v {} {} {}\n", p[0], p[1], p[2]);
-  }
-  for (const auto& poly : polygons) {
-    out += "f";
-    for (Index v : poly) out += " " + std::to_string(v + 1);
-    out += "\n";
-  }
+  append_vertices(out, rs, extra, "v ");
+  append_polygons(out, polygons, "f", false, 1);
   return out;
 }
 
@@ -85,15 +96,8 @@ std::string write_ply(const RotationSystem& rs, const PolygonExport& extra) {
       "property double y\nproperty double z\nelement face {}\nproperty list int int vertex_indices\n"
       "end_header\n",
       rs.vertex_count(), polygons.size());
-  for (Index i = 0; i < rs.vertex_count(); ++i) {
-    const auto p = position(extra, i);
-    out += fmt::format("{} {} {}\n", p[0], p[1], p[2]);
-  }
-  for (const auto& poly : polygons) {
-    out += std::to_string(poly.size());
-    for (Index v : poly) out += " " + std::to_string(v);
-    out += "\n";
-  }
+  append_vertices(out, rs, extra, "");
+  append_polygons(out, polygons, "", true, 0);
   return out;
 }
 

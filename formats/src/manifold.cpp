@@ -264,20 +264,26 @@ RotationTarget rotation_target(const SoupManifold& m) {
   return t;
 }
 
-RotationTarget rotation_target(const RotationSystem& rs) {
-  std::vector<Index> vmap(rs.vertex_id_bound(), kNone), emap(rs.edge_id_bound(), kNone);
-  Index nv = 0, ne = 0;
+DenseIds dense_ids(const RotationSystem& rs) {
+  DenseIds ids;
+  ids.vertex.assign(rs.vertex_id_bound(), kNone);
+  ids.edge.assign(rs.edge_id_bound(), kNone);
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-    if (rs.has_vertex(VertexId{v})) vmap[v] = nv++;
+    if (rs.has_vertex(VertexId{v})) ids.vertex[v] = ids.vertices++;
   for (Index e = 0; e < rs.edge_id_bound(); ++e)
-    if (rs.has_edge(EdgeId{e})) emap[e] = ne++;
+    if (rs.has_edge(EdgeId{e})) ids.edge[e] = ids.edges++;
+  return ids;
+}
+
+RotationTarget rotation_target(const RotationSystem& rs) {
+  const DenseIds ids = dense_ids(rs);
   RotationTarget t;
-  t.edge_count = ne;
-  t.rotation.assign(nv, {});
+  t.edge_count = ids.edges;
+  t.rotation.assign(ids.vertices, {});
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
     rs.for_each_dart_at(VertexId{v}, [&](Dart d) {
-      const EdgeId e{emap[d.edge().value]};
-      t.rotation[vmap[v]].push_back(d.is_plus() ? Dart::plus(e) : Dart::minus(e));
+      const EdgeId e{ids.edge[d.edge().value]};
+      t.rotation[ids.vertex[v]].push_back(d.is_plus() ? Dart::plus(e) : Dart::minus(e));
     });
   return t;
 }

@@ -239,13 +239,10 @@ std::string expectation_mismatch(const Expectation& expected, const Expectation&
 
 std::string write_rebuild_ops(const RotationSystem& rs, std::vector<Index>* vertex_map,
                               std::vector<Index>* edge_map, std::vector<Index>* reversed) {
-  std::vector<Index> vmap(rs.vertex_id_bound(), kNoIndex), emap(rs.edge_id_bound(), kNoIndex);
-  Index nv = 0, ne = 0;
-  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-    if (rs.has_vertex(VertexId{v})) vmap[v] = nv++;
-  for (Index e = 0; e < rs.edge_id_bound(); ++e)
-    if (rs.has_edge(EdgeId{e})) emap[e] = ne++;
-  const RotationTarget target = rotation_target(rs);  // the same dense renumbering
+  const DenseIds ids = dense_ids(rs);
+  const std::vector<Index>&vmap = ids.vertex, &emap = ids.edge;
+  const Index nv = ids.vertices, ne = ids.edges;
+  const RotationTarget target = rotation_target(rs);  // numbered by the same dense_ids
   std::vector<Index> flipped;
   const Script script = script_from_rotations(target, &flipped);
 

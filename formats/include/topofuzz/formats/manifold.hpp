@@ -48,7 +48,14 @@ Script operator_build_script(const SoupManifold& m);
 /// The rotations of `m` as lists per vertex (for script_from_rotations).
 RotationTarget rotation_target(const SoupManifold& m);
 
-/// The rotations of any rotation system, renumbered densely (for script_from_rotations).
+/// Live vertices and edges renumbered densely in id order (kNoIndex for deleted ids).
+struct DenseIds {
+  std::vector<Index> vertex, edge;
+  Index vertices = 0, edges = 0;
+};
+DenseIds dense_ids(const RotationSystem& rs);
+
+/// The rotations of any rotation system, renumbered by dense_ids (for script_from_rotations).
 RotationTarget rotation_target(const RotationSystem& rs);
 
 }  // namespace topofuzz
