@@ -1,5 +1,6 @@
 # Tests: depend on the kernel, the oracles, the formats and the engines (and GoogleTest).
 find_package(GTest REQUIRED)
+find_package(rapidcheck CONFIG REQUIRED)  # no version file: do not ask for one
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
@@ -10,10 +11,11 @@ add_executable(topofuzz_tests
   test_known_meshes.cpp
   test_linear_policy.cpp
   test_model.cpp
+  test_properties.cpp
   test_random_sequences.cpp
   test_validators.cpp)
 target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz
-                      GTest::gtest GTest::gtest_main topofuzz_warnings)
+                      rapidcheck_gtest rapidcheck GTest::gtest GTest::gtest_main topofuzz_warnings)
 target_compile_definitions(topofuzz_tests PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Debian's libcgal-demo ships real meshes; they are unpacked at test time, never committed.
