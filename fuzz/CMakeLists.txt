@@ -1,6 +1,7 @@
-# Engines that drive the kernel and the oracles. Depends on kernel/ and oracles/.
-add_library(topofuzz_fuzz INTERFACE)
+# Engines that drive the kernel, the oracles and the readers. Depends on kernel/, oracles/ and
+# formats/.
+add_library(topofuzz_fuzz STATIC src/campaign.cpp)
 add_library(topofuzz::fuzz ALIAS topofuzz_fuzz)
-target_include_directories(topofuzz_fuzz INTERFACE
+target_include_directories(topofuzz_fuzz PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(topofuzz_fuzz INTERFACE topofuzz::oracles)
+target_link_libraries(topofuzz_fuzz PUBLIC topofuzz::oracles topofuzz::formats PRIVATE topofuzz_warnings)

@@ -1,0 +1,196 @@
+#include "topofuzz/fuzz/campaign.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "topofuzz/oracles/checked_mesh.hpp"
+
+namespace topofuzz::gen {
+
+namespace {
+
+std::vector<Corner> corners_of(const RotationSystem& rs) {
+  std::vector<Corner> out;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.is_isolated(VertexId{v})) out.push_back(Corner::at_vertex(VertexId{v}));
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d})) out.push_back(Corner::after(Dart{d}));
+  return out;
+}
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o) {
+  const OperatorMix& w = o.mix;
+  const unsigned total = std::max(1u, w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge);
+  unsigned k = c.kind % total;
+  enum { create, remove_vertex, insert, remove_edge } what = create;
+  if (k < w.create_vertex) what = create;
+  else if ((k -= w.create_vertex) < w.delete_vertex) what = remove_vertex;
+  else if ((k -= w.delete_vertex) < w.insert_edge) what = insert;
+  else what = remove_edge;
+
+  const std::vector<Corner> corners = corners_of(rs);
+  auto edges = [&] {
+    std::vector<EdgeId> es;
+    for (Index e = 0; e < rs.edge_id_bound(); ++e)
+      if (rs.has_edge(EdgeId{e})) es.push_back(EdgeId{e});
+    return es;
+  };
+  if (what == create && rs.vertex_count() < o.max_vertices) return Op::create_vertex();
+  if (what == remove_vertex) {
+    std::vector<VertexId> isolated;
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+      if (rs.is_isolated(VertexId{v})) isolated.push_back(VertexId{v});
+    if (!isolated.empty()) return Op::delete_vertex(isolated[c.first % isolated.size()]);
+  }
+  if ((what == remove_edge || rs.edge_count() >= o.max_edges) && rs.edge_count() > 0) {
+    const auto es = edges();
+    return Op::delete_edge(es[c.first % es.size()]);
+  }
+  if (corners.empty()) return Op::create_vertex();
+  const Corner c1 = corners[c.first % corners.size()];
+  if (c.how % 4 == 0) return Op::insert_edge(c1, c1);
+  if (c.how % 4 == 1 && !c1.is_vertex()) {
+    Dart x = rs.next(c1.dart());
+    for (int s = c.steps % 16; s > 0; --s) x = rs.phi(x);
+    return Op::insert_edge(c1, Corner::after(rs.prev(x)));
+  }
+  return Op::insert_edge(c1, corners[c.second % corners.size()]);
+}
+
+Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) {
+  ImplicitMesh m;
+  Script s;
+  for (const Choice& c : choices) {
+    s.push_back(decode(c, m.rotations(), o));
+    apply_op(m, s.back());
+  }
+  return s;
+}
+
+std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o) {
+  const bool implicit = std::find(o.policies.begin(), o.policies.end(), "implicit") != o.policies.end();
+  const bool linear = std::find(o.policies.begin(), o.policies.end(), "linear") != o.policies.end();
+  std::optional<CheckedMesh<ImplicitFaces>> a;
+  std::optional<CheckedMesh<LinearFaces>> b;
+  if (implicit) a.emplace();
+  if (linear) b.emplace();
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    const RotationSystem& rs = a ? a->mesh().rotations() : b->mesh().rotations();
+    const Op op = decode(choices[i], rs, o);
+    try {
+      if (a) apply_op(*a, op);
+      if (b) apply_op(*b, op);
+    } catch (const OracleFailure& f) {
+      return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
+    } catch (const TopologyError& e) {
+      return Failure{i, "decoder/valid_operator", to_string(op) + " was rejected: " + e.what()};
+    }
+    if (a && b && !(snapshot(a->mesh().rotations()) == snapshot(b->mesh().rotations())))
+      return Failure{i, "lockstep/same_policies", "the implicit and linear policies disagree after " + to_string(op)};
+  }
+  return std::nullopt;
+}
+
+std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const std::vector<Choice>&)>& fails) {
+  // 1. delta debugging over statements
+  std::size_t n = 2;
+  while (c.size() >= 2) {
+    const std::size_t chunk = (c.size() + n - 1) / n;
+    bool reduced = false;
+    for (std::size_t start = 0; start < c.size(); start += chunk) {
+      std::vector<Choice> rest(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(start));
+      rest.insert(rest.end(), c.begin() + static_cast<std::ptrdiff_t>(std::min(c.size(), start + chunk)), c.end());
+      if (!rest.empty() && fails(rest)) {
+        c = std::move(rest);
+        n = std::max<std::size_t>(n - 1, 2);
+        reduced = true;
+        break;
+      }
+    }
+    if (!reduced) {
+      if (n >= c.size()) break;
+      n = std::min(2 * n, c.size());
+    }
+  }
+  // 2. lower every choice towards 0: simpler operators and corners
+  auto lower = [&](auto field) {
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      auto& value = c[i].*field;
+      while (value > 0) {
+        const auto old = value;
+        bool better = false;
+        for (auto candidate : {decltype(old){0}, static_cast<decltype(old)>(old / 2), static_cast<decltype(old)>(old - 1)}) {
+          value = candidate;
+          if (candidate < old && fails(c)) {
+            better = true;
+            break;
+          }
+          value = old;
+        }
+        if (!better) break;
+      }
+    }
+  };
+  lower(&Choice::kind);
+  lower(&Choice::first);
+  lower(&Choice::how);
+  lower(&Choice::steps);
+  lower(&Choice::second);
+  return c;
+}
+
+CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = start;
+  CampaignResult r;
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  for (std::uint64_t seq = 0;; ++seq) {
+    if (o.max_operators && r.operators >= o.max_operators) break;
+    if (o.max_seconds > 0 && elapsed() >= o.max_seconds) break;
+    const std::uint64_t seed = splitmix(o.seed * 0x100000001B3ull + seq);
+    std::mt19937_64 rng(seed);
+    std::vector<Choice> choices(o.sequence_length);
+    for (auto& c : choices) {
+      const std::uint64_t x = rng();
+      c = Choice{static_cast<std::uint8_t>(x), static_cast<std::uint16_t>(x >> 8), static_cast<std::uint8_t>(x >> 24),
+                 static_cast<std::uint8_t>(x >> 32), static_cast<std::uint16_t>(x >> 40)};
+    }
+    const auto failure = run_choices(choices, o);
+    ++r.sequences;
+    r.operators += failure ? failure->statement + 1 : choices.size();
+    if (failure) {
+      ++r.failures;
+      choices.resize(failure->statement + 1);
+      const auto fails = [&](const std::vector<Choice>& c) { return run_choices(c, o).has_value(); };
+      const auto small = shrink(choices, fails);
+      const Failure f = *run_choices(small, o);
+      const Script script = decode_all(std::vector<Choice>(small.begin(), small.begin() + static_cast<std::ptrdiff_t>(f.statement + 1)), o);
+      std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) +
+                        " (sequence " + std::to_string(seq) + ", sequence seed " + std::to_string(seed) + ")\n# " +
+                        f.oracle + ": " + f.message + "\n";
+      for (const Op& op : script) ops += to_string(op) + "\n";
+      r.findings.push_back(CampaignResult::Finding{seed, f, ops, script.size()});
+      if (o.stop_at_first_failure) break;
+    }
+    if (progress && std::chrono::duration<double>(Clock::now() - last).count() >= 0.2) {
+      last = Clock::now();
+      r.seconds = elapsed();
+      progress(r, false);
+    }
+  }
+  r.seconds = elapsed();
+  if (progress) progress(r, true);
+  return r;
+}
+
+}  // namespace topofuzz::gen
