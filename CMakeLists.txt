@@ -23,6 +23,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 option(TOPOFUZZ_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(TOPOFUZZ_MUTATION "Compile the kernel's named mutation points (the mutants preset)" OFF)
+if(TOPOFUZZ_MUTATION)
+  add_compile_definitions(TOPOFUZZ_MUTATION=1)
+endif()
 # Instrumentation of the fuzz build; OSS-Fuzz passes its own in CXXFLAGS and sets this empty.
 set(TOPOFUZZ_FUZZ_INSTRUMENT "-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined"
     CACHE STRING "compile flags of the fuzz build")

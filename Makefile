@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-afl format clean
+.PHONY: all deps demo test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-afl mutants-quick format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -17,8 +17,12 @@ build/%/build.ninja: CMakeLists.txt CMakePresets.json
 build-%: deps build/%/build.ninja
 	cmake --build --preset $* -j $(JOBS)
 
-demo: build-release
-	./build/release/cli/topofuzz demo
+# The main job: the book's known answers and random sequences through every oracle, a
+# bounded fuzzing campaign over every face policy, and the mutants' quick mode.
+demo: build-release build-mutants
+	./build/release/cli/topofuzz demo -q
+	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
+	./build/mutants/cli/topofuzz mutants --quick --out build/mutants-report
 
 test-release: build-release
 	ctest --preset release -j $(JOBS)
@@ -48,9 +52,14 @@ fuzz-afl: deps
 	  LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=$(CURDIR)/build/afl-out \
 	  TOPOFUZZ_OSS_BUILD_DIR=$(CURDIR)/build/afl fuzz/oss-fuzz-build.sh
 
+# Every named kernel mutant against the properties and a 1-second campaign; a survivor fails.
+mutants-quick: build-mutants
+	./build/mutants/cli/topofuzz mutants --quick --out build/mutants-report
+
 # The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),
-# then every libFuzzer target for a bounded time.
-test: test-release test-debug test-clang fuzz-smoke
+# every libFuzzer target for a bounded time, a bounded campaign and the mutants' quick mode.
+test: test-release test-debug test-clang fuzz-smoke mutants-quick
+	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

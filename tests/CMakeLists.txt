@@ -5,6 +5,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 add_executable(topofuzz_tests
+  test_campaign.cpp
   test_errors.cpp
   test_formats.cpp
   test_kernel.cpp

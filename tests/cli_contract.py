@@ -80,7 +80,7 @@ r = run("check")
 check("check without files is a usage error", r.returncode == 2, r.returncode)
 r = run("frobnicate")
 check("unknown subcommand is a usage error", r.returncode == 2, r.returncode)
-for sub in ("check", "replay", "convert", "demo"):
+for sub in ("check", "replay", "convert", "demo", "fuzz", "mutants"):
     r = run(sub, "--help")
     check(f"{sub} --help", r.returncode == 0 and "Usage" in r.stdout, r.stdout[:200])
 
@@ -97,6 +97,15 @@ row = json.loads(r.stdout)
 check("obj keeps the cube", (row["vertices"], row["edges"], row["faces"]) == (8, 12, 6), row)
 r = run("convert", good, os.path.join(work, "loop.off"))
 check("a self-loop cannot be written as OFF (exit 1)", r.returncode == 1, r.returncode)
+
+r1 = run("fuzz", "-n", "3000", "-s", "5")
+r2 = run("fuzz", "-n", "3000", "-s", "5")
+check("fuzz finds nothing in the kernel (exit 0)", r1.returncode == 0, r1.stdout + r1.stderr)
+check("fuzz is deterministic for a seed", r1.stdout == r2.stdout and "3000 operators" in r1.stdout, r1.stdout)
+r = run("fuzz", "--mix", "nonsense")
+check("fuzz rejects a bad --mix (exit 2)", r.returncode == 2, r.returncode)
+r = run("mutants")
+check("mutants needs a mutants build (exit 2)", r.returncode == 2 and "mutants preset" in r.stderr, r.stderr)
 
 examples = os.path.join(PROJECT, "..", "shared", "docs", "examples")
 if os.path.isdir(examples):

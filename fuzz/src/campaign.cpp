@@ -27,7 +27,41 @@ std::uint64_t splitmix(std::uint64_t x) {
 
 }  // namespace
 
-Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o) {
+namespace {
+
+/// An operator the kernel must reject on `rs`, or nullopt when `rs` offers none of that kind.
+std::optional<Op> invalid_op(const Choice& c, const RotationSystem& rs) {
+  std::vector<VertexId> busy;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v}) && !rs.is_isolated(VertexId{v})) busy.push_back(VertexId{v});
+  switch (c.first % 4) {
+    case 0:
+      if (!busy.empty()) return Op::delete_vertex(busy[c.second % busy.size()]);
+      break;
+    case 1:
+      if (!busy.empty()) {
+        const Corner bad = Corner::at_vertex(busy[c.second % busy.size()]);
+        return Op::insert_edge(bad, bad);
+      }
+      break;
+    case 2:
+      return Op::delete_edge(EdgeId{rs.edge_id_bound() + c.second % 3});
+    default:
+      for (Index e = 0; e < rs.edge_id_bound(); ++e)
+        if (!rs.has_edge(EdgeId{e})) return Op::delete_edge(EdgeId{e});
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, bool* must_reject) {
+  if (must_reject) *must_reject = false;
+  if (c.invalid % 16 == 15)
+    if (auto op = invalid_op(c, rs)) {
+      if (must_reject) *must_reject = true;
+      return *op;
+    }
   const OperatorMix& w = o.mix;
   const unsigned total = std::max(1u, w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge);
   unsigned k = c.kind % total;
@@ -70,8 +104,13 @@ Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) 
   ImplicitMesh m;
   Script s;
   for (const Choice& c : choices) {
-    s.push_back(decode(c, m.rotations(), o));
-    apply_op(m, s.back());
+    bool reject = false;
+    s.push_back(decode(c, m.rotations(), o, &reject));
+    try {
+      apply_op(m, s.back());
+    } catch (const TopologyError&) {
+      // a statement meant to be rejected stays in the reproducer
+    }
   }
   return s;
 }
@@ -85,14 +124,28 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
   if (linear) b.emplace();
   for (std::size_t i = 0; i < choices.size(); ++i) {
     const RotationSystem& rs = a ? a->mesh().rotations() : b->mesh().rotations();
-    const Op op = decode(choices[i], rs, o);
+    bool must_reject = false;
+    const Op op = decode(choices[i], rs, o, &must_reject);
+    // CheckedMesh checks that the model gives the same verdict and that a rejection changes
+    // nothing; here each policy must reject exactly the operators meant to be rejected.
+    auto run = [&](auto& checked) -> std::optional<Failure> {
+      try {
+        apply_op(checked, op);
+        if (must_reject)
+          return Failure{i, "lockstep/rejects_invalid", to_string(op) + " was accepted but must be rejected"};
+      } catch (const TopologyError& e) {
+        if (!must_reject)
+          return Failure{i, "decoder/valid_operator", to_string(op) + " was rejected: " + e.what()};
+      }
+      return std::nullopt;
+    };
     try {
-      if (a) apply_op(*a, op);
-      if (b) apply_op(*b, op);
+      if (a)
+        if (auto f = run(*a)) return f;
+      if (b)
+        if (auto f = run(*b)) return f;
     } catch (const OracleFailure& f) {
       return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
-    } catch (const TopologyError& e) {
-      return Failure{i, "decoder/valid_operator", to_string(op) + " was rejected: " + e.what()};
     }
     if (a && b && !(snapshot(a->mesh().rotations()) == snapshot(b->mesh().rotations())))
       return Failure{i, "lockstep/same_policies", "the implicit and linear policies disagree after " + to_string(op)};
@@ -145,6 +198,7 @@ std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const
   lower(&Choice::how);
   lower(&Choice::steps);
   lower(&Choice::second);
+  lower(&Choice::invalid);
   return c;
 }
 
@@ -163,7 +217,8 @@ CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) 
     for (auto& c : choices) {
       const std::uint64_t x = rng();
       c = Choice{static_cast<std::uint8_t>(x), static_cast<std::uint16_t>(x >> 8), static_cast<std::uint8_t>(x >> 24),
-                 static_cast<std::uint8_t>(x >> 32), static_cast<std::uint16_t>(x >> 40)};
+                 static_cast<std::uint8_t>(x >> 32), static_cast<std::uint16_t>(x >> 40),
+                 static_cast<std::uint8_t>(x >> 56)};
     }
     const auto failure = run_choices(choices, o);
     ++r.sequences;

@@ -27,16 +27,17 @@ FaceId LinearFaces::allocate_face() noexcept {
 }
 
 void LinearFaces::free_face(FaceId f) noexcept {
+  if (!has_face(f)) return;  // only a mutant frees a dead face
   faces_[f.value] = FaceRecord{};
   free_faces_.push_back(f.value);  // capacity kept >= faces_.size()
-  --live_faces_;
+  if (!TOPOFUZZ_MUTANT(27)) --live_faces_;
 }
 
 void LinearFaces::make_point_sphere(FaceId f, VertexId v) noexcept {
   faces_[f.value].degree = 0;
   faces_[f.value].rep = v.value;
   faces_[f.value].point_sphere = true;
-  vertex_face_[v.value] = f.value;
+  if (v.value < vertex_face_.size()) vertex_face_[v.value] = f.value;
 }
 
 void LinearFaces::make_polygon(FaceId f, Dart rep, Index degree) noexcept {
@@ -47,7 +48,9 @@ void LinearFaces::make_polygon(FaceId f, Dart rep, Index degree) noexcept {
 
 void LinearFaces::relabel_run(const RotationSystem& rs, Dart first, Dart stop,
                               FaceId f) noexcept {
-  for (Dart d = first; d != stop; d = rs.phi(d)) {
+  // a valid face reaches `stop`; the bound only stops a corrupted one
+  Index guard = 0;
+  for (Dart d = first; d != stop && d.valid() && guard++ < rs.dart_id_bound(); d = rs.phi(d)) {
     dart_face_[d.value] = f.value;
     ++counters_.darts_visited;
     ++counters_.darts_relabelled;
@@ -66,6 +69,10 @@ bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId v
   } else {
     Dart x = a, y = b;
     for (;;) {
+      if (small > rs.dart_id_bound()) {  // only a corrupted rotation gets here
+        a_smaller = true;
+        break;
+      }
       ++small;
       x = rs.phi(x);
       y = rs.phi(y);
@@ -80,6 +87,7 @@ bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId v
       }
     }
   }
+  if (TOPOFUZZ_MUTANT(15) && a.valid() && b.valid()) a_smaller = !a_smaller;
   const Dart small_dart = a_smaller ? a : b, large_dart = a_smaller ? b : a;
   const VertexId small_vertex = a_smaller ? va : vb, large_vertex = a_smaller ? vb : va;
 
@@ -93,7 +101,7 @@ bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId v
     make_point_sphere(fresh, small_vertex);
   }
   if (large_dart.valid())
-    make_polygon(old, large_dart, total - small);
+    make_polygon(old, large_dart, total - small + (TOPOFUZZ_MUTANT(18) ? 1 : 0));
   else
     make_point_sphere(old, large_vertex);
   return !small_dart.valid() || !large_dart.valid();
@@ -131,11 +139,16 @@ void LinearFaces::prepare_vertex(const RotationSystem&) {
 
 void LinearFaces::after_create_vertex(const RotationSystem&, VertexId v) noexcept {
   vertex_face_.push_back(kNoIndex);  // reserved
+  if (TOPOFUZZ_MUTANT(20)) return;
   make_point_sphere(allocate_face(), v);
+  if (TOPOFUZZ_MUTANT(21)) {
+    reserve_face();
+    make_point_sphere(allocate_face(), v);
+  }
 }
 
 void LinearFaces::before_delete_vertex(const RotationSystem&, VertexId v) noexcept {
-  free_face(FaceId{vertex_face_[v.value]});
+  if (!TOPOFUZZ_MUTANT(19)) free_face(FaceId{vertex_face_[v.value]});
   vertex_face_[v.value] = kNoIndex;
 }
 
@@ -156,8 +169,10 @@ InsertCase LinearFaces::after_insert(const RotationSystem& rs, EdgeId e,
   dart_face_.push_back(plan.face1.value);
   const bool had_point_sphere = is_point_sphere(plan.face1) || is_point_sphere(plan.face2);
   // The ends are no longer isolated.
-  vertex_face_[rs.origin(plus).value] = kNoIndex;
-  vertex_face_[rs.origin(minus).value] = kNoIndex;
+  if (!TOPOFUZZ_MUTANT(23)) {
+    vertex_face_[rs.origin(plus).value] = kNoIndex;
+    vertex_face_[rs.origin(minus).value] = kNoIndex;
+  }
 
   if (plan.face1 == plan.face2) {
     // One face becomes the orbits of k+ and k-.
@@ -169,13 +184,14 @@ InsertCase LinearFaces::after_insert(const RotationSystem& rs, EdgeId e,
   const Index d1 = faces_[plan.face1.value].degree, d2 = faces_[plan.face2.value].degree;
   const bool keep1 = d1 >= d2;
   const FaceId kept = keep1 ? plan.face1 : plan.face2, gone = keep1 ? plan.face2 : plan.face1;
-  if (keep1)
+  if (keep1 != TOPOFUZZ_MUTANT(16))
     relabel_run(rs, rs.phi(plus), minus, kept);  // face2's darts
   else
     relabel_run(rs, rs.phi(minus), plus, kept);  // face1's darts
   dart_face_[plus.value] = dart_face_[minus.value] = kept.value;
   free_face(gone);
-  make_polygon(kept, plus, d1 + d2 + 2);
+  make_polygon(kept, plus, d1 + d2 + (TOPOFUZZ_MUTANT(17) ? 1 : 2));
+  if (had_point_sphere && TOPOFUZZ_MUTANT(24)) return InsertCase::add_handle;
   return had_point_sphere ? InsertCase::join_components : InsertCase::merge_faces;
 }
 
@@ -211,15 +227,17 @@ DeleteCase LinearFaces::after_delete(const RotationSystem& rs, const DeleteConte
     const Index total =
         faces_[plan.face_plus.value].degree + faces_[plan.face_minus.value].degree - 2;
     free_face(plan.kept == plan.face_plus ? plan.face_minus : plan.face_plus);
-    if (total == 0)  // a lone self-loop went: its vertex is a point-sphere again
-      make_point_sphere(plan.kept, ctx.left_plus.vertex());
+    if (total == 0 || (TOPOFUZZ_MUTANT(22) && total == 1))  // a lone self-loop went
+      make_point_sphere(plan.kept, rs.corner_vertex(ctx.left_plus));
     else
-      make_polygon(plan.kept, a.valid() ? a : b, total);
+      make_polygon(plan.kept, TOPOFUZZ_MUTANT(26) ? Dart::plus(ctx.edge) : (a.valid() ? a : b), total);
     return DeleteCase::merge_faces;
   }
   const Index total = faces_[plan.face_plus.value].degree - 2;
-  const bool point_sphere = split(rs, plan.face_plus, a, ctx.left_plus.vertex(), b,
+  const Dart b_seed = TOPOFUZZ_MUTANT(28) ? a : b;
+  const bool point_sphere = split(rs, plan.face_plus, a, ctx.left_plus.vertex(), b_seed,
                                   ctx.left_minus.vertex(), total);
+  if (TOPOFUZZ_MUTANT(25)) return DeleteCase::merge_faces;
   return point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
 }
 

@@ -71,7 +71,7 @@ void RotationSystem::require_corner(Corner c) const {
     return;
   }
   require_vertex(c.vertex());
-  if (!is_isolated(c.vertex()))
+  if (!is_isolated(c.vertex()) && !TOPOFUZZ_MUTANT(14))
     throw TopologyError(ErrorCode::corner_not_isolated,
                         "corner " + to_string(c.vertex()) + " names a vertex that has darts; "
                         "name the corner by the dart before it instead");
@@ -144,7 +144,7 @@ VertexId RotationSystem::add_vertex() noexcept {
 
 void RotationSystem::remove_vertex(VertexId v) noexcept {
   first_[v.value] = kDeadVertex;
-  --live_vertices_;
+  if (!TOPOFUZZ_MUTANT(11)) --live_vertices_;
   --isolated_vertices_;
 }
 
@@ -162,13 +162,14 @@ void RotationSystem::link_after(Dart d, Dart after, VertexId at) noexcept {
   if (!after.valid()) {  // at was isolated: d becomes its only dart
     next_[d.value] = prev_[d.value] = d.value;
     first_[at.value] = d.value;
-    --isolated_vertices_;
+    if (!TOPOFUZZ_MUTANT(4)) --isolated_vertices_;
   } else {
-    Index succ = next_[after.value];
-    next_[after.value] = d.value;
-    prev_[d.value] = after.value;
+    const Index a = TOPOFUZZ_MUTANT(3) ? next_[after.value] : after.value;
+    Index succ = next_[a];
+    next_[a] = d.value;
+    prev_[d.value] = a;
     next_[d.value] = succ;
-    prev_[succ] = d.value;
+    if (!TOPOFUZZ_MUTANT(2)) prev_[succ] = d.value;
   }
   ++valence_[at.value];
 }
@@ -184,7 +185,8 @@ EdgeId RotationSystem::add_edge(Corner c1, Corner c2) noexcept {
   const VertexId u = corner_vertex(c1), w = corner_vertex(c2);
   link_after(plus, c1.dart(), u);
   // Same gap (same dart, or the same isolated vertex): k- goes right after k+.
-  Dart after2 = (c1 == c2) ? plus : c2.dart();
+  Dart after2 = (c1 == c2 && !TOPOFUZZ_MUTANT(1)) ? plus : c2.dart();
+  if (TOPOFUZZ_MUTANT(8) && u == w && c1 != c2 && !c1.is_vertex()) after2 = c1.dart();
   link_after(minus, after2, w);
   ++live_edges_;
   return e;
@@ -193,21 +195,23 @@ EdgeId RotationSystem::add_edge(Corner c1, Corner c2) noexcept {
 void RotationSystem::unlink(Dart d) noexcept {
   const Index v = origin_[d.value];
   if (next_[d.value] == d.value) {
-    first_[v] = kNoDartAtVertex;
-    ++isolated_vertices_;
+    if (!TOPOFUZZ_MUTANT(6)) {
+      first_[v] = kNoDartAtVertex;
+      ++isolated_vertices_;
+    }
   } else {
-    if (first_[v] == d.value) first_[v] = next_[d.value];
+    if (first_[v] == d.value && !TOPOFUZZ_MUTANT(5)) first_[v] = next_[d.value];
     next_[prev_[d.value]] = next_[d.value];
     prev_[next_[d.value]] = prev_[d.value];
   }
-  --valence_[v];
+  if (!TOPOFUZZ_MUTANT(7)) --valence_[v];
   next_[d.value] = prev_[d.value] = origin_[d.value] = kNoIndex;
 }
 
 void RotationSystem::remove_edge(EdgeId e) noexcept {
   unlink(Dart::plus(e));
-  unlink(Dart::minus(e));
-  --live_edges_;
+  if (!TOPOFUZZ_MUTANT(9)) unlink(Dart::minus(e));
+  if (!TOPOFUZZ_MUTANT(10)) --live_edges_;
 }
 
 }  // namespace topofuzz

@@ -25,6 +25,7 @@ struct Choice {
   std::uint8_t how = 0;        ///< second corner: 0 the same gap, 1 on the same face, 2+ any
   std::uint8_t steps = 0;      ///< for "same face": steps along the boundary
   std::uint16_t second = 0;    ///< the second corner, modulo what exists
+  std::uint8_t invalid = 0;    ///< 1 in 16: an operator that must be rejected (see decode)
   bool operator==(const Choice&) const = default;
 };
 
@@ -45,8 +46,10 @@ struct CampaignOptions {
   bool stop_at_first_failure = true;
 };
 
-/// The operator a choice makes on `rs`.
-Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o);
+/// The operator a choice makes on `rs`. When `c.invalid % 16 == 15` it is one that must be
+/// rejected (DELETEVERTEX on a vertex with darts, a vertex corner on a vertex with darts, a
+/// deleted or never-created edge), and `*must_reject` is set.
+Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, bool* must_reject = nullptr);
 
 /// Runs a choice list under every chosen policy; the first failure as "oracle: message" with
 /// the index of the failing statement, or nullopt.

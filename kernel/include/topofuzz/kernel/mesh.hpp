@@ -53,7 +53,7 @@ class Mesh {
   /// DELETEVERTEX: removes an isolated vertex and its point-sphere.
   void delete_vertex(VertexId v) {
     rot_.require_vertex(v);
-    if (!rot_.is_isolated(v))
+    if (!rot_.is_isolated(v) && !TOPOFUZZ_MUTANT(13))
       throw TopologyError(ErrorCode::vertex_not_isolated,
                           "cannot delete vertex " + to_string(v) + ": it has " +
                               std::to_string(rot_.valence(v)) +
@@ -118,7 +118,7 @@ class Mesh {
   [[nodiscard]] Corner left_corner(Dart d) const {
     const Dart other = d.rev();
     Dart p = rot_.prev(d);
-    if (p == other) p = rot_.prev(other);
+    if (p == other && !TOPOFUZZ_MUTANT(12)) p = rot_.prev(other);
     if (p == d || p == other) return Corner::at_vertex(rot_.origin(d));
     return Corner::after(p);
   }

@@ -13,6 +13,7 @@
 
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/handles.hpp"
+#include "topofuzz/kernel/mutation.hpp"
 
 namespace topofuzz {
 
@@ -101,20 +102,22 @@ class RotationSystem {
     const Dart start = first_dart(v);
     if (!start.valid()) return;
     Dart d = start;
+    std::size_t guard = 0;  // a valid rotation closes; the bound only stops a corrupted one
     do {
       f(d);
       d = next(d);
-    } while (d != start);
+    } while (d != start && d.valid() && ++guard < next_.size());
   }
   /// Visits the boundary of the face containing `d`, starting at `d`, following phi.
   template <class F>
   void for_each_dart_of_face(Dart start, F&& f) const {
     if (!has_dart(start)) return;
     Dart d = start;
+    std::size_t guard = 0;  // a valid face closes; the bound only stops a corrupted one
     do {
       f(d);
       d = phi(d);
-    } while (d != start);
+    } while (d != start && d.valid() && ++guard < next_.size());
   }
   /// The number of darts on the boundary of the face containing `d`, by tracing.
   /// 0 for a dead dart.

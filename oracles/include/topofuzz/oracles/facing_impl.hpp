@@ -79,6 +79,10 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
     if (rs.has_vertex(v) && rs.is_isolated(v) && !faces.has_face(faces.point_sphere_face(v)))
       return fail("point_sphere_is_isolated_vertex",
                   "isolated vertex " + to_string(v) + " has no point-sphere face");
+    if (rs.has_vertex(v) && !rs.is_isolated(v) && faces.point_sphere_face(v).valid())
+      return fail("point_sphere_is_isolated_vertex",
+                  "vertex " + to_string(v) + " has darts but still names point-sphere face " +
+                      to_string(faces.point_sphere_face(v)));
   }
   if (live != faces.face_count())
     return fail("face_count", "policy counts " + std::to_string(faces.face_count()) +

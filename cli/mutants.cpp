@@ -1,0 +1,233 @@
+// `topofuzz mutants`: runs every named mutant of the kernel (kernel/.../mutation.hpp) against
+// (a) the RapidCheck stateful properties and (b) the in-process campaign with a time budget,
+// each mutant in a forked child so that a crash or a hang is a kill, not the end of the run.
+// Writes reports/mutants.json and reports/mutants.md. Needs a build with TOPOFUZZ_MUTATION
+// (the `mutants` preset).
+#include <fmt/core.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "topofuzz/fuzz/campaign.hpp"
+#include "topofuzz/fuzz/properties.hpp"
+#include "topofuzz/kernel/mutation.hpp"
+
+namespace topofuzz::cli {
+
+namespace {
+
+struct MutantsOptions {
+  double seconds = 5;       ///< campaign budget per mutant
+  int properties = 100;     ///< RapidCheck successes required to survive
+  double child_limit = 60;  ///< a child running longer is a hang (killed)
+  std::string out = "reports";
+  bool quick = false;
+  std::vector<int> only;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Runs inside the child: both engines on the active mutant; returns the result as JSON.
+nlohmann::json evaluate(const MutantsOptions& o) {
+  nlohmann::json j;
+  // (a) the RapidCheck stateful properties, output captured
+  {
+    std::ostringstream captured;
+    auto* out = std::cout.rdbuf(captured.rdbuf());
+    auto* err = std::cerr.rdbuf(captured.rdbuf());
+    const auto t = Clock::now();
+    const bool implicit_ok = rc::check("implicit", [] { properties::stateful<ImplicitFaces>(); });
+    const bool linear_ok = implicit_ok && rc::check("linear", [] { properties::stateful<LinearFaces>(); });
+    std::cout.rdbuf(out);
+    std::cerr.rdbuf(err);
+    j["properties"] = {{"killed", !(implicit_ok && linear_ok)}, {"seconds", since(t)}};
+    if (!(implicit_ok && linear_ok)) {
+      // the shrunk command sequence: the .ops-looking lines RapidCheck printed
+      std::istringstream lines(captured.str());
+      std::string line, ops;
+      int statements = 0;
+      while (std::getline(lines, line)) {
+        if (line == "V" || line.rfind("E ", 0) == 0 || line.rfind("D ", 0) == 0 || line.rfind("X v", 0) == 0) {
+          ops += line + "\n";
+          ++statements;
+        }
+      }
+      j["properties"]["statements"] = statements;
+      j["properties"]["reproducer"] = ops;
+      const auto assertion = captured.str().find("RC_ASSERT");
+      if (assertion != std::string::npos)
+        j["properties"]["oracle"] = captured.str().substr(assertion, captured.str().find('\n', assertion) - assertion);
+    }
+  }
+  // (b) the in-process campaign
+  {
+    gen::CampaignOptions c;
+    c.seed = 1;
+    c.max_seconds = o.seconds;
+    const auto t = Clock::now();
+    const auto r = gen::run_campaign(c);
+    j["campaign"] = {{"killed", !r.findings.empty()}, {"seconds", since(t)}, {"operators", r.operators}};
+    if (!r.findings.empty()) {
+      j["campaign"]["oracle"] = r.findings[0].failure.oracle;
+      j["campaign"]["message"] = r.findings[0].failure.message;
+      j["campaign"]["statements"] = r.findings[0].statements;
+      j["campaign"]["reproducer"] = r.findings[0].ops;
+    }
+  }
+  return j;
+}
+
+/// Forks a child for mutant `id`; a signal or a time-out is a kill by "crash" or "hang".
+nlohmann::json run_child(int id, const MutantsOptions& o) {
+  int fds[2];
+  if (pipe(fds) != 0) return {{"error", "pipe failed"}};
+  const auto t = Clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    mutation::active = id;
+    std::string text;
+    try {
+      text = evaluate(o).dump();
+    } catch (const std::exception& e) {
+      text = nlohmann::json{{"exception", e.what()}}.dump();
+    }
+    ssize_t written = 0;
+    while (written < static_cast<ssize_t>(text.size())) {
+      const ssize_t n = write(fds[1], text.data() + written, text.size() - static_cast<std::size_t>(written));
+      if (n <= 0) break;
+      written += n;
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string text;
+  int status = 0;
+  bool hung = false;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (since(t) > o.child_limit) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      hung = true;
+      break;
+    }
+    usleep(2000);
+  }
+  char buffer[4096];
+  ssize_t n;
+  while ((n = read(fds[0], buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<std::size_t>(n));
+  close(fds[0]);
+  nlohmann::json j;
+  if (hung) {
+    j["crash"] = {{"killed", true}, {"how", "hang"}, {"seconds", since(t)}};
+  } else if (WIFSIGNALED(status)) {
+    j["crash"] = {{"killed", true}, {"how", std::string("signal ") + std::to_string(WTERMSIG(status))},
+                  {"seconds", since(t)}};
+  } else if (!text.empty()) {
+    j = nlohmann::json::parse(text, nullptr, false);
+  }
+  return j;
+}
+
+int run_mutants(MutantsOptions& o) {
+  if (!mutation::kEnabled) {
+    std::cerr << "mutants: this topofuzz has no mutation points. Build the mutants preset:\n"
+                 "  cmake --preset mutants && cmake --build --preset mutants && build/mutants/cli/topofuzz mutants\n";
+    return 2;
+  }
+  if (o.quick) {
+    o.seconds = std::min(o.seconds, 1.0);
+    o.child_limit = std::min(o.child_limit, 30.0);
+  }
+  setenv("RC_PARAMS", fmt::format("seed=1 max_success={} verbose_progress=0", o.properties).c_str(), 1);
+  nlohmann::json all = nlohmann::json::array();
+  std::vector<double> kill_times;
+  std::size_t killed = 0, longest = 0, total = 0;
+  std::string table =
+      "| # | mutant | killed | by | oracle (campaign) | time to kill (campaign) | reproducer | properties |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& m : mutation::kMutants) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.id) == o.only.end()) continue;
+    ++total;
+    nlohmann::json j = run_child(m.id, o);
+    j["id"] = m.id;
+    j["name"] = std::string(m.name);
+    j["what"] = std::string(m.what);
+    const bool by_campaign = j.contains("campaign") && j["campaign"].value("killed", false);
+    const bool by_properties = j.contains("properties") && j["properties"].value("killed", false);
+    const bool by_crash = j.contains("crash");
+    const bool is_killed = by_campaign || by_properties || by_crash;
+    j["killed"] = is_killed;
+    std::string by;
+    if (by_properties) by += "properties";
+    if (by_campaign) by += std::string(by.empty() ? "" : " + ") + "campaign";
+    if (by_crash) by += std::string(by.empty() ? "" : " + ") + "crash (" + j["crash"].value("how", "") + ")";
+    if (is_killed) ++killed;
+    std::string oracle = "-", time = "-", length = "-";
+    if (by_campaign) {
+      oracle = j["campaign"].value("oracle", "");
+      const double s = j["campaign"].value("seconds", 0.0);
+      time = fmt::format("{:.3f} s", s);
+      kill_times.push_back(s);
+      const std::size_t len = j["campaign"].value("statements", 0u);
+      longest = std::max(longest, len);
+      length = fmt::format("{} statements", len);
+    }
+    const std::string props = by_properties
+        ? fmt::format("killed in {:.2f} s ({} statements)", j["properties"].value("seconds", 0.0),
+                      j["properties"].value("statements", 0))
+        : (j.contains("properties") ? std::string("survived") : std::string("-"));
+    table += fmt::format("| {} | `{}` | {} | {} | {} | {} | {} | {} |\n", m.id, m.name, is_killed ? "yes" : "**no**",
+                         by.empty() ? "-" : by, oracle, time, length, props);
+    fmt::print("mutant {:2} {:<28} {}\n", m.id, m.name, is_killed ? "killed by " + by : std::string("SURVIVED"));
+    all.push_back(j);
+  }
+  std::sort(kill_times.begin(), kill_times.end());
+  const double median = kill_times.empty() ? 0 : kill_times[kill_times.size() / 2];
+  std::filesystem::create_directories(o.out);
+  std::ofstream(std::filesystem::path(o.out) / "mutants.json") << all.dump(2) << "\n";
+  std::ofstream md(std::filesystem::path(o.out) / "mutants.md");
+  md << "# Mutation testing\n\n"
+     << "Each named mutant of the kernel (`kernel/include/topofuzz/kernel/mutation.hpp`) run against the "
+        "RapidCheck stateful properties (" << o.properties << " successes to survive) and the in-process "
+        "campaign (`topofuzz fuzz`, seed 1, " << o.seconds << " s budget), each in a forked child.\n\n"
+     << fmt::format("**{} of {} killed**; median campaign time to kill {:.3f} s; longest shrunk reproducer "
+                    "{} statements.\n\n",
+                    killed, total, median, longest)
+     << table << "\nRegenerate: `cmake --preset mutants && cmake --build --preset mutants && "
+                 "build/mutants/cli/topofuzz mutants`.\n";
+  fmt::print("\n{} of {} mutants killed; median campaign time to kill {:.3f} s; longest reproducer {} statements\n"
+             "wrote {}/mutants.md and {}/mutants.json\n",
+             killed, total, median, longest, o.out, o.out);
+  return killed == total ? 0 : 1;
+}
+
+}  // namespace
+
+void add_mutants(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<MutantsOptions>();
+  auto* cmd = app.add_subcommand("mutants", "Measure the engines on the kernel's named mutants (mutants build)");
+  cmd->add_option("-t,--seconds", o->seconds, "campaign budget per mutant")->capture_default_str();
+  cmd->add_option("--properties", o->properties, "RapidCheck successes a mutant must survive")->capture_default_str();
+  cmd->add_option("-o,--out", o->out, "folder for mutants.md and mutants.json")->capture_default_str();
+  cmd->add_option("--only", o->only, "only these mutant ids");
+  cmd->add_flag("--quick", o->quick, "1 s campaigns (CI)");
+  cmd->footer("Exit status: 0 every mutant killed, 1 a mutant survived, 2 not a mutants build.");
+  cmd->callback([o, &exit_code] { exit_code = run_mutants(*o); });
+}
+
+}  // namespace topofuzz::cli

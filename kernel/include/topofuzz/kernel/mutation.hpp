@@ -1,0 +1,59 @@
+// Named mutation points: bugs a real implementer could write, compiled in only when the
+// build sets TOPOFUZZ_MUTATION (the `mutants` preset). Otherwise TOPOFUZZ_MUTANT(id) is the
+// constant false and the compiler removes every mutated branch: zero cost.
+#pragma once
+
+#include <string_view>
+
+namespace topofuzz::mutation {
+
+struct Mutant {
+  int id;
+  std::string_view name;
+  std::string_view what;
+};
+
+/// Every mutation point in the kernel and its policies.
+inline constexpr Mutant kMutants[] = {
+    {1, "same_gap_order", "same gap: k- goes right after the naming dart, not after k+"},
+    {2, "splice_stale_prev", "splice: the old successor's prev is not pointed at the new dart"},
+    {3, "splice_off_by_one", "splice: the new dart goes after next(d) instead of after d"},
+    {4, "isolated_count_on_link", "the isolated-vertex count is not lowered when a point-sphere gets a dart"},
+    {5, "first_dart_stale", "unlink: a vertex keeps the deleted dart as its first dart"},
+    {6, "isolated_not_restored", "unlink: a vertex losing its last dart is not marked isolated"},
+    {7, "valence_on_unlink", "unlink: the valence is not lowered"},
+    {8, "loop_one_end", "a self-loop between two corners of one vertex: k- spliced after c1's dart"},
+    {9, "delete_plus_only", "DELETEEDGE unlinks k+ only"},
+    {10, "edge_count_on_delete", "DELETEEDGE does not lower the edge count"},
+    {11, "vertex_count_on_delete", "DELETEVERTEX does not lower the vertex count"},
+    {12, "left_corner_no_skip", "the corner k+ leaves is taken before k- even when k- precedes it"},
+    {13, "delete_vertex_with_darts", "DELETEVERTEX does not check that the vertex is isolated"},
+    {14, "vertex_corner_with_darts", "INSERTEDGE accepts a vertex corner on a vertex with darts"},
+    {15, "split_relabel_larger", "linear split: the larger side gets the fresh id (degrees swapped)"},
+    {16, "merge_relabel_wrong_run", "linear merge: the kept face's own darts are relabelled"},
+    {17, "merge_degree_off_by_one", "linear merge: degree d1 + d2 + 1"},
+    {18, "split_degree_off_by_one", "linear split: the larger side's degree is one too many"},
+    {19, "point_sphere_not_freed", "DELETEVERTEX leaves its point-sphere face alive"},
+    {20, "point_sphere_dropped", "CREATEVERTEX makes no point-sphere face"},
+    {21, "point_sphere_doubled", "CREATEVERTEX makes two point-sphere faces"},
+    {22, "one_gon_as_point_sphere", "linear delete-merge: a merged 1-gon is taken for a point-sphere"},
+    {23, "vertex_face_stale", "linear insert: a vertex that gets a dart keeps its point-sphere face id"},
+    {24, "join_reported_as_handle", "linear insert: a join is reported as add_handle"},
+    {25, "split_reported_as_merge", "linear delete: a split is reported as merge_faces"},
+    {26, "representative_stale", "linear delete-merge: the face keeps the deleted dart as representative"},
+    {27, "face_count_on_free", "linear: freeing a face does not lower the face count"},
+    {28, "delete_split_wrong_seed", "linear delete-split: both sides seeded from the corner k+ left"},
+};
+
+/// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.
+inline int active = 0;
+
+#ifdef TOPOFUZZ_MUTATION
+#define TOPOFUZZ_MUTANT(id) (::topofuzz::mutation::active == (id))
+inline constexpr bool kEnabled = true;
+#else
+#define TOPOFUZZ_MUTANT(id) false
+inline constexpr bool kEnabled = false;
+#endif
+
+}  // namespace topofuzz::mutation
