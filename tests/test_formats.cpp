@@ -300,6 +300,17 @@ Soup soup(Index n, std::vector<std::vector<long long>> faces) {
   return s;
 }
 
+/// A platonic solid as a soup.
+Soup platonic_soup(const std::string& name) {
+  Index n = 0;
+  std::vector<std::vector<long long>> f;
+  for (const auto& face : platonic_faces(name)) {
+    f.emplace_back(face.begin(), face.end());
+    for (Index v : face) n = std::max(n, v + 1);
+  }
+  return soup(n, f);
+}
+
 std::string kinds(const SoupManifold& m) {
   std::string k;
   for (const auto& p : m.problems) k += p.kind + "@" + std::to_string(p.line) + " ";
@@ -358,14 +369,7 @@ TEST(StrictReading, HolesAndPointSpheres) {
 TEST(Builders, BulkAndOperatorOnlyAgree) {
   std::vector<std::pair<std::string, Soup>> soups;
   for (const char* name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"}) {
-    const auto faces = platonic_faces(name);
-    Index n = 0;
-    std::vector<std::vector<long long>> f;
-    for (const auto& face : faces) {
-      f.emplace_back(face.begin(), face.end());
-      for (Index v : face) n = std::max(n, v + 1);
-    }
-    soups.emplace_back(name, soup(n, f));
+    soups.emplace_back(name, platonic_soup(name));
   }
   soups.emplace_back("open cube", soup(8, {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
   soups.emplace_back("two triangles and a point", soup(7, {{0, 1, 2}, {3, 4, 5}}));
@@ -457,14 +461,7 @@ TEST(ManifoldReader, CrackRepairOfATetrahedronWithoutAFace) {
 
 TEST(ManifoldReader, ValidInputGivesTheSameManifold) {
   for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron"}) {
-    const auto faces = platonic_faces(name);
-    Index n = 0;
-    std::vector<std::vector<long long>> f;
-    for (const auto& face : faces) {
-      f.emplace_back(face.begin(), face.end());
-      for (Index v : face) n = std::max(n, v + 1);
-    }
-    const Soup s = soup(n, f);
+    const Soup s = platonic_soup(name);
     const auto strict = analyse_soup(s);
     ASSERT_TRUE(strict.valid);
     // the same surface; edge ids may differ since postponed edges come later
