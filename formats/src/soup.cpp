@@ -418,9 +418,13 @@ Soup read_ply(std::string_view bytes, const std::string& file) {
       throw FormatError(file, line_no, "element vertex has no x, y and z properties");
     if (is_face && list_index < 0)
       throw FormatError(file, line_no, "element face has no list property vertex_indices");
-    if (!ascii && static_cast<unsigned long long>(el.count) > bin.left())
-      throw FormatError(file, 0, "element " + el.name + " promises " + std::to_string(el.count) +
-                                     " records, more than the file holds (truncated)");
+    if (el.properties.empty()) continue;  // records without properties hold nothing to read
+    // every record reads at least one value: a count beyond what is left is a lie
+    const std::size_t left = ascii ? tokens.size() - next_token : bin.left();
+    if (static_cast<unsigned long long>(el.count) > left)
+      throw FormatError(file, ascii ? line_no : 0,
+                        "element " + el.name + " promises " + std::to_string(el.count) +
+                            " records, more than the file holds (truncated)");
     for (long long r = 0; r < el.count; ++r) {
       std::array<double, 3> position{};
       std::vector<long long> face;
