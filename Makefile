@@ -41,8 +41,9 @@ fuzz-build: deps
 	CC=clang CXX=clang++ CFLAGS="$(OSS_FLAGS)" CXXFLAGS="$(OSS_FLAGS)" \
 	  LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=$(CURDIR)/build/oss-fuzz-out fuzz/oss-fuzz-build.sh
 
-# Every fuzz target for FUZZ_SECONDS on its seeds and regressions; a finding fails.
-FUZZ_SECONDS ?= 20
+# Every fuzz target, seed 1, a fixed number of runs (at most FUZZ_SECONDS each) on its seeds
+# and regressions; a finding fails.
+FUZZ_SECONDS ?= 60
 fuzz-smoke: fuzz-build
 	TOPOFUZZ_FUZZ_BIN=build/oss-fuzz-out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 

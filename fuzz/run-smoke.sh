@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of build/fuzz for SECONDS (default 20) on a scratch copy of its
-# seed corpus plus the regression reproducers. Any crash, leak, timeout or oracle finding
-# fails, and the reproducer is printed in the log (and kept under build/fuzz/findings/).
+# Runs every libFuzzer target of build/fuzz on a scratch copy of its seed corpus plus the
+# regression reproducers: a fixed seed and a fixed number of runs (100,000 per parser target,
+# 2,000 for ops_fuzzer), so a CI verdict reproduces exactly, capped at SECONDS (default 60) per
+# target. Any crash, leak, timeout or oracle finding fails, and the reproducer is printed in
+# the log (and kept under build/fuzz/findings/). Longer, randomised runs: see the README.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-20}
+seconds=${1:-60}
 bin=${TOPOFUZZ_FUZZ_BIN:-build/fuzz/fuzz/targets}
 out=build/fuzz/findings
 mkdir -p "$out"
@@ -20,10 +22,12 @@ for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer pars
   dict=()
   [ -f fuzz/dict/"$name".dict ] && dict=(-dict=fuzz/dict/"$name".dict)
   log="$out/$target.log"
-  if "$bin/$target" "${dict[@]}" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+  runs=100000
+  [ "$target" = ops_fuzzer ] && runs=2000
+  if "$bin/$target" "${dict[@]}" -seed=1 -runs="$runs" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
        -artifact_prefix="$out/$target-" -print_final_stats=1 "$work" > "$log" 2>&1; then
     runs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' || echo 0)
-    summary+=$(printf '%-18s ok   %8s runs in %ss (%s exec/s)' "$target" "$runs" "$seconds" "$((runs / seconds))")$'\n'
+    summary+=$(printf '%-18s ok   %8s runs' "$target" "$runs")$'\n'
   else
     status=1
     summary+=$(printf '%-18s FINDING (see %s)' "$target" "$log")$'\n'
