@@ -202,6 +202,20 @@ std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const
   return c;
 }
 
+std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq) { return splitmix(seed * 0x100000001B3ull + seq); }
+
+std::vector<Choice> random_choices(std::uint64_t seed, unsigned length, bool allow_invalid) {
+  std::mt19937_64 rng(seed);
+  std::vector<Choice> choices(length);
+  for (auto& c : choices) {
+    const std::uint64_t x = rng();
+    c = Choice{static_cast<std::uint8_t>(x),       static_cast<std::uint16_t>(x >> 8),
+               static_cast<std::uint8_t>(x >> 24), static_cast<std::uint8_t>(x >> 32),
+               static_cast<std::uint16_t>(x >> 40), allow_invalid ? static_cast<std::uint8_t>(x >> 56) : std::uint8_t{0}};
+  }
+  return choices;
+}
+
 CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -211,15 +225,8 @@ CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) 
   for (std::uint64_t seq = 0;; ++seq) {
     if (o.max_operators && r.operators >= o.max_operators) break;
     if (o.max_seconds > 0 && elapsed() >= o.max_seconds) break;
-    const std::uint64_t seed = splitmix(o.seed * 0x100000001B3ull + seq);
-    std::mt19937_64 rng(seed);
-    std::vector<Choice> choices(o.sequence_length);
-    for (auto& c : choices) {
-      const std::uint64_t x = rng();
-      c = Choice{static_cast<std::uint8_t>(x), static_cast<std::uint16_t>(x >> 8), static_cast<std::uint8_t>(x >> 24),
-                 static_cast<std::uint8_t>(x >> 32), static_cast<std::uint16_t>(x >> 40),
-                 static_cast<std::uint8_t>(x >> 56)};
-    }
+    const std::uint64_t seed = sequence_seed(o.seed, seq);
+    std::vector<Choice> choices = random_choices(seed, o.sequence_length);
     const auto failure = run_choices(choices, o);
     ++r.sequences;
     r.operators += failure ? failure->statement + 1 : choices.size();

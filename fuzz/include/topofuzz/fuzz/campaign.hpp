@@ -60,6 +60,12 @@ struct Failure {
 };
 std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o);
 
+/// The seed of sequence `seq` in a campaign seeded `seed`.
+std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq);
+/// The random choice list of a sequence; without `allow_invalid` no choice asks for an
+/// operator that must be rejected.
+std::vector<Choice> random_choices(std::uint64_t sequence_seed, unsigned length, bool allow_invalid = true);
+
 /// The operators a choice list makes (decoded on a plain mesh).
 Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o);
 

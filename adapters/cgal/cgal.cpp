@@ -1,0 +1,309 @@
+// The one translation unit that includes CGAL.
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/version.h>
+
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "cgal_adapter.hpp"
+#include "cgal_io.hpp"
+#include "topofuzz/diff/compare.hpp"
+#include "topofuzz/diff/halfedge_ops.hpp"
+
+namespace topofuzz::cgal {
+
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using SM = CGAL::Surface_mesh<Kernel::Point_3>;
+using H = SM::Halfedge_index;
+using V = SM::Vertex_index;
+using F = SM::Face_index;
+
+/// Surface_mesh's low-level calls in the shape diff::LowLevelHalfEdges wants. A vertex's
+/// halfedge in CGAL is an incoming one.
+struct LowLevel {
+  using H = cgal::H;
+  using V = cgal::V;
+  using F = cgal::F;
+  SM& m;
+  H null_h() const { return SM::null_halfedge(); }
+  F null_f() const { return SM::null_face(); }
+  H next(H h) const { return m.next(h); }
+  H prev(H h) const { return m.prev(h); }
+  H twin(H h) const { return m.opposite(h); }
+  V target(H h) const { return m.target(h); }
+  F face(H h) const { return m.face(h); }
+  void set_next(H h, H n) { m.set_next(h, n); }
+  void set_face(H h, F f) { m.set_face(h, f); }
+  void set_face_halfedge(F f, H h) { m.set_halfedge(f, h); }
+  F new_face() { return m.add_face(); }
+  void remove_face(F f) { m.remove_face(f); }
+  H new_edge(V from, V to) {
+    const H h = m.add_edge();
+    m.set_target(h, to);
+    m.set_target(m.opposite(h), from);
+    return h;
+  }
+  void remove_edge(H h) { m.remove_edge(m.edge(h)); }
+  void set_vertex_out(V v, H out) { m.set_halfedge(v, out == null_h() ? out : m.opposite(out)); }
+  std::size_t halfedge_bound() const { return m.num_halfedges(); }
+};
+static_assert(diff::LowLevelHalfEdges<LowLevel>);
+
+/// Runs `f` with std::cout and std::cerr captured; returns what they got.
+template <class Fn>
+std::string captured(Fn&& f) {
+  std::ostringstream sink;
+  auto* out = std::cout.rdbuf(sink.rdbuf());
+  auto* err = std::cerr.rdbuf(sink.rdbuf());
+  try {
+    f();
+  } catch (...) {
+    std::cout.rdbuf(out);
+    std::cerr.rdbuf(err);
+    throw;
+  }
+  std::cout.rdbuf(out);
+  std::cerr.rdbuf(err);
+  // Keep what went wrong: drop the checkers' "… is valid." progress lines and "NOT VALID" summaries.
+  std::istringstream lines(sink.str());
+  std::string s, line;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line.find("is valid.") != std::string::npos || line.find("NOT VALID") != std::string::npos)
+      continue;
+    s += (s.empty() ? "" : "\n") + line;
+  }
+  return s;
+}
+
+std::vector<diff::LibraryVerdict> verdicts_of(const SM& m) {
+  std::vector<diff::LibraryVerdict> out;
+  auto run = [&](const char* name, auto&& check) {
+    bool ok = true;
+    std::string msg = captured([&] { ok = check(); });
+    out.push_back(diff::LibraryVerdict{name, ok, ok ? std::string() : msg});
+  };
+  run("Surface_mesh::is_valid", [&] { return m.is_valid(true); });
+  run("CGAL::is_valid_halfedge_graph", [&] { return CGAL::is_valid_halfedge_graph(m, true); });
+  run("CGAL::is_valid_face_graph", [&] { return CGAL::is_valid_face_graph(m, true); });
+  run("CGAL::is_valid_polygon_mesh", [&] { return CGAL::is_valid_polygon_mesh(m, true); });
+  return out;
+}
+
+/// Surface_mesh → neutral view (dense indices over the elements not removed).
+diff::HalfEdgeView view_of(const SM& m) {
+  diff::HalfEdgeView v;
+  std::vector<int> hi(m.num_halfedges(), -1), vi(m.num_vertices(), -1), fi(m.num_faces(), -1);
+  int n = 0;
+  for (H h : m.halfedges()) hi[h.idx()] = n++;
+  for (V x : m.vertices()) vi[x.idx()] = static_cast<int>(v.vertex_out.size()), v.vertex_out.push_back(-1);
+  for (F f : m.faces()) fi[f.idx()] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
+  auto h_of = [&](H h) { return h.is_valid() && h.idx() < hi.size() ? hi[h.idx()] : -1; };
+  auto v_of = [&](V x) { return x.is_valid() && x.idx() < vi.size() ? vi[x.idx()] : -1; };
+  auto f_of = [&](F f) { return f.is_valid() && f.idx() < fi.size() ? fi[f.idx()] : -1; };
+  v.origin.resize(n);
+  v.next.resize(n);
+  v.twin.resize(n);
+  v.face.resize(n);
+  for (H h : m.halfedges()) {
+    const int i = hi[h.idx()];
+    v.origin[i] = v_of(m.source(h));
+    v.next[i] = h_of(m.next(h));
+    v.twin[i] = h_of(m.opposite(h));
+    v.face[i] = m.is_border(h) ? diff::HalfEdgeView::kBorder : f_of(m.face(h));
+  }
+  for (V x : m.vertices()) {
+    const H in = m.halfedge(x);
+    v.vertex_out[vi[x.idx()]] = in.is_valid() ? h_of(m.opposite(in)) : -1;
+  }
+  for (F f : m.faces()) v.face_halfedge[fi[f.idx()]] = h_of(m.halfedge(f));
+  v.reported_vertices = static_cast<long>(m.number_of_vertices());
+  v.reported_edges = static_cast<long>(m.number_of_edges());
+  v.reported_faces = static_cast<long>(m.number_of_faces());
+  return v;
+}
+
+/// Makes `m` hold `raw` exactly (corrupt or not). Returns false with `why` when Surface_mesh
+/// cannot represent it: its opposite is implicit (h ^ 1), so twin must pair half-edges.
+bool build(SM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs, std::string& why) {
+  m.clear();
+  const int n = static_cast<int>(raw.next.size());
+  for (int h = 0; h < n; ++h) {
+    const int t = raw.twin[h];
+    if (t < 0 || t >= n || t == h || raw.twin[t] != h) {
+      why = "Surface_mesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an involution";
+      return false;
+    }
+  }
+  vs.clear();
+  for (std::size_t i = 0; i < raw.vertex_out.size(); ++i) vs.push_back(m.add_vertex());
+  std::vector<F> fs;
+  for (std::size_t i = 0; i < raw.face_halfedge.size(); ++i) fs.push_back(m.add_face());
+  hs.assign(n, SM::null_halfedge());
+  for (int h = 0; h < n; ++h) {
+    if (hs[h] != SM::null_halfedge()) continue;
+    const H a = m.add_edge();
+    hs[h] = a;
+    hs[raw.twin[h]] = m.opposite(a);
+  }
+  auto vert = [&](int x) { return x >= 0 && x < static_cast<int>(vs.size()) ? vs[x] : SM::null_vertex(); };
+  auto half = [&](int x) { return x >= 0 && x < n ? hs[x] : SM::null_halfedge(); };
+  for (int h = 0; h < n; ++h) {
+    m.set_target(hs[h], vert(raw.origin[raw.twin[h]]));  // CGAL stores heads; origin(h) = head(twin h)
+    m.set_next(hs[h], half(raw.next[h]));
+    const int f = raw.face[h];
+    m.set_face(hs[h], f >= 0 && f < static_cast<int>(fs.size()) ? fs[f] : SM::null_face());
+  }
+  for (std::size_t i = 0; i < raw.vertex_out.size(); ++i) {
+    const H out = half(raw.vertex_out[i]);
+    m.set_halfedge(vs[i], out == SM::null_halfedge() ? out : m.opposite(out));
+  }
+  for (std::size_t i = 0; i < fs.size(); ++i) m.set_halfedge(fs[i], half(raw.face_halfedge[i]));
+  return true;
+}
+
+class CgalAdapter final : public diff::Adapter {
+ public:
+  explicit CgalAdapter(bool workarounds) : workarounds_(workarounds) {}
+  std::string name() const override { return "cgal"; }
+  std::string version() const override { return cgal::version() + " Surface_mesh"; }
+  diff::Capabilities capabilities() const override { return {}; }  // everything, via low-level calls
+
+  void clear() override {
+    m_.clear();
+    darts_.clear();
+    verts_.clear();
+  }
+  void load(const RotationSystem& rs) override {
+    const diff::HalfEdgeView v = diff::reference_view(rs);
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
+    darts_.assign(v.dart_halfedge.size(), SM::null_halfedge());
+    for (std::size_t d = 0; d < v.dart_halfedge.size(); ++d)
+      if (v.dart_halfedge[d] >= 0) darts_[d] = hs[v.dart_halfedge[d]];
+    verts_.assign(v.vertex_index.size(), SM::null_vertex());
+    for (std::size_t i = 0; i < v.vertex_index.size(); ++i)
+      if (v.vertex_index[i] >= 0) verts_[i] = vs[v.vertex_index[i]];
+  }
+
+  diff::Applied create_vertex(VertexId v) override {
+    if (verts_.size() <= v.value) verts_.resize(v.value + 1, SM::null_vertex());
+    verts_[v.value] = m_.add_vertex();
+    m_.set_halfedge(verts_[v.value], SM::null_halfedge());
+    return diff::Applied::by("Surface_mesh::add_vertex");
+  }
+  diff::Applied delete_vertex(VertexId v) override {
+    m_.remove_vertex(verts_.at(v.value));
+    verts_[v.value] = SM::null_vertex();
+    return diff::Applied::by("Surface_mesh::remove_vertex");
+  }
+  diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
+    const auto [v1, in1] = corner(c1);
+    const auto [v2, in2] = corner(c2);
+    H kp;
+    std::string route;
+    const bool split_ok = in1 != SM::null_halfedge() && in2 != SM::null_halfedge() && in1 != in2 &&
+                          !m_.is_border(in1) && m_.face(in1) == m_.face(in2) && m_.next(in1) != in2 &&
+                          m_.next(in2) != in1;
+    if (split_ok) {
+      kp = CGAL::Euler::split_face(in1, in2, m_);  // next(in1) is the new half-edge, from v1
+      route = "CGAL::Euler::split_face";
+    } else {
+      LowLevel ll{m_};
+      kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
+      route = "low-level insert (add_edge, set_next, set_face)";
+    }
+    if (darts_.size() < 2 * std::size_t{e.value} + 2) darts_.resize(2 * std::size_t{e.value} + 2, SM::null_halfedge());
+    darts_[2 * e.value] = kp;
+    darts_[2 * e.value + 1] = m_.opposite(kp);
+    return diff::Applied::by(route);
+  }
+  diff::Applied delete_edge(EdgeId e) override {
+    const H kp = darts_.at(2 * e.value);
+    std::string route;
+    const bool known_bug = workarounds_ && m_.source(kp) == m_.target(kp);  // join_face on a loop
+    if (m_.face(kp) != m_.face(m_.opposite(kp)) && m_.degree(m_.source(kp)) >= 3 && m_.degree(m_.target(kp)) >= 3 &&
+        !known_bug) {
+      CGAL::Euler::join_face(kp, m_);  // removes face(opposite(kp))
+      route = "CGAL::Euler::join_face";
+    } else {
+      LowLevel ll{m_};
+      diff::delete_edge_low_level(ll, kp);
+      route = "low-level delete (set_next, set_face, remove_edge)";
+    }
+    darts_[2 * e.value] = darts_[2 * e.value + 1] = SM::null_halfedge();
+    return diff::Applied::by(route);
+  }
+
+  diff::HalfEdgeView view() const override {
+    diff::HalfEdgeView v = view_of(m_);
+    // the id maps: library half-edge index -> dense index, as view_of numbered them
+    std::vector<int> hi(m_.num_halfedges(), -1), vi(m_.num_vertices(), -1);
+    int n = 0;
+    for (H h : m_.halfedges()) hi[h.idx()] = n++;
+    n = 0;
+    for (V x : m_.vertices()) vi[x.idx()] = n++;
+    v.dart_halfedge.assign(darts_.size(), -1);
+    for (std::size_t d = 0; d < darts_.size(); ++d)
+      if (darts_[d].is_valid() && darts_[d].idx() < hi.size()) v.dart_halfedge[d] = hi[darts_[d].idx()];
+    v.vertex_index.assign(verts_.size(), -1);
+    for (std::size_t i = 0; i < verts_.size(); ++i)
+      if (verts_[i].is_valid() && verts_[i].idx() < vi.size()) v.vertex_index[i] = vi[verts_[i].idx()];
+    return v;
+  }
+  std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
+  diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
+    SM m;
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m, raw, hs, vs, why)) return diff::RawJudgement{false, why, {}};
+    return diff::RawJudgement{true, {}, verdicts_of(m)};
+  }
+
+ private:
+  /// The vertex of a corner and the incoming half-edge after which it lies (null for the
+  /// corner of an isolated vertex). The corner after dart d follows H(rev d) on its face.
+  std::pair<V, H> corner(Corner c) const {
+    if (c.is_vertex()) return {verts_.at(c.vertex().value), SM::null_halfedge()};
+    const H in = darts_.at(c.dart().rev().value);
+    return {m_.target(in), in};
+  }
+
+  bool workarounds_;
+  SM m_;
+  std::vector<H> darts_;  // per topofuzz dart id
+  std::vector<V> verts_;  // per topofuzz vertex id
+};
+
+}  // namespace
+
+ImportCounts read_surface_mesh(const std::string& path) {
+  SM mesh;
+  ImportCounts c;
+  c.ok = CGAL::IO::read_polygon_mesh(path, mesh);
+  c.vertices = mesh.number_of_vertices();
+  c.edges = mesh.number_of_edges();
+  c.faces = mesh.number_of_faces();
+  return c;
+}
+
+std::string version() { return std::string("CGAL ") + CGAL_STR(CGAL_VERSION); }
+
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) { return std::make_unique<CgalAdapter>(workarounds); }
+
+diff::HalfEdgeView read_view(const std::string& path) {
+  SM mesh;
+  if (!CGAL::IO::read_polygon_mesh(path, mesh)) throw std::runtime_error(path + ": CGAL::IO::read_polygon_mesh failed");
+  return view_of(mesh);
+}
+
+}  // namespace topofuzz::cgal

@@ -1,0 +1,283 @@
+// The one translation unit that includes OpenMesh.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Utils/MeshCheckerT.hh>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "openmesh_adapter.hpp"
+#include "openmesh_io.hpp"
+#include "topofuzz/diff/compare.hpp"
+#include "topofuzz/diff/halfedge_ops.hpp"
+
+namespace topofuzz::openmesh {
+
+namespace {
+
+using PM = OpenMesh::PolyMesh_ArrayKernelT<>;
+using H = OpenMesh::HalfedgeHandle;
+using V = OpenMesh::VertexHandle;
+using F = OpenMesh::FaceHandle;
+
+void request_status(PM& m) {
+  m.request_vertex_status();
+  m.request_edge_status();
+  m.request_halfedge_status();
+  m.request_face_status();
+}
+
+/// The ArrayKernel's low-level calls in the shape diff::LowLevelHalfEdges wants. A vertex's
+/// halfedge in OpenMesh is an outgoing one.
+struct LowLevel {
+  using H = openmesh::H;
+  using V = openmesh::V;
+  using F = openmesh::F;
+  PM& m;
+  H null_h() const { return H(); }
+  F null_f() const { return F(); }
+  H next(H h) const { return m.next_halfedge_handle(h); }
+  H prev(H h) const { return m.prev_halfedge_handle(h); }
+  H twin(H h) const { return m.opposite_halfedge_handle(h); }
+  V target(H h) const { return m.to_vertex_handle(h); }
+  F face(H h) const { return m.face_handle(h); }
+  void set_next(H h, H n) { m.set_next_halfedge_handle(h, n); }
+  void set_face(H h, F f) { m.set_face_handle(h, f); }
+  void set_face_halfedge(F f, H h) { m.set_halfedge_handle(f, h); }
+  F new_face() { return m.new_face(); }
+  void remove_face(F f) { m.status(f).set_deleted(true); }
+  H new_edge(V from, V to) { return m.new_edge(from, to); }
+  void remove_edge(H h) {
+    m.status(m.edge_handle(h)).set_deleted(true);
+    m.status(h).set_deleted(true);
+    m.status(m.opposite_halfedge_handle(h)).set_deleted(true);
+  }
+  void set_vertex_out(V v, H out) { m.set_halfedge_handle(v, out); }
+  std::size_t halfedge_bound() const { return m.n_halfedges(); }
+};
+static_assert(diff::LowLevelHalfEdges<LowLevel>);
+
+std::vector<diff::LibraryVerdict> verdicts_of(const PM& m) {
+  std::ostringstream out;
+  const bool ok = OpenMesh::Utils::MeshCheckerT<PM>(m).check(OpenMesh::Utils::MeshCheckerT<PM>::CHECK_ALL, out);
+  std::string msg = out.str();
+  while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+  return {diff::LibraryVerdict{"OpenMesh::MeshCheckerT::check", ok, ok ? std::string() : msg}};
+}
+
+diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr, std::vector<int>* vi_out = nullptr) {
+  const bool has_status = m.has_vertex_status() && m.has_face_status() && m.has_edge_status();
+  diff::HalfEdgeView v;
+  std::vector<int> hi(m.n_halfedges(), -1), vi(m.n_vertices(), -1), fi(m.n_faces(), -1);
+  int n = 0;
+  for (std::size_t i = 0; i < m.n_halfedges(); ++i)
+    if (!has_status || !m.status(m.edge_handle(H(static_cast<int>(i)))).deleted()) hi[i] = n++;
+  for (std::size_t i = 0; i < m.n_vertices(); ++i)
+    if (!has_status || !m.status(V(static_cast<int>(i))).deleted())
+      vi[i] = static_cast<int>(v.vertex_out.size()), v.vertex_out.push_back(-1);
+  for (std::size_t i = 0; i < m.n_faces(); ++i)
+    if (!has_status || !m.status(F(static_cast<int>(i))).deleted())
+      fi[i] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
+  auto h_of = [&](H h) { return h.is_valid() && static_cast<std::size_t>(h.idx()) < hi.size() ? hi[h.idx()] : -1; };
+  auto v_of = [&](V x) { return x.is_valid() && static_cast<std::size_t>(x.idx()) < vi.size() ? vi[x.idx()] : -1; };
+  auto f_of = [&](F f) { return f.is_valid() && static_cast<std::size_t>(f.idx()) < fi.size() ? fi[f.idx()] : -1; };
+  v.origin.resize(n);
+  v.next.resize(n);
+  v.twin.resize(n);
+  v.face.resize(n);
+  for (std::size_t i = 0; i < m.n_halfedges(); ++i) {
+    if (hi[i] < 0) continue;
+    const H h(static_cast<int>(i));
+    v.origin[hi[i]] = v_of(m.from_vertex_handle(h));
+    v.next[hi[i]] = h_of(m.next_halfedge_handle(h));
+    v.twin[hi[i]] = h_of(m.opposite_halfedge_handle(h));
+    const F f = m.face_handle(h);
+    v.face[hi[i]] = f.is_valid() ? f_of(f) : diff::HalfEdgeView::kBorder;
+    if (f.is_valid() && f_of(f) < 0) v.face[hi[i]] = -2;  // names a deleted face: the validator reports it
+  }
+  for (std::size_t i = 0; i < m.n_vertices(); ++i)
+    if (vi[i] >= 0) v.vertex_out[vi[i]] = h_of(m.halfedge_handle(V(static_cast<int>(i))));
+  for (std::size_t i = 0; i < m.n_faces(); ++i)
+    if (fi[i] >= 0) v.face_halfedge[fi[i]] = h_of(m.halfedge_handle(F(static_cast<int>(i))));
+  if (hi_out) *hi_out = std::move(hi);
+  if (vi_out) *vi_out = std::move(vi);
+  return v;
+}
+
+/// Makes `m` hold `raw` exactly (corrupt or not), or says why PolyMesh cannot: its
+/// halfedges come in implicit pairs (opposite(h) = h ^ 1).
+bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs, std::string& why) {
+  m.clear();
+  request_status(m);
+  const int n = static_cast<int>(raw.next.size());
+  const int nv = static_cast<int>(raw.vertex_out.size());
+  for (int h = 0; h < n; ++h) {
+    const int t = raw.twin[h];
+    if (t < 0 || t >= n || t == h || raw.twin[t] != h) {
+      why = "PolyMesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an involution";
+      return false;
+    }
+    if (raw.origin[h] < 0 || raw.origin[h] >= nv) {
+      why = "every half-edge needs a vertex in OpenMesh";
+      return false;
+    }
+  }
+  vs.clear();
+  for (int i = 0; i < nv; ++i) vs.push_back(m.new_vertex());
+  std::vector<F> fs;
+  for (std::size_t i = 0; i < raw.face_halfedge.size(); ++i) fs.push_back(m.new_face());
+  hs.assign(n, H());
+  for (int h = 0; h < n; ++h) {
+    if (hs[h].is_valid()) continue;
+    const int t = raw.twin[h];
+    hs[h] = m.new_edge(vs[raw.origin[h]], vs[raw.origin[t]]);  // OpenMesh stores heads: head(h) = origin(twin h)
+    hs[t] = m.opposite_halfedge_handle(hs[h]);
+  }
+  auto half = [&](int x) { return x >= 0 && x < n ? hs[x] : H(); };
+  for (int h = 0; h < n; ++h) {
+    if (half(raw.next[h]).is_valid()) m.set_next_halfedge_handle(hs[h], half(raw.next[h]));  // asserts on invalid
+    const int f = raw.face[h];
+    m.set_face_handle(hs[h], f >= 0 && f < static_cast<int>(fs.size()) ? fs[f] : F());
+  }
+  for (int i = 0; i < nv; ++i) m.set_halfedge_handle(vs[i], half(raw.vertex_out[i]));
+  for (std::size_t i = 0; i < fs.size(); ++i) m.set_halfedge_handle(fs[i], half(raw.face_halfedge[i]));
+  return true;
+}
+
+class OpenMeshAdapter final : public diff::Adapter {
+ public:
+  explicit OpenMeshAdapter(bool workarounds) : workarounds_(workarounds) { request_status(m_); }
+  std::string name() const override { return "openmesh"; }
+  std::string version() const override { return openmesh::version() + " PolyMesh_ArrayKernelT"; }
+  diff::Capabilities capabilities() const override { return {}; }  // everything, via low-level calls
+
+  void clear() override {
+    m_.clear();
+    request_status(m_);
+    darts_.clear();
+    verts_.clear();
+  }
+  void load(const RotationSystem& rs) override {
+    const diff::HalfEdgeView v = diff::reference_view(rs);
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
+    darts_.assign(v.dart_halfedge.size(), H());
+    for (std::size_t d = 0; d < v.dart_halfedge.size(); ++d)
+      if (v.dart_halfedge[d] >= 0) darts_[d] = hs[v.dart_halfedge[d]];
+    verts_.assign(v.vertex_index.size(), V());
+    for (std::size_t i = 0; i < v.vertex_index.size(); ++i)
+      if (v.vertex_index[i] >= 0) verts_[i] = vs[v.vertex_index[i]];
+  }
+
+  diff::Applied create_vertex(VertexId v) override {
+    if (verts_.size() <= v.value) verts_.resize(v.value + 1, V());
+    verts_[v.value] = m_.new_vertex();
+    return diff::Applied::by("PolyMesh::new_vertex");
+  }
+  diff::Applied delete_vertex(VertexId v) override {
+    m_.status(verts_.at(v.value)).set_deleted(true);
+    verts_[v.value] = V();
+    return diff::Applied::by("status(v).set_deleted");
+  }
+  diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
+    const auto [v1, in1] = corner(c1);
+    const auto [v2, in2] = corner(c2);
+    H kp;
+    std::string route;
+    const bool ok = in1.is_valid() && in2.is_valid() && in1 != in2 && m_.face_handle(in1).is_valid() &&
+                    m_.face_handle(in1) == m_.face_handle(in2);
+    if (ok) {
+      // insert_edge(prev, next): an edge from to(prev) to from(next) with next(prev) = it.
+      kp = m_.insert_edge(in1, m_.next_halfedge_handle(in2));
+      route = "PolyConnectivity::insert_edge";
+    } else {
+      LowLevel ll{m_};
+      kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
+      route = "low-level insert (new_edge, set_next_halfedge_handle, set_face_handle)";
+    }
+    if (darts_.size() < 2 * std::size_t{e.value} + 2) darts_.resize(2 * std::size_t{e.value} + 2, H());
+    darts_[2 * e.value] = kp;
+    darts_[2 * e.value + 1] = m_.opposite_halfedge_handle(kp);
+    return diff::Applied::by(route);
+  }
+  diff::Applied delete_edge(EdgeId e) override {
+    const H kp = darts_.at(2 * e.value);
+    const auto eh = m_.edge_handle(kp);
+    const F a = m_.face_handle(kp), b = m_.face_handle(m_.opposite_halfedge_handle(kp));
+    std::string route;
+    const bool known_bug = workarounds_ && m_.from_vertex_handle(kp) == m_.to_vertex_handle(kp);  // a loop
+    if (a.is_valid() && b.is_valid() && a != b && m_.is_simple_link(eh) && !known_bug) {
+      m_.remove_edge(eh);
+      route = "PolyConnectivity::remove_edge";
+    } else {
+      LowLevel ll{m_};
+      diff::delete_edge_low_level(ll, kp);
+      route = "low-level delete (set_next_halfedge_handle, set_face_handle, status)";
+    }
+    darts_[2 * e.value] = darts_[2 * e.value + 1] = H();
+    return diff::Applied::by(route);
+  }
+
+  diff::HalfEdgeView view() const override {
+    std::vector<int> hi, vi;
+    diff::HalfEdgeView v = view_of(m_, &hi, &vi);
+    v.dart_halfedge.assign(darts_.size(), -1);
+    for (std::size_t d = 0; d < darts_.size(); ++d)
+      if (darts_[d].is_valid() && static_cast<std::size_t>(darts_[d].idx()) < hi.size())
+        v.dart_halfedge[d] = hi[darts_[d].idx()];
+    v.vertex_index.assign(verts_.size(), -1);
+    for (std::size_t i = 0; i < verts_.size(); ++i)
+      if (verts_[i].is_valid() && static_cast<std::size_t>(verts_[i].idx()) < vi.size())
+        v.vertex_index[i] = vi[verts_[i].idx()];
+    return v;
+  }
+  std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
+  diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
+    PM m;
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m, raw, hs, vs, why)) return diff::RawJudgement{false, why, {}};
+    return diff::RawJudgement{true, {}, verdicts_of(m)};
+  }
+
+ private:
+  std::pair<V, H> corner(Corner c) const {
+    if (c.is_vertex()) return {verts_.at(c.vertex().value), H()};
+    const H in = darts_.at(c.dart().rev().value);
+    return {m_.to_vertex_handle(in), in};
+  }
+
+  bool workarounds_;
+  PM m_;
+  std::vector<H> darts_;
+  std::vector<V> verts_;
+};
+
+}  // namespace
+
+ImportCounts read_poly_mesh(const std::string& path) {
+  PM mesh;
+  ImportCounts c;
+  c.ok = OpenMesh::IO::read_mesh(mesh, path);
+  c.vertices = mesh.n_vertices();
+  c.edges = mesh.n_edges();
+  c.faces = mesh.n_faces();
+  return c;
+}
+
+std::string version() {
+  return "OpenMesh " + std::to_string(OM_VERSION >> 16) + "." + std::to_string((OM_VERSION >> 8) & 0xff);
+}
+
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) { return std::make_unique<OpenMeshAdapter>(workarounds); }
+
+diff::HalfEdgeView read_view(const std::string& path) {
+  PM mesh;
+  if (!OpenMesh::IO::read_mesh(mesh, path)) throw std::runtime_error(path + ": OpenMesh::IO::read_mesh failed");
+  return view_of(mesh);
+}
+
+}  // namespace topofuzz::openmesh

@@ -1,0 +1,62 @@
+// Comparing a library's structure with the reference kernel, converting between the neutral
+// half-edge form and a rotation system, and deriving corrupt structures from valid ones.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "topofuzz/diff/adapter.hpp"
+#include "topofuzz/kernel/rotation_system.hpp"
+#include "topofuzz/oracles/validity.hpp"
+
+namespace topofuzz::diff {
+
+/// The first way a library's state differs from the reference.
+struct Mismatch {
+  std::string check;     ///< "structure", "counts", "reported_counts", "mapping", "faces", "rotation"
+  std::string expected;  ///< what the reference says
+  std::string actual;    ///< what the library has
+};
+
+/// The reference rotation system in neutral form: half-edge i is the i-th live dart in id
+/// order, faces numbered as Facing finds them, vertices dense in id order; the id maps are
+/// filled in.
+HalfEdgeView reference_view(const RotationSystem& rs);
+
+/// The view as the structure topofuzz's half-edge validator reads (prev computed from next;
+/// an index out of range becomes -1 and is reported by the validator).
+HalfEdgeStructure to_structure(const HalfEdgeView& v);
+
+/// Compares everything, in this order: the library's structure is a valid half-edge
+/// structure; V, E, F, C and genus; the library's own counts; the dart and vertex maps;
+/// every face as a cyclic vertex sequence; every vertex's rotation. nullopt when all agree.
+std::optional<Mismatch> compare(const RotationSystem& reference, const HalfEdgeView& library);
+
+/// Conversion neutral form → topofuzz. Edge k pairs the k-th half-edge h with twin(h) (h the
+/// lower index, playing k+); border loops become faces like any other. Throws
+/// std::invalid_argument when the view is not a valid structure.
+RotationSystem rotation_from_view(const HalfEdgeView& v);
+
+/// Small pointer mutations that make a valid structure invalid.
+enum class Corruption : std::uint8_t {
+  stale_face,             ///< one half-edge names a face other than its cycle's
+  broken_next,            ///< next(h) points into another cycle: next is no longer a valid cycle set
+  two_fans,               ///< two vertices merged into one: one vertex with two fans
+  twin_not_involution,    ///< twin(twin(h)) != h
+  wrong_origin,           ///< a half-edge leaves a vertex its predecessor does not enter
+  stale_vertex_halfedge,  ///< a vertex's half-edge does not leave it
+};
+inline constexpr Corruption kCorruptions[] = {
+    Corruption::stale_face,          Corruption::broken_next,  Corruption::two_fans,
+    Corruption::twin_not_involution, Corruption::wrong_origin, Corruption::stale_vertex_halfedge};
+std::string_view to_string(Corruption c);
+
+/// `valid` with one corruption applied, the element chosen by `seed`; nullopt when the
+/// structure has nothing to corrupt that way (for example two_fans needs two vertices with
+/// half-edges).
+std::optional<HalfEdgeView> corrupt(const HalfEdgeView& valid, Corruption c, std::uint64_t seed);
+
+}  // namespace topofuzz::diff
