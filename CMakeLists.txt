@@ -41,6 +41,9 @@ if(TOPOFUZZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
+if(TOPOFUZZ_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(kernel)
 add_subdirectory(oracles)
 add_subdirectory(formats)
@@ -52,7 +55,9 @@ endif()
 if(TOPOFUZZ_BUILD_ADAPTERS)
   add_subdirectory(adapters/cgal)
   add_subdirectory(adapters/openmesh)
-  add_subdirectory(bench)
+  if(NOT TOPOFUZZ_FUZZ)
+    add_subdirectory(bench)
+  endif()
 endif()
 if(TOPOFUZZ_BUILD_TESTS)
   enable_testing()
@@ -61,3 +66,27 @@ endif()
 if(TOPOFUZZ_FUZZ OR TOPOFUZZ_BUILD_TESTS)
   add_subdirectory(fuzz/targets)
 endif()
+
+# ---- the CMake package: cmake --install <build> --prefix <dir>; find_package(topofuzz) -----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+foreach(part kernel oracles formats fuzz diff)
+  set_target_properties(topofuzz_${part} PROPERTIES EXPORT_NAME ${part})
+  install(DIRECTORY ${part}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(TARGETS topofuzz_kernel topofuzz_oracles topofuzz_formats topofuzz_fuzz topofuzz_diff topofuzz_warnings
+        EXPORT topofuzzTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TOPOFUZZ_BUILD_CLI)
+  install(TARGETS topofuzz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+find_package(rapidcheck CONFIG QUIET)  # the fuzz target links it when found; so must consumers
+set(topofuzz_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/topofuzz)
+install(EXPORT topofuzzTargets NAMESPACE topofuzz:: DESTINATION ${topofuzz_cmake_dir})
+configure_package_config_file(cmake/topofuzzConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/topofuzzConfig.cmake
+                              INSTALL_DESTINATION ${topofuzz_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/topofuzzConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/topofuzzConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/topofuzzConfigVersion.cmake
+        DESTINATION ${topofuzz_cmake_dir})

@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-afl mutants-quick format clean
+.PHONY: all deps demo test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-afl mutants-quick diff-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -18,11 +18,23 @@ build-%: deps build/%/build.ninja
 	cmake --build --preset $* -j $(JOBS)
 
 # The main job: the book's known answers and random sequences through every oracle, a
-# bounded fuzzing campaign over every face policy, and the mutants' quick mode.
+# bounded fuzzing campaign over every face policy, the mutants' quick mode, and a short
+# differential campaign against CGAL and OpenMesh (report in build/findings/findings.md).
 demo: build-release build-mutants
 	./build/release/cli/topofuzz demo -q
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 	./build/mutants/cli/topofuzz mutants --quick --out build/mutants-report
+	$(MAKE) diff-quick
+
+# A short differential campaign, deterministic (seed 1, an operator budget): fails only on a
+# finding whose signature is not in the committed report (a new library bug or a regression).
+diff-quick: build-release
+	./build/release/cli/topofuzz diff --against all --seed 1 --operators 20000 \
+	  --baseline reports/findings/index.json --out build/findings
+
+# The committed findings report (reports/findings/): a longer campaign.
+findings: build-release
+	./build/release/cli/topofuzz diff --against all --seed 1 --seconds 120 --out reports/findings
 
 test-release: build-release
 	ctest --preset release -j $(JOBS)
@@ -59,7 +71,7 @@ mutants-quick: build-mutants
 
 # The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),
 # every libFuzzer target for a bounded time, a bounded campaign and the mutants' quick mode.
-test: test-release test-debug test-clang fuzz-smoke mutants-quick
+test: test-release test-debug test-clang fuzz-smoke mutants-quick diff-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

@@ -8,20 +8,28 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 : "${CXX:?}" "${LIB_FUZZING_ENGINE:?}" "${OUT:?}"
 build=${TOPOFUZZ_OSS_BUILD_DIR:-$here/build/oss-fuzz}
+# The differential target needs CGAL and OpenMesh headers (Debian: libcgal-dev, libopenmesh-dev).
+targets="ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer"
+adapters=OFF
+if [ -f /usr/include/CGAL/Surface_mesh.h ] && [ -d /usr/include/OpenMesh ]; then
+  adapters=ON
+  targets="$targets diff_fuzzer"
+fi
 cmake -S "$here" -B "$build" -G Ninja \
   -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_COMPILER="${CC:-clang}" -DCMAKE_CXX_COMPILER="$CXX" \
   -DCMAKE_C_FLAGS="${CFLAGS:-}" -DCMAKE_CXX_FLAGS="${CXXFLAGS:-}" \
   -DTOPOFUZZ_FUZZ=ON -DTOPOFUZZ_FUZZ_INSTRUMENT="" -DTOPOFUZZ_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" \
-  -DTOPOFUZZ_BUILD_TESTS=OFF -DTOPOFUZZ_BUILD_CLI=OFF -DTOPOFUZZ_BUILD_ADAPTERS=OFF \
+  -DTOPOFUZZ_BUILD_TESTS=OFF -DTOPOFUZZ_BUILD_CLI=OFF -DTOPOFUZZ_BUILD_ADAPTERS=$adapters \
   -DTOPOFUZZ_WERROR=OFF > "$build.configure.log"
 cmake --build "$build" --parallel "$(nproc)"
 mkdir -p "$OUT"
-for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer; do
+for target in $targets; do
   cp "$build/fuzz/targets/$target" "$OUT/"
   name=${target#parse_}
   name=${name%_fuzzer}
   [ "$target" = ops_fuzzer ] && name=ops_fuzzer
+  [ "$target" = diff_fuzzer ] && name=diff_fuzzer
   [ -f "$here/fuzz/dict/$name.dict" ] && cp "$here/fuzz/dict/$name.dict" "$OUT/$target.dict"
   [ -f "$here/fuzz/dict/$target.options" ] && cp "$here/fuzz/dict/$target.options" "$OUT/$target.options"
   python3 - "$here" "$name" "$OUT/${target}_seed_corpus.zip" <<'PY'

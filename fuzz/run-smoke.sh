@@ -12,10 +12,13 @@ out=build/fuzz/findings
 mkdir -p "$out"
 status=0
 summary=""
-for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer; do
+targets="ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer parse_ply_fuzzer parse_stl_fuzzer"
+[ -x "$bin/diff_fuzzer" ] && targets="$targets diff_fuzzer"
+for target in $targets; do
   name=${target#parse_}
   name=${name%_fuzzer}
   [ "$target" = ops_fuzzer ] && name=ops_fuzzer
+  [ "$target" = diff_fuzzer ] && name=diff_fuzzer
   work=$(mktemp -d)
   cp -r corpus/seeds/"$name"/. "$work"/ 2>/dev/null || true
   [ -d corpus/regressions/"$name" ] && cp -r corpus/regressions/"$name"/. "$work"/
@@ -24,6 +27,7 @@ for target in ops_fuzzer parse_ops_fuzzer parse_off_fuzzer parse_obj_fuzzer pars
   log="$out/$target.log"
   runs=100000
   [ "$target" = ops_fuzzer ] && runs=2000
+  [ "$target" = diff_fuzzer ] && runs=2000
   if "$bin/$target" "${dict[@]}" -seed=1 -runs="$runs" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
        -artifact_prefix="$out/$target-" -print_final_stats=1 "$work" > "$log" 2>&1; then
     runs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' || echo 0)

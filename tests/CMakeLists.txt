@@ -18,6 +18,10 @@ add_executable(topofuzz_tests
 target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz
                       rapidcheck_gtest rapidcheck GTest::gtest GTest::gtest_main topofuzz_warnings)
 target_compile_definitions(topofuzz_tests PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TOPOFUZZ_BUILD_ADAPTERS)
+  target_sources(topofuzz_tests PRIVATE test_diff.cpp)
+  target_link_libraries(topofuzz_tests PRIVATE topofuzz::diff topofuzz::cgal topofuzz::openmesh)
+endif()
 
 # Debian's libcgal-demo ships real meshes; they are unpacked at test time, never committed.
 set(TOPOFUZZ_CGAL_DATA "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
@@ -42,4 +46,15 @@ if(TOPOFUZZ_BUILD_CLI)
   add_test(NAME cli_contract
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.py
                    $<TARGET_FILE:topofuzz> ${PROJECT_SOURCE_DIR})
+endif()
+
+# The adapter API from outside: install the package, build examples/tinymesh-adapter against
+# it with scripts/diff-gate.sh (the script examples/github-actions calls), and check that it
+# passes clean and catches its planted bug. Not under sanitizers: the installed libraries
+# would need the same instrumentation in the consumer.
+if(TOPOFUZZ_BUILD_CLI AND NOT TOPOFUZZ_SANITIZE AND NOT TOPOFUZZ_FUZZ)
+  add_test(NAME installed_package_example
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/installed-example)
+  set_tests_properties(installed_package_example PROPERTIES TIMEOUT 300)
 endif()

@@ -6,3 +6,18 @@ add_library(topofuzz::cgal ALIAS topofuzz_cgal)
 target_include_directories(topofuzz_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_cgal PUBLIC topofuzz::diff PRIVATE CGAL::CGAL topofuzz_warnings)
 target_compile_definitions(topofuzz_cgal PRIVATE CGAL_DISABLE_GMP=1)
+
+# Standalone reproducers of cgal bugs found by topofuzz (reports/findings/standalone/): each
+# uses the library alone and exits 1 while the bug is present. The test expects that; when it
+# starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.
+if(TOPOFUZZ_BUILD_TESTS)
+  file(GLOB standalone ${PROJECT_SOURCE_DIR}/reports/findings/standalone/cgal-*.cpp)
+  foreach(src ${standalone})
+    get_filename_component(id ${src} NAME_WE)
+    add_executable(standalone_${id} ${src})
+    target_link_libraries(standalone_${id} PRIVATE CGAL::CGAL)
+    target_compile_definitions(standalone_${id} PRIVATE CGAL_DISABLE_GMP=1)
+    add_test(NAME standalone_${id}_still_reproduces COMMAND standalone_${id})
+    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-bug)
+  endforeach()
+endif()

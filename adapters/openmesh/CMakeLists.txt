@@ -5,3 +5,18 @@ add_library(topofuzz_openmesh STATIC openmesh.cpp)
 add_library(topofuzz::openmesh ALIAS topofuzz_openmesh)
 target_include_directories(topofuzz_openmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_openmesh PUBLIC topofuzz::diff PRIVATE OpenMeshCore OpenMeshTools topofuzz_warnings)
+
+# Standalone reproducers of openmesh bugs found by topofuzz (reports/findings/standalone/): each
+# uses the library alone and exits 1 while the bug is present. The test expects that; when it
+# starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.
+if(TOPOFUZZ_BUILD_TESTS)
+  file(GLOB standalone ${PROJECT_SOURCE_DIR}/reports/findings/standalone/openmesh-*.cpp)
+  foreach(src ${standalone})
+    get_filename_component(id ${src} NAME_WE)
+    add_executable(standalone_${id} ${src})
+    target_link_libraries(standalone_${id} PRIVATE OpenMeshCore OpenMeshTools)
+    
+    add_test(NAME standalone_${id}_still_reproduces COMMAND standalone_${id})
+    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-bug)
+  endforeach()
+endif()

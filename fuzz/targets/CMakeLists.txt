@@ -33,3 +33,13 @@ topofuzz_fuzz_target(ops_fuzzer ops_fuzzer.cpp "" ops_fuzzer)
 foreach(format ops off obj ply stl)
   topofuzz_fuzz_target(parse_${format}_fuzzer parse_fuzzer.cpp ${format} ${format})
 endforeach()
+
+# The differential target needs the CGAL and OpenMesh adapters.
+if(TARGET topofuzz_cgal AND TARGET topofuzz_openmesh)
+  topofuzz_fuzz_target(diff_fuzzer diff_fuzzer.cpp "" diff_fuzzer)
+  if(TOPOFUZZ_FUZZ)
+    target_link_libraries(diff_fuzzer PRIVATE topofuzz::diff topofuzz::cgal topofuzz::openmesh)
+  else()
+    target_link_libraries(diff_fuzzer_replay PRIVATE topofuzz::diff topofuzz::cgal topofuzz::openmesh)
+  endif()
+endif()
