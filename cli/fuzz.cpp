@@ -54,8 +54,8 @@ int run_fuzz(FuzzOptions& o) {
     return 2;
   }
   for (const auto& p : o.campaign.policies)
-    if (p != "implicit" && p != "linear") {
-      std::cerr << "fuzz: unknown policy '" << p << "' (implicit, linear)\n";
+    if (p != "implicit" && p != "linear" && p != "balanced" && p != "hybrid") {
+      std::cerr << "fuzz: unknown policy '" << p << "' (implicit, linear, balanced, hybrid)\n";
       return 2;
     }
   if (o.campaign.max_seconds <= 0 && o.campaign.max_operators == 0) o.campaign.max_seconds = 10;
@@ -95,7 +95,7 @@ void add_fuzz(CLI::App& app, int& exit_code) {
   cmd->add_option("-s,--seed", o->campaign.seed, "seed (the campaign is deterministic for a seed)")->capture_default_str();
   cmd->add_option("-t,--seconds", o->campaign.max_seconds, "time budget in seconds (default 10 when no budget is given)");
   cmd->add_option("-n,--operators", o->campaign.max_operators, "operator budget");
-  cmd->add_option("-p,--policy", o->campaign.policies, "face policies to run in lockstep (implicit, linear)")
+  cmd->add_option("-p,--policy", o->campaign.policies, "face policies to run in lockstep (implicit, linear, balanced, hybrid)")
       ->capture_default_str();
   cmd->add_option("--mix", o->mix, "operator weights, V X E D")->capture_default_str();
   cmd->add_option("--max-vertices", o->campaign.max_vertices, "vertex limit")->capture_default_str();

@@ -50,10 +50,12 @@ nlohmann::json evaluate(const MutantsOptions& o) {
     const auto t = Clock::now();
     const bool implicit_ok = rc::check("implicit", [] { properties::stateful<ImplicitFaces>(); });
     const bool linear_ok = implicit_ok && rc::check("linear", [] { properties::stateful<LinearFaces>(); });
+    const bool tree_ok = linear_ok && rc::check("balanced", [] { properties::stateful<BalancedFaces>(); }) &&
+                         rc::check("hybrid", [] { properties::stateful<HybridFaces4>(); });
     std::cout.rdbuf(out);
     std::cerr.rdbuf(err);
-    j["properties"] = {{"killed", !(implicit_ok && linear_ok)}, {"seconds", since(t)}};
-    if (!(implicit_ok && linear_ok)) {
+    j["properties"] = {{"killed", !tree_ok}, {"seconds", since(t)}};
+    if (!tree_ok) {
       // the shrunk command sequence: the .ops-looking lines RapidCheck printed
       std::istringstream lines(captured.str());
       std::string line, ops;

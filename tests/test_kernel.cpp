@@ -23,7 +23,7 @@ std::vector<Dart> rotation_from(const RotationSystem& rs, Dart start) {
 
 template <class P>
 class KernelTest : public ::testing::Test {};
-using Policies = ::testing::Types<ImplicitFaces, LinearFaces>;
+using Policies = ::testing::Types<ImplicitFaces, LinearFaces, BalancedFaces, HybridFaces, HybridFaces4>;
 TYPED_TEST_SUITE(KernelTest, Policies);
 
 TEST(Handles, DartNaming) {

@@ -48,6 +48,8 @@ void run_all() {
 
 TEST(KnownMeshes, ImplicitPolicy) { run_all<ImplicitFaces>(); }
 TEST(KnownMeshes, LinearPolicy) { run_all<LinearFaces>(); }
+TEST(KnownMeshes, BalancedPolicy) { run_all<BalancedFaces>(); }
+TEST(KnownMeshes, HybridPolicy) { run_all<HybridFaces>(); }
 
 TEST(KnownMeshes, CatalogueCoversTheBook) {
   const auto all = known_meshes();

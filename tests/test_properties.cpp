@@ -23,6 +23,9 @@ using namespace properties;
 
 RC_GTEST_PROP(Stateful, ImplicitPolicyAgainstTheModel, ()) { stateful<ImplicitFaces>(); }
 RC_GTEST_PROP(Stateful, LinearPolicyAgainstTheModel, ()) { stateful<LinearFaces>(); }
+RC_GTEST_PROP(Stateful, BalancedPolicyAgainstTheModel, ()) { stateful<BalancedFaces>(); }
+RC_GTEST_PROP(Stateful, HybridPolicyAgainstTheModel, ()) { stateful<HybridFaces>(); }
+RC_GTEST_PROP(Stateful, HybridThreshold4PolicyAgainstTheModel, ()) { stateful<HybridFaces4>(); }
 
 // ---- properties beyond single steps -----------------------------------------------------
 

@@ -86,11 +86,16 @@ void run_policy() {
 
 TEST(RandomSequences, ImplicitPolicy100kOperators) { run_policy<ImplicitFaces>(); }
 TEST(RandomSequences, LinearPolicy100kOperators) { run_policy<LinearFaces>(); }
+TEST(RandomSequences, BalancedPolicy100kOperators) { run_policy<BalancedFaces>(); }
+TEST(RandomSequences, HybridPolicy100kOperators) { run_policy<HybridFaces>(); }
+TEST(RandomSequences, HybridThreshold4Policy100kOperators) { run_policy<HybridFaces4>(); }
 
 TEST(RandomSequences, ManySeedsShortRuns) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     run<LinearFaces>(seed, 500);
     run<ImplicitFaces>(seed, 500);
+    run<BalancedFaces>(seed, 500);
+    run<HybridFaces>(seed, 500);
   }
 }
 

@@ -115,15 +115,33 @@ Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) 
   return s;
 }
 
+namespace {
+
+/// True when two face-storing policies name the same face for every dart and vertex (they
+/// follow the same identity rules).
+template <class A, class B>
+bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && a.face_of(Dart{d}) != b.face_of(Dart{d})) return false;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (a.point_sphere_face(VertexId{v}) != b.point_sphere_face(VertexId{v})) return false;
+  return a.face_count() == b.face_count();
+}
+
+}  // namespace
+
 std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o) {
-  const bool implicit = std::find(o.policies.begin(), o.policies.end(), "implicit") != o.policies.end();
-  const bool linear = std::find(o.policies.begin(), o.policies.end(), "linear") != o.policies.end();
+  auto wants = [&](const char* p) { return std::find(o.policies.begin(), o.policies.end(), p) != o.policies.end(); };
   std::optional<CheckedMesh<ImplicitFaces>> a;
   std::optional<CheckedMesh<LinearFaces>> b;
-  if (implicit) a.emplace();
-  if (linear) b.emplace();
+  std::optional<CheckedMesh<BalancedFaces>> c;
+  std::optional<CheckedMesh<HybridFaces4>> h;
+  if (wants("implicit")) a.emplace();
+  if (wants("linear")) b.emplace();
+  if (wants("balanced")) c.emplace();
+  if (wants("hybrid")) h.emplace();
   for (std::size_t i = 0; i < choices.size(); ++i) {
-    const RotationSystem& rs = a ? a->mesh().rotations() : b->mesh().rotations();
+    const RotationSystem& rs = a ? a->mesh().rotations() : b ? b->mesh().rotations() : c ? c->mesh().rotations() : h->mesh().rotations();
     bool must_reject = false;
     const Op op = decode(choices[i], rs, o, &must_reject);
     // CheckedMesh checks that the model gives the same verdict and that a rejection changes
@@ -144,11 +162,22 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
         if (auto f = run(*a)) return f;
       if (b)
         if (auto f = run(*b)) return f;
+      if (c)
+        if (auto f = run(*c)) return f;
+      if (h)
+        if (auto f = run(*h)) return f;
     } catch (const OracleFailure& f) {
       return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
     }
-    if (a && b && !(snapshot(a->mesh().rotations()) == snapshot(b->mesh().rotations())))
-      return Failure{i, "lockstep/same_policies", "the implicit and linear policies disagree after " + to_string(op)};
+    const auto snap = snapshot(rs);
+    auto differs = [&](const auto& m) { return !(snapshot(m->mesh().rotations()) == snap); };
+    if ((b && differs(b)) || (c && differs(c)) || (h && differs(h)))
+      return Failure{i, "lockstep/same_policies", "the policies' rotations disagree after " + to_string(op)};
+    const RotationSystem& now = b ? b->mesh().rotations() : rs;
+    if (b && c && !same_face_ids(now, b->mesh().faces(), c->mesh().faces()))
+      return Failure{i, "lockstep/same_face_ids", "linear and balanced name faces differently after " + to_string(op)};
+    if (b && h && !same_face_ids(now, b->mesh().faces(), h->mesh().faces()))
+      return Failure{i, "lockstep/same_face_ids", "linear and hybrid name faces differently after " + to_string(op)};
   }
   return std::nullopt;
 }

@@ -27,6 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const CheckOptions schedule{/*full_check_every_op=*/false, /*verify_inverse=*/true};
   CheckedMesh<ImplicitFaces> implicit(schedule);
   CheckedMesh<LinearFaces> linear(schedule);
+  CheckedMesh<BalancedFaces> balanced(schedule);
+  CheckedMesh<HybridFaces4> hybrid(schedule);
   gen::ByteDecoder in(data, size);
   Script script;
   for (int i = 0; i < kMaxOperators && !in.empty(); ++i) {
@@ -35,11 +37,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       apply_op(implicit, op);
       apply_op(linear, op);
+      apply_op(balanced, op);
+      apply_op(hybrid, op);
       if ((i + 1) % kCheckEvery == 0) {
         implicit.check_now();
         linear.check_now();
+        balanced.check_now();
+        hybrid.check_now();
       }
-      if (!(snapshot(implicit.mesh().rotations()) == snapshot(linear.mesh().rotations())))
+      const auto snap = snapshot(implicit.mesh().rotations());
+      if (!(snap == snapshot(linear.mesh().rotations())) || !(snap == snapshot(balanced.mesh().rotations())) ||
+          !(snap == snapshot(hybrid.mesh().rotations())))
         report(script, "the face policies disagree on the rotations");
     } catch (const TopologyError& e) {
       report(script, e.what());  // the decoder only makes valid operators

@@ -36,7 +36,7 @@ struct OperatorMix {
 
 struct CampaignOptions {
   std::uint64_t seed = 1;
-  std::vector<std::string> policies = {"implicit", "linear"};
+  std::vector<std::string> policies = {"implicit", "linear", "balanced", "hybrid"};
   OperatorMix mix;
   Index max_vertices = 12;
   Index max_edges = 32;

@@ -10,6 +10,8 @@ struct CostCounters {
   std::uint64_t darts_visited = 0;
   /// Darts whose face id was rewritten.
   std::uint64_t darts_relabelled = 0;
+  /// Tree nodes stepped over by the balanced face trees (split, join, root and position).
+  std::uint64_t tree_nodes_visited = 0;
 
   bool operator==(const CostCounters&) const = default;
 };

@@ -12,6 +12,7 @@
 #include "topofuzz/kernel/queries.hpp"
 #include "topofuzz/kernel/rotation_system.hpp"
 #include "topofuzz/kernel/script.hpp"
+#include "topofuzz/kernel/tree_faces.hpp"
 
 namespace topofuzz {
 
@@ -19,5 +20,9 @@ namespace topofuzz {
 using ImplicitMesh = Mesh<ImplicitFaces>;
 /// Explicit face ids, O(min(s1, s2)) relabelling.
 using LinearMesh = Mesh<LinearFaces>;
+/// The DLFL with a balanced tree per face, O(log s) operators.
+using BalancedMesh = Mesh<BalancedFaces>;
+/// Plain cycles for small faces, balanced trees for large ones.
+using HybridMesh = Mesh<HybridFaces>;
 
 }  // namespace topofuzz

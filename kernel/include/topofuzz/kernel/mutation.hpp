@@ -43,6 +43,12 @@ inline constexpr Mutant kMutants[] = {
     {26, "representative_stale", "linear delete-merge: the face keeps the deleted dart as representative"},
     {27, "face_count_on_free", "linear: freeing a face does not lower the face count"},
     {28, "delete_split_wrong_seed", "linear delete-split: both sides seeded from the corner k+ left"},
+    {29, "tree_split_wrong_piece", "tree split: k+ closes the first piece instead of the second"},
+    {30, "tree_merge_order", "tree merge: the second face's darts go before k+"},
+    {31, "tree_position_off_by_one", "tree position: a right child does not count its parent"},
+    {32, "tree_fresh_id_to_larger", "tree split: the larger piece gets the fresh id"},
+    {33, "tree_size_not_pulled", "tree join: the new root's size is not recomputed"},
+    {34, "hybrid_flatten_unlabelled", "hybrid: a tree face flattened to a cycle keeps its darts marked as in a tree"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.

@@ -72,6 +72,17 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
       return fail("degree", "face " + to_string(f) + " records degree " +
                                 std::to_string(faces.degree(f)) + ", its boundary has " +
                                 std::to_string(walk.size()) + " darts");
+    // A policy that keeps each boundary as a sequence (the DLFL trees) must keep it in
+    // boundary order: a rotation of the phi-orbit.
+    if constexpr (requires { faces.boundary(rs, f); }) {
+      const std::vector<Dart> seq = faces.boundary(rs, f);
+      bool in_order = seq.size() == walk.size();
+      for (std::size_t k = 0; in_order && k < seq.size(); ++k)
+        in_order = rs.phi(seq[k]) == seq[(k + 1) % seq.size()];
+      if (!in_order)
+        return fail("boundary_order", "face " + to_string(f) + " keeps its " + std::to_string(seq.size()) +
+                                          " darts out of boundary order (or not all of them)");
+    }
     stored.push_back(canonical(std::move(walk)));
   }
   for (Index i = 0; i < rs.vertex_id_bound(); ++i) {

@@ -1,0 +1,155 @@
+// TreeFaces: the DLFL with balanced face trees (Theorem 6.3.1; book ch. 6.3 and the DLFL of
+// ch. 19). Each face boundary is a sequence of darts held in a treap with parent pointers,
+// keyed by position (an implicit treap written for this purpose: no Debian library offers
+// positional split and join with node-to-root queries). The same-face test is a root lookup,
+// the face size sits at the root, and INSERTEDGE / DELETEEDGE split or join boundaries with
+// O(log s) expected tree-node visits.
+//
+// With Threshold > 0 it is the hybrid mode: a face of at most Threshold darts is a plain
+// cycle of the rotation system with a face id on each dart (as LinearFaces, relabelling the
+// smaller side), and becomes a tree when it grows beyond Threshold; a tree face that shrinks
+// to Threshold / 2 darts or fewer becomes a plain cycle again. Small-face meshes pay no tree
+// overhead; large faces cost O(log s).
+//
+// Identity: exactly as LinearFaces (the larger side keeps the id, with the same tie rules),
+// so all policies that store faces number them alike. Ids of dead faces are reused.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "topofuzz/kernel/cost_counters.hpp"
+#include "topofuzz/kernel/face_policy.hpp"
+
+namespace topofuzz {
+
+template <Index Threshold>
+class TreeFaces {
+ public:
+  static constexpr std::string_view name = Threshold == 0 ? "balanced" : "hybrid";
+  static constexpr bool stores_faces = true;
+  /// Faces up to this many darts are plain cycles (0: every face is a tree).
+  static constexpr Index threshold = Threshold;
+
+  struct InsertPlan {
+    FaceId face1, face2;  // faces of c1 and c2 before the insert
+    Dart n1, n2;          // the darts after the corners on their faces (null at a point-sphere)
+  };
+  struct DeletePlan {
+    FaceId face_plus, face_minus;
+    FaceId kept;  // list-mode merge: the id that survives
+    bool done = false;  // tree mode: before_delete did all the work
+    DeleteCase kind = DeleteCase::unknown;
+  };
+
+  // ---- queries (the same as LinearFaces) ------------------------------------------------
+  [[nodiscard]] std::size_t face_count() const { return live_faces_; }
+  [[nodiscard]] Index face_id_bound() const { return static_cast<Index>(faces_.size()); }
+  [[nodiscard]] bool has_face(FaceId f) const { return f.value < faces_.size() && faces_[f.value].alive; }
+  /// The face whose boundary contains `d`: O(1) for a plain cycle, a root lookup in a tree.
+  [[nodiscard]] FaceId face_of(Dart d) const;
+  [[nodiscard]] FaceId point_sphere_face(VertexId v) const {
+    return FaceId{v.value < vertex_face_.size() ? vertex_face_[v.value] : kNoIndex};
+  }
+  [[nodiscard]] FaceId face_of(const RotationSystem& rs, Corner c) const {
+    return c.is_vertex() ? point_sphere_face(c.vertex()) : face_of(rs.next(c.dart()));
+  }
+  [[nodiscard]] std::size_t degree(FaceId f) const { return has_face(f) ? faces_[f.value].degree : 0; }
+  [[nodiscard]] bool is_point_sphere(FaceId f) const { return has_face(f) && faces_[f.value].point_sphere; }
+  [[nodiscard]] Dart some_dart(FaceId f) const {
+    return has_face(f) && !faces_[f.value].point_sphere ? Dart{faces_[f.value].rep} : Dart{};
+  }
+  [[nodiscard]] VertexId point_sphere_vertex(FaceId f) const {
+    return is_point_sphere(f) ? VertexId{faces_[f.value].rep} : VertexId{};
+  }
+  /// True when `f` is held in a tree (always, for the balanced policy, unless a point-sphere).
+  [[nodiscard]] bool is_tree(FaceId f) const { return has_face(f) && faces_[f.value].tree; }
+  /// The darts of `f` in boundary order, read from its tree or its cycle (for oracles).
+  [[nodiscard]] std::vector<Dart> boundary(const RotationSystem& rs, FaceId f) const;
+  [[nodiscard]] const CostCounters& counters() const { return counters_; }
+  void reset_counters() { counters_ = {}; }
+
+  // ---- policy hooks (face_policy.hpp) ---------------------------------------------------
+  void rebuild(const RotationSystem& rs);
+  void prepare_vertex(const RotationSystem& rs);
+  void after_create_vertex(const RotationSystem& rs, VertexId v) noexcept;
+  void before_delete_vertex(const RotationSystem& rs, VertexId v) noexcept;
+  InsertPlan prepare_insert(const RotationSystem& rs, Corner c1, Corner c2);
+  void before_insert(const RotationSystem&, InsertPlan&) noexcept {}
+  InsertCase after_insert(const RotationSystem& rs, EdgeId e, InsertPlan& plan) noexcept;
+  DeletePlan prepare_delete(const RotationSystem& rs, const DeleteContext& ctx);
+  void before_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept;
+  DeleteCase after_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept;
+
+  bool operator==(const TreeFaces& o) const;
+
+ private:
+  static constexpr Index kNil = kNoIndex;
+  static constexpr Index kInTree = 0xFFFFFFFDu;  // dart_face_ of a dart held in a tree
+
+  struct FaceRecord {
+    Index degree = 0;
+    Index rep = kNoIndex;  // list: a dart on it; tree: the root dart; point-sphere: the vertex
+    bool alive = false, point_sphere = false, tree = false;
+    bool operator==(const FaceRecord&) const = default;
+  };
+
+  // face records
+  void reserve_face();
+  FaceId allocate_face() noexcept;
+  void free_face(FaceId f) noexcept;
+  void make_point_sphere(FaceId f, VertexId v) noexcept;
+  void make_list(FaceId f, Dart rep, Index degree) noexcept;
+  void make_tree(FaceId f, Index root) noexcept;
+
+  // the treap (nodes are dart ids)
+  [[nodiscard]] Index sz(Index x) const { return x == kNil ? 0 : size_[x]; }
+  void pull(Index x) noexcept;
+  void split(Index t, Index k, Index& a, Index& b) noexcept;  // first k nodes into a
+  Index join(Index a, Index b) noexcept;
+  [[nodiscard]] Index root_of(Index x) const noexcept;
+  [[nodiscard]] Index position(Index x) const noexcept;
+  Index rotate_to_front(Index root, Index x) noexcept;  // x becomes the first node
+  void make_node(Index d) noexcept;
+  /// A tree of the phi-cycle from `first` up to (not including) `stop` (stop == first: all).
+  Index tree_of_run(const RotationSystem& rs, Dart first, Dart stop) noexcept;
+
+  // plain cycles
+  void relabel_run(const RotationSystem& rs, Dart first, Dart stop, FaceId f) noexcept;
+  bool list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb, Index total) noexcept;
+  /// Hybrid: a tree face of few darts becomes a plain cycle, a plain cycle of many a tree.
+  void normalise(const RotationSystem& rs, FaceId f) noexcept;
+  /// Makes f a tree whose sequence starts at `start` (f must be a plain cycle).
+  Index tree_from_list(const RotationSystem& rs, FaceId f, Dart start) noexcept;
+  /// The tree of face f rotated so that `start` is first (f must be a tree).
+  Index tree_starting_at(FaceId f, Dart start) noexcept;
+  /// Gives the pieces of a split their ids by the LinearFaces rules and normalises both.
+  void assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va, Index root_b, Dart b,
+                    VertexId vb) noexcept;
+
+  std::vector<Index> dart_face_;  // per dart: face id (plain cycle), kInTree, or kNoIndex
+  std::vector<Index> left_, right_, parent_, size_;
+  std::vector<std::uint32_t> prio_;
+  std::vector<Index> root_face_;  // per dart: the face of the tree it is the root of
+  std::vector<Index> vertex_face_;
+  std::vector<FaceRecord> faces_;
+  std::vector<Index> free_faces_;
+  std::size_t live_faces_ = 0;
+  mutable CostCounters counters_;
+};
+
+/// The DLFL with balanced trees for every face.
+using BalancedFaces = TreeFaces<0>;
+/// Plain cycles up to 32 darts, trees above (threshold from bench/bench_faces.cpp).
+using HybridFaces = TreeFaces<32>;
+
+/// A hybrid with a tiny threshold, so that tests cross it all the time.
+using HybridFaces4 = TreeFaces<4>;
+
+extern template class TreeFaces<0>;
+extern template class TreeFaces<4>;
+extern template class TreeFaces<32>;
+
+}  // namespace topofuzz

@@ -1,0 +1,589 @@
+#include "topofuzz/kernel/tree_faces.hpp"
+
+#include <utility>
+
+#include "topofuzz/kernel/detail/reserve.hpp"
+
+namespace topofuzz {
+
+namespace {
+/// A fixed pseudo-random priority per dart id: deterministic trees, expected O(log s) depth.
+std::uint32_t priority_of(Index d) {
+  std::uint64_t x = d + 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return static_cast<std::uint32_t>(x ^ (x >> 31));
+}
+}  // namespace
+
+// ---- face records ---------------------------------------------------------------------
+
+template <Index T>
+void TreeFaces<T>::reserve_face() {
+  if (free_faces_.empty()) detail::reserve_more(faces_, 1);
+  if (free_faces_.capacity() < faces_.capacity()) free_faces_.reserve(faces_.capacity());
+}
+
+template <Index T>
+FaceId TreeFaces<T>::allocate_face() noexcept {
+  Index id;
+  if (!free_faces_.empty()) {
+    id = free_faces_.back();
+    free_faces_.pop_back();
+  } else {
+    id = static_cast<Index>(faces_.size());
+    faces_.emplace_back();
+  }
+  faces_[id] = FaceRecord{0, kNoIndex, true, false, false};
+  ++live_faces_;
+  return FaceId{id};
+}
+
+template <Index T>
+void TreeFaces<T>::free_face(FaceId f) noexcept {
+  if (!has_face(f)) return;
+  faces_[f.value] = FaceRecord{};
+  free_faces_.push_back(f.value);
+  --live_faces_;
+}
+
+template <Index T>
+void TreeFaces<T>::make_point_sphere(FaceId f, VertexId v) noexcept {
+  faces_[f.value].degree = 0;
+  faces_[f.value].rep = v.value;
+  faces_[f.value].point_sphere = true;
+  faces_[f.value].tree = false;
+  if (v.value < vertex_face_.size()) vertex_face_[v.value] = f.value;
+}
+
+template <Index T>
+void TreeFaces<T>::make_list(FaceId f, Dart rep, Index degree) noexcept {
+  faces_[f.value].degree = degree;
+  faces_[f.value].rep = rep.value;
+  faces_[f.value].point_sphere = false;
+  faces_[f.value].tree = false;
+}
+
+template <Index T>
+void TreeFaces<T>::make_tree(FaceId f, Index root) noexcept {
+  faces_[f.value].degree = sz(root);
+  faces_[f.value].rep = root;
+  faces_[f.value].point_sphere = false;
+  faces_[f.value].tree = true;
+  root_face_[root] = f.value;
+}
+
+// ---- the treap ------------------------------------------------------------------------
+
+template <Index T>
+void TreeFaces<T>::make_node(Index d) noexcept {
+  left_[d] = right_[d] = parent_[d] = kNil;
+  size_[d] = 1;
+  root_face_[d] = kNoIndex;
+}
+
+template <Index T>
+void TreeFaces<T>::pull(Index x) noexcept {
+  size_[x] = 1 + sz(left_[x]) + sz(right_[x]);
+  if (left_[x] != kNil) parent_[left_[x]] = x;
+  if (right_[x] != kNil) parent_[right_[x]] = x;
+}
+
+template <Index T>
+void TreeFaces<T>::split(Index t, Index k, Index& a, Index& b) noexcept {
+  if (t == kNil) {
+    a = b = kNil;
+    return;
+  }
+  ++counters_.tree_nodes_visited;
+  if (sz(left_[t]) < k) {
+    Index r1, r2;
+    split(right_[t], k - sz(left_[t]) - 1, r1, r2);
+    right_[t] = r1;
+    pull(t);
+    a = t;
+    b = r2;
+  } else {
+    Index l1, l2;
+    split(left_[t], k, l1, l2);
+    left_[t] = l2;
+    pull(t);
+    a = l1;
+    b = t;
+  }
+  if (a != kNil) parent_[a] = kNil;
+  if (b != kNil) parent_[b] = kNil;
+}
+
+template <Index T>
+Index TreeFaces<T>::join(Index a, Index b) noexcept {
+  if (a == kNil) return b;
+  if (b == kNil) return a;
+  ++counters_.tree_nodes_visited;
+  if (prio_[a] > prio_[b]) {
+    right_[a] = join(right_[a], b);
+    if (!TOPOFUZZ_MUTANT(33)) pull(a);
+    else if (right_[a] != kNil) parent_[right_[a]] = a;
+    parent_[a] = kNil;
+    return a;
+  }
+  left_[b] = join(a, left_[b]);
+  pull(b);
+  parent_[b] = kNil;
+  return b;
+}
+
+template <Index T>
+Index TreeFaces<T>::root_of(Index x) const noexcept {
+  Index guard = static_cast<Index>(parent_.size());
+  while (parent_[x] != kNil && guard-- > 0) {
+    x = parent_[x];
+    ++counters_.tree_nodes_visited;
+  }
+  return x;
+}
+
+template <Index T>
+Index TreeFaces<T>::position(Index x) const noexcept {
+  Index pos = sz(left_[x]);
+  Index guard = static_cast<Index>(parent_.size());
+  while (parent_[x] != kNil && guard-- > 0) {
+    const Index p = parent_[x];
+    if (right_[p] == x) pos += sz(left_[p]) + (TOPOFUZZ_MUTANT(31) ? 0 : 1);
+    x = p;
+    ++counters_.tree_nodes_visited;
+  }
+  return pos;
+}
+
+template <Index T>
+Index TreeFaces<T>::rotate_to_front(Index root, Index x) noexcept {
+  const Index pos = position(x);
+  if (pos == 0) return root;
+  Index a, b;
+  split(root, pos, a, b);
+  return join(b, a);
+}
+
+template <Index T>
+Index TreeFaces<T>::tree_of_run(const RotationSystem& rs, Dart first, Dart stop) noexcept {
+  Index root = kNil;
+  Index guard = rs.dart_id_bound();
+  Dart d = first;
+  do {
+    make_node(d.value);
+    root = join(root, d.value);
+    d = rs.phi(d);
+    ++counters_.darts_visited;
+  } while (d != stop && d.valid() && guard-- > 0);
+  return root;
+}
+
+// ---- queries --------------------------------------------------------------------------
+
+template <Index T>
+FaceId TreeFaces<T>::face_of(Dart d) const {
+  if (d.value >= dart_face_.size()) return FaceId{};
+  const Index label = dart_face_[d.value];
+  if (label != kInTree) return FaceId{label};
+  return FaceId{root_face_[root_of(d.value)]};
+}
+
+template <Index T>
+std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) const {
+  std::vector<Dart> out;
+  if (!has_face(f) || faces_[f.value].point_sphere) return out;
+  if (!faces_[f.value].tree) {
+    rs.for_each_dart_of_face(Dart{faces_[f.value].rep}, [&](Dart d) { out.push_back(d); });
+    return out;
+  }
+  // in-order walk with an explicit stack
+  std::vector<Index> stack;
+  Index x = faces_[f.value].rep;
+  while ((x != kNil || !stack.empty()) && out.size() <= parent_.size()) {
+    while (x != kNil) {
+      stack.push_back(x);
+      x = left_[x];
+    }
+    x = stack.back();
+    stack.pop_back();
+    out.push_back(Dart{x});
+    x = right_[x];
+  }
+  return out;
+}
+
+// ---- plain cycles (as LinearFaces) ----------------------------------------------------
+
+template <Index T>
+void TreeFaces<T>::relabel_run(const RotationSystem& rs, Dart first, Dart stop, FaceId f) noexcept {
+  Index guard = 0;
+  for (Dart d = first; d != stop && d.valid() && guard++ < rs.dart_id_bound(); d = rs.phi(d)) {
+    dart_face_[d.value] = f.value;
+    ++counters_.darts_visited;
+    ++counters_.darts_relabelled;
+  }
+}
+
+template <Index T>
+bool TreeFaces<T>::list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb,
+                              Index total) noexcept {
+  bool a_smaller;
+  Index small = 0;
+  if (!a.valid()) {
+    a_smaller = true;
+  } else if (!b.valid()) {
+    a_smaller = false;
+  } else {
+    Dart x = a, y = b;
+    for (;;) {
+      if (small > rs.dart_id_bound()) {
+        a_smaller = true;
+        break;
+      }
+      ++small;
+      x = rs.phi(x);
+      y = rs.phi(y);
+      counters_.darts_visited += 2;
+      if (x == a) {
+        a_smaller = true;
+        break;
+      }
+      if (y == b) {
+        a_smaller = false;
+        break;
+      }
+    }
+  }
+  const Dart small_dart = a_smaller ? a : b, large_dart = a_smaller ? b : a;
+  const VertexId small_vertex = a_smaller ? va : vb, large_vertex = a_smaller ? vb : va;
+  const FaceId fresh = allocate_face();
+  if (small_dart.valid()) {
+    dart_face_[small_dart.value] = fresh.value;
+    ++counters_.darts_relabelled;
+    relabel_run(rs, rs.phi(small_dart), small_dart, fresh);
+    make_list(fresh, small_dart, small);
+  } else {
+    make_point_sphere(fresh, small_vertex);
+  }
+  if (large_dart.valid())
+    make_list(old, large_dart, total - small);
+  else
+    make_point_sphere(old, large_vertex);
+  normalise(rs, fresh);
+  normalise(rs, old);
+  return !small_dart.valid() || !large_dart.valid();
+}
+
+template <Index T>
+Index TreeFaces<T>::tree_from_list(const RotationSystem& rs, FaceId f, Dart start) noexcept {
+  const Index root = tree_of_run(rs, start, start);
+  Index guard = rs.dart_id_bound();
+  Dart d = start;
+  do {
+    dart_face_[d.value] = kInTree;
+    d = rs.phi(d);
+  } while (d != start && d.valid() && guard-- > 0);
+  make_tree(f, root);
+  return root;
+}
+
+template <Index T>
+Index TreeFaces<T>::tree_starting_at(FaceId f, Dart start) noexcept {
+  const Index root = rotate_to_front(faces_[f.value].rep, start.value);
+  faces_[f.value].rep = root;
+  root_face_[root] = f.value;
+  return root;
+}
+
+template <Index T>
+void TreeFaces<T>::normalise(const RotationSystem& rs, FaceId f) noexcept {
+  if constexpr (T == 0) {
+    (void)rs;
+    (void)f;
+  } else {
+    if (!has_face(f) || faces_[f.value].point_sphere) return;
+    FaceRecord& r = faces_[f.value];
+    if (r.tree && r.degree <= T / 2) {  // flatten: label every dart, drop the tree
+      const std::vector<Dart> darts = boundary(rs, f);
+      root_face_[r.rep] = kNoIndex;
+      for (Dart d : darts) {
+        make_node(d.value);
+        dart_face_[d.value] = TOPOFUZZ_MUTANT(34) ? kInTree : f.value;
+      }
+      make_list(f, darts.front(), static_cast<Index>(darts.size()));
+    } else if (!r.tree && r.degree > T) {
+      tree_from_list(rs, f, Dart{r.rep});
+    }
+  }
+}
+
+template <Index T>
+void TreeFaces<T>::assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va,
+                                Index root_b, Dart b, VertexId vb) noexcept {
+  (void)a;
+  (void)b;
+  bool a_smaller = root_a == kNil ? true : root_b == kNil ? false : sz(root_a) <= sz(root_b);
+  if (TOPOFUZZ_MUTANT(32) && root_a != kNil && root_b != kNil) a_smaller = !a_smaller;
+  const FaceId fresh = allocate_face();
+  const FaceId id_a = a_smaller ? fresh : old, id_b = a_smaller ? old : fresh;
+  if (root_a == kNil) make_point_sphere(id_a, va); else make_tree(id_a, root_a);
+  if (root_b == kNil) make_point_sphere(id_b, vb); else make_tree(id_b, root_b);
+  normalise(rs, fresh);
+  normalise(rs, old);
+}
+
+// ---- rebuild and vertices -------------------------------------------------------------
+
+template <Index T>
+void TreeFaces<T>::rebuild(const RotationSystem& rs) {
+  *this = TreeFaces{};
+  const Index n = rs.dart_id_bound();
+  dart_face_.assign(n, kNoIndex);
+  left_.assign(n, kNil);
+  right_.assign(n, kNil);
+  parent_.assign(n, kNil);
+  size_.assign(n, 1);
+  root_face_.assign(n, kNoIndex);
+  prio_.resize(n);
+  for (Index d = 0; d < n; ++d) prio_[d] = priority_of(d);
+  vertex_face_.assign(rs.vertex_id_bound(), kNoIndex);
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.is_isolated(VertexId{v})) {
+      reserve_face();
+      make_point_sphere(allocate_face(), VertexId{v});
+    }
+  for (Index i = 0; i < n; ++i) {
+    const Dart start{i};
+    if (!rs.has_dart(start) || dart_face_[i] != kNoIndex) continue;
+    reserve_face();
+    const FaceId f = allocate_face();
+    Index degree = 0;
+    rs.for_each_dart_of_face(start, [&](Dart d) {
+      dart_face_[d.value] = f.value;
+      ++degree;
+    });
+    make_list(f, start, degree);
+    if (degree > T) tree_from_list(rs, f, start);
+  }
+}
+
+template <Index T>
+void TreeFaces<T>::prepare_vertex(const RotationSystem&) {
+  reserve_face();
+  detail::reserve_more(vertex_face_, 1);
+}
+
+template <Index T>
+void TreeFaces<T>::after_create_vertex(const RotationSystem&, VertexId v) noexcept {
+  vertex_face_.push_back(kNoIndex);
+  make_point_sphere(allocate_face(), v);
+}
+
+template <Index T>
+void TreeFaces<T>::before_delete_vertex(const RotationSystem&, VertexId v) noexcept {
+  free_face(FaceId{vertex_face_[v.value]});
+  vertex_face_[v.value] = kNoIndex;
+}
+
+// ---- INSERTEDGE -----------------------------------------------------------------------
+
+template <Index T>
+typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSystem& rs, Corner c1, Corner c2) {
+  InsertPlan plan{face_of(rs, c1), face_of(rs, c2), c1.is_vertex() ? Dart{} : rs.next(c1.dart()),
+                  c2.is_vertex() ? Dart{} : rs.next(c2.dart())};
+  for (auto* v : {&dart_face_, &left_, &right_, &parent_, &size_, &root_face_}) detail::reserve_more(*v, 2);
+  detail::reserve_more(prio_, 2);
+  if (plan.face1 == plan.face2) reserve_face();
+  return plan;
+}
+
+template <Index T>
+InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, InsertPlan& plan) noexcept {
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  for (Dart d : {plus, minus}) {
+    dart_face_.push_back(kNoIndex);
+    left_.push_back(kNil);
+    right_.push_back(kNil);
+    parent_.push_back(kNil);
+    size_.push_back(1);
+    root_face_.push_back(kNoIndex);
+    prio_.push_back(priority_of(d.value));
+  }
+  const FaceId f1 = plan.face1, f2 = plan.face2;
+  const bool had_point_sphere = is_point_sphere(f1) || is_point_sphere(f2);
+  vertex_face_[rs.origin(plus).value] = kNoIndex;
+  vertex_face_[rs.origin(minus).value] = kNoIndex;
+
+  if (f1 == f2) {  // a split
+    if (is_point_sphere(f1)) {  // a loop on a point-sphere: two 1-gons
+      dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
+      assign_split(rs, f1, plus.value, plus, {}, minus.value, minus, {});
+    } else if (faces_[f1.value].tree) {
+      // the boundary from n1 reads [n1 .. rev d2][n2 .. rev d1]; k+ closes the second part
+      const Index root = tree_starting_at(f1, plan.n1);
+      Index a, b;
+      split(root, position(plan.n2.value), a, b);
+      dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
+      if (TOPOFUZZ_MUTANT(29)) std::swap(a, b);
+      assign_split(rs, f1, join(b, plus.value), plus, {}, join(a, minus.value), minus, {});
+    } else {
+      dart_face_[plus.value] = dart_face_[minus.value] = f1.value;
+      list_split(rs, f1, plus, {}, minus, {}, static_cast<Index>(degree(f1) + 2));
+    }
+    return InsertCase::split_face;
+  }
+  // a merge: [n1 .. rev d1] k+ [n2 .. rev d2] k-
+  const Index d1 = faces_[f1.value].degree, d2 = faces_[f2.value].degree;
+  const bool keep1 = d1 >= d2;
+  const FaceId kept = keep1 ? f1 : f2, gone = keep1 ? f2 : f1;
+  const bool tree = faces_[f1.value].tree || faces_[f2.value].tree || d1 + d2 + 2 > T;
+  if (!tree) {
+    if (keep1)
+      relabel_run(rs, rs.phi(plus), minus, kept);
+    else
+      relabel_run(rs, rs.phi(minus), plus, kept);
+    dart_face_[plus.value] = dart_face_[minus.value] = kept.value;
+    free_face(gone);
+    make_list(kept, plus, d1 + d2 + 2);
+  } else {
+    auto part = [&](FaceId f, Dart first, Dart stop) -> Index {
+      if (is_point_sphere(f)) return kNil;
+      if (faces_[f.value].tree) return tree_starting_at(f, first);
+      const Index r = tree_of_run(rs, first, stop);
+      for (Dart d = first; d != stop; d = rs.phi(d)) dart_face_[d.value] = kInTree;
+      return r;
+    };
+    const Index t1 = part(f1, plan.n1, plus), t2 = part(f2, plan.n2, minus);
+    dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
+    for (FaceId f : {f1, f2})
+      if (faces_[f.value].tree) root_face_[faces_[f.value].rep] = kNoIndex;
+    const Index root = TOPOFUZZ_MUTANT(30) ? join(join(join(t2, plus.value), t1), minus.value)
+                                           : join(join(join(t1, plus.value), t2), minus.value);
+    free_face(gone);
+    make_tree(kept, root);
+    normalise(rs, kept);
+  }
+  return had_point_sphere ? InsertCase::join_components : InsertCase::merge_faces;
+}
+
+// ---- DELETEEDGE -----------------------------------------------------------------------
+
+template <Index T>
+typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSystem&, const DeleteContext& ctx) {
+  DeletePlan plan{face_of(Dart::plus(ctx.edge)), face_of(Dart::minus(ctx.edge)), FaceId{}, false, DeleteCase::unknown};
+  if (plan.face_plus == plan.face_minus) reserve_face();
+  return plan;
+}
+
+template <Index T>
+void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept {
+  const Dart plus = Dart::plus(ctx.edge), minus = Dart::minus(ctx.edge);
+  const FaceId fp = plan.face_plus, fm = plan.face_minus;
+  if (fp != fm) {
+    const Index dp = faces_[fp.value].degree, dm = faces_[fm.value].degree;
+    const bool keep_plus = dp >= dm;
+    plan.kept = keep_plus ? fp : fm;
+    const bool tree = faces_[fp.value].tree || faces_[fm.value].tree || dp + dm - 2 > T;
+    if (!tree) {  // as LinearFaces: relabel the smaller face while it is still its own orbit
+      const Dart start = keep_plus ? minus : plus;
+      dart_face_[start.value] = plan.kept.value;
+      ++counters_.darts_relabelled;
+      relabel_run(rs, rs.phi(start), start, plan.kept);
+      return;
+    }
+    // [k+][A] and [k-][B] become [A][B]
+    auto rest = [&](FaceId f, Dart first) -> Index {
+      Index r;
+      if (faces_[f.value].tree) {
+        root_face_[faces_[f.value].rep] = kNoIndex;
+        r = rotate_to_front(faces_[f.value].rep, first.value);
+      } else {
+        r = tree_of_run(rs, first, first);
+        rs.for_each_dart_of_face(first, [&](Dart d) { dart_face_[d.value] = kInTree; });
+      }
+      Index head, tail;
+      split(r, 1, head, tail);
+      return tail;
+    };
+    const Index a = rest(fp, plus), b = rest(fm, minus);
+    const Index merged = join(a, b);
+    free_face(plan.kept == fp ? fm : fp);
+    if (merged == kNil)
+      make_point_sphere(plan.kept, rs.corner_vertex(ctx.left_plus));
+    else
+      make_tree(plan.kept, merged);
+    plan.done = true;
+    plan.kind = DeleteCase::merge_faces;
+    return;
+  }
+  if (!faces_[fp.value].tree) return;  // a plain cycle splits after the change
+  // [k+][A][k-][B]: cut into A and B now; which is which is decided after the change
+  root_face_[faces_[fp.value].rep] = kNoIndex;
+  const Index root = rotate_to_front(faces_[fp.value].rep, plus.value);
+  Index head, rest, a, rest2, head2, b;
+  split(root, 1, head, rest);
+  split(rest, position(minus.value), a, rest2);
+  split(rest2, 1, head2, b);
+  // park the two pieces' roots in the edge's own nodes until after_delete
+  left_[plus.value] = a;
+  right_[plus.value] = b;
+  plan.done = true;
+}
+
+template <Index T>
+DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept {
+  const Dart plus = Dart::plus(ctx.edge), minus = Dart::minus(ctx.edge);
+  const auto seed = [&](Corner c) { return c.is_vertex() ? Dart{} : rs.next(c.dart()); };
+  const Dart a = seed(ctx.left_plus), b = seed(ctx.left_minus);
+  const FaceId fp = plan.face_plus, fm = plan.face_minus;
+  DeleteCase kind = plan.kind;
+  if (fp != fm) {
+    if (!plan.done) {  // plain cycles, as LinearFaces
+      const Index total = faces_[fp.value].degree + faces_[fm.value].degree - 2;
+      free_face(plan.kept == fp ? fm : fp);
+      if (total == 0)
+        make_point_sphere(plan.kept, rs.corner_vertex(ctx.left_plus));
+      else
+        make_list(plan.kept, a.valid() ? a : b, total);
+    }
+    kind = DeleteCase::merge_faces;
+    normalise(rs, plan.kept);
+  } else if (plan.done) {  // a tree cut in before_delete
+    const Index p = left_[plus.value], q = right_[plus.value];
+    // piece of seed a: found by a root lookup
+    Index side_a, side_b;
+    if (a.valid()) {
+      side_a = root_of(a.value) == p ? p : q;
+    } else if (b.valid()) {
+      side_a = root_of(b.value) == p ? q : p;
+    } else {
+      side_a = p;
+    }
+    side_b = side_a == p ? q : p;
+    assign_split(rs, fp, side_a, a, ctx.left_plus.vertex(), side_b, b, ctx.left_minus.vertex());
+    kind = side_a == kNil || side_b == kNil ? DeleteCase::split_component : DeleteCase::split_face;
+  } else {
+    const bool point_sphere = list_split(rs, fp, a, ctx.left_plus.vertex(), b, ctx.left_minus.vertex(),
+                                         faces_[fp.value].degree - 2);
+    kind = point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
+  }
+  for (Dart d : {plus, minus}) {
+    make_node(d.value);
+    dart_face_[d.value] = kNoIndex;
+  }
+  return kind;
+}
+
+template <Index T>
+bool TreeFaces<T>::operator==(const TreeFaces& o) const {
+  return dart_face_ == o.dart_face_ && left_ == o.left_ && right_ == o.right_ && parent_ == o.parent_ &&
+         size_ == o.size_ && prio_ == o.prio_ && root_face_ == o.root_face_ && vertex_face_ == o.vertex_face_ &&
+         faces_ == o.faces_ && free_faces_ == o.free_faces_ && live_faces_ == o.live_faces_;
+}
+
+template class TreeFaces<0>;
+template class TreeFaces<4>;
+template class TreeFaces<32>;
+
+}  // namespace topofuzz
