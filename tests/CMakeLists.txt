@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(topofuzz_tests
   test_campaign.cpp
+  test_complexity.cpp
   test_errors.cpp
   test_formats.cpp
   test_kernel.cpp
@@ -18,6 +19,7 @@ add_executable(topofuzz_tests
 target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz
                       rapidcheck_gtest rapidcheck GTest::gtest GTest::gtest_main topofuzz_warnings)
 target_compile_definitions(topofuzz_tests PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(topofuzz_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # bench/fixtures.hpp
 if(TOPOFUZZ_BUILD_ADAPTERS)
   target_sources(topofuzz_tests PRIVATE test_diff.cpp)
   target_link_libraries(topofuzz_tests PRIVATE topofuzz::diff topofuzz::cgal topofuzz::openmesh)

@@ -131,9 +131,9 @@ TEST(DiffCompare, EachKindOfDifferenceIsNamed) {
     if (rs.edge_count() < 3) continue;
     HalfEdgeView v = reference_view(rs);
     // a vertex map that is off
-    HalfEdgeView wrong_map = v;
-    std::swap(wrong_map.vertex_index[0], wrong_map.vertex_index[1]);
     if (rs.vertex_count() >= 2) {
+      HalfEdgeView wrong_map = v;
+      std::swap(wrong_map.vertex_index[0], wrong_map.vertex_index[1]);
       const auto mm = compare(rs, wrong_map);
       ASSERT_TRUE(mm) << name;
       EXPECT_EQ(mm->check, "mapping") << name;

@@ -260,6 +260,11 @@ class CgalAdapter final : public diff::Adapter {
     return v;
   }
   std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
+  std::optional<diff::LibraryVerdict> verdict(const std::string& check) const override {
+    if (check == "CGAL::is_valid_polygon_mesh") return diff::LibraryVerdict{check, CGAL::is_valid_polygon_mesh(m_, false), {}};
+    if (check == "Surface_mesh::is_valid") return diff::LibraryVerdict{check, m_.is_valid(false), {}};
+    return diff::Adapter::verdict(check);
+  }
   diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
     SM m;
     std::vector<H> hs;

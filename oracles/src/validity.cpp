@@ -18,7 +18,56 @@ bool in_range(int i, std::size_t n) { return i >= 0 && sz(i) < n; }
 
 // ---- the kernel's arrays ----------------------------------------------------------------
 
+namespace {
+
+/// Every rule of check_rotation_system in two tight passes over the raw arrays; false at the
+/// first violation (the detailed pass then names it). About 3x faster than the named pass.
+bool rotation_system_holds(const RotationSystem& rs) {
+  const std::vector<Index>& next = rs.raw_next();
+  const std::vector<Index>& prev = rs.raw_prev();
+  const std::vector<Index>& origin = rs.raw_origin();
+  const std::vector<Index>& first = rs.raw_first();
+  const std::vector<Index>& valence = rs.raw_valence();
+  const std::size_t n = next.size(), nv = first.size();
+  constexpr Index kDead = 0xFFFFFFFEu;
+  std::vector<Index> seen(nv, 0);  // darts counted per vertex
+  std::size_t live = 0;
+  for (std::size_t d = 0; d < n; ++d) {
+    const Index o = origin[d];
+    if ((o == kNoIndex) != (origin[d ^ 1] == kNoIndex)) return false;
+    if (o == kNoIndex) continue;
+    const Index x = next[d];
+    if (o >= nv || first[o] == kDead || x >= n || prev[x] != d || origin[x] != o) return false;
+    ++seen[o];
+    ++live;
+  }
+  if (live != rs.dart_count()) return false;
+  std::size_t vertices = 0, isolated = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Index f = first[v];
+    if (f == kDead) continue;
+    ++vertices;
+    if (valence[v] != seen[v]) return false;
+    if (f == kNoIndex) {
+      ++isolated;
+      if (seen[v] != 0) return false;
+      continue;
+    }
+    if (f >= n || origin[f] != v) return false;
+    Index cycle = 0, d = f;  // the rotation from the first dart must hold every dart of v
+    do {
+      d = next[d];
+      ++cycle;
+    } while (d != f && cycle <= seen[v]);
+    if (cycle != seen[v]) return false;
+  }
+  return vertices == rs.vertex_count() && isolated == rs.isolated_vertex_count();
+}
+
+}  // namespace
+
 Verdict check_rotation_system(const RotationSystem& rs) {
+  if (rotation_system_holds(rs)) return std::nullopt;
   auto fail = [](const char* rule, std::string msg) {
     return Violation{"rotation_system", rule, std::move(msg)};
   };

@@ -116,6 +116,13 @@ class Adapter {
   [[nodiscard]] virtual HalfEdgeView view() const = 0;
   /// The library's own validity checkers on the current state (empty if it has none).
   [[nodiscard]] virtual std::vector<LibraryVerdict> verdicts() const { return {}; }
+  /// One of the library's checkers by name (benchmarks time a single checker); the default
+  /// runs them all and picks it.
+  [[nodiscard]] virtual std::optional<LibraryVerdict> verdict(const std::string& check) const {
+    for (LibraryVerdict& v : verdicts())
+      if (v.check == check) return v;
+    return std::nullopt;
+  }
   /// Makes the library hold `raw` (which may be corrupt) and runs its checkers. May crash or
   /// hang on a corrupt structure: the engine calls it in a forked worker.
   [[nodiscard]] virtual RawJudgement judge(const HalfEdgeView& raw) const {

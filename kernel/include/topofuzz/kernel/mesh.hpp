@@ -110,6 +110,11 @@ class Mesh {
     faces_.reset_counters();
   }
 
+  /// Zeroes the cost counters if the policy keeps any (a no-op otherwise).
+  void reset_cost_counters_if_any() {
+    if constexpr (requires(Faces f) { f.reset_counters(); }) faces_.reset_counters();
+  }
+
   /// Bit-for-bit equality of the whole state.
   bool operator==(const Mesh&) const = default;
 

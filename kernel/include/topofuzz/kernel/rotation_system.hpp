@@ -123,6 +123,15 @@ class RotationSystem {
   /// 0 for a dead dart.
   [[nodiscard]] std::size_t face_degree_by_tracing(Dart d) const;
 
+  // ---- the raw arrays, read-only, for validators that must be fast ---------------------
+  /// Per dart id: rotation successor, predecessor, origin (kNoIndex for a deleted edge).
+  [[nodiscard]] const std::vector<Index>& raw_next() const { return next_; }
+  [[nodiscard]] const std::vector<Index>& raw_prev() const { return prev_; }
+  [[nodiscard]] const std::vector<Index>& raw_origin() const { return origin_; }
+  /// Per vertex id: a dart leaving it, kNoIndex when isolated, 0xFFFFFFFE when deleted.
+  [[nodiscard]] const std::vector<Index>& raw_first() const { return first_; }
+  [[nodiscard]] const std::vector<Index>& raw_valence() const { return valence_; }
+
   /// Bit-for-bit equality of the whole state, including dead ids.
   bool operator==(const RotationSystem&) const = default;
 

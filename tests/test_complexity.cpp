@@ -1,0 +1,123 @@
+// The complexity gate: the book's Theorems 6.2.1 and 6.3.1 on deterministic cost counters
+// (darts and tree nodes a policy steps over), never on time. One chord (or handle) is
+// inserted and deleted on a two-sided s-gon for s = 2^4 … 2^16, and the counters are fitted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fixtures.hpp"
+
+namespace topofuzz {
+namespace {
+
+/// Visits per operator of one insert + delete pair, between corners chosen by `corners`.
+template <class P, class Corners>
+double visits(Index s, Corners corners) {
+  Mesh<P> m{bench::two_sided_polygon(s)};
+  const auto [c1, c2] = corners(m.rotations());
+  m.reset_cost_counters_if_any();
+  const InsertResult r = m.insert_edge(c1, c2);
+  m.delete_edge(r.edge);
+  if constexpr (requires { m.faces().counters(); }) {
+    const CostCounters& c = m.faces().counters();
+    return static_cast<double>(c.darts_visited + c.tree_nodes_visited) / 2.0;
+  } else {
+    return 0.0;
+  }
+}
+
+/// Least-squares slope of log(y) against log(s): 1 for linear growth, 0 for flat.
+double loglog_slope(const std::vector<double>& s, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) mx += std::log(s[i]), my += std::log(y[i]);
+  mx /= static_cast<double>(s.size());
+  my /= static_cast<double>(s.size());
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    num += (std::log(s[i]) - mx) * (std::log(y[i]) - my);
+    den += (std::log(s[i]) - mx) * (std::log(s[i]) - mx);
+  }
+  return num / den;
+}
+
+/// Least-squares fit y = a + b log2(s); returns the largest relative residual.
+double log_fit_residual(const std::vector<double>& s, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) mx += std::log2(s[i]), my += y[i];
+  mx /= static_cast<double>(s.size());
+  my /= static_cast<double>(s.size());
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    num += (std::log2(s[i]) - mx) * (y[i] - my);
+    den += (std::log2(s[i]) - mx) * (std::log2(s[i]) - mx);
+  }
+  const double b = num / den, a = my - b * mx;
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, std::abs(y[i] - (a + b * std::log2(s[i]))) / y[i]);
+  return worst;
+}
+
+struct Sweep {
+  std::vector<double> s, y;
+};
+
+template <class P, class Corners>
+Sweep sweep(Corners corners, int from = 4, int to = 16) {
+  Sweep w;
+  for (int k = from; k <= to; ++k) {
+    w.s.push_back(std::ldexp(1.0, k));
+    w.y.push_back(visits<P>(Index{1} << k, corners));
+  }
+  return w;
+}
+
+const auto chord = [](const RotationSystem& rs) { return bench::chord_corners(rs); };
+const auto handle = [](const RotationSystem& rs) { return bench::handle_corners(rs); };
+/// A chord that cuts off 8 darts, whatever s is: min(s1, s2) stays 8.
+const auto short_chord = [](const RotationSystem& rs) {
+  const Dart x = Dart::plus(EdgeId{0});
+  Dart y = x;
+  for (int k = 0; k < 8; ++k) y = rs.phi(y);
+  return std::pair{bench::corner_before(rs, x), bench::corner_before(rs, y)};
+};
+
+TEST(ComplexityGate, ImplicitPolicyWalksNoFace) {
+  for (const Sweep& w : {sweep<ImplicitFaces>(chord), sweep<ImplicitFaces>(handle)})
+    for (double y : w.y) EXPECT_EQ(y, 0.0);
+}
+
+TEST(ComplexityGate, LinearPolicyGrowsLikeMinOfTheSides) {
+  const Sweep half = sweep<LinearFaces>(chord);  // min(s1, s2) = s/2 + 1
+  const double slope = loglog_slope(half.s, half.y);
+  EXPECT_GT(slope, 0.9);
+  EXPECT_LT(slope, 1.1);
+  const Sweep small = sweep<LinearFaces>(short_chord);  // min(s1, s2) = 9 for every s
+  EXPECT_LT(std::abs(loglog_slope(small.s, small.y)), 0.05);
+  for (double y : small.y) EXPECT_LE(y, 40.0);
+  const Sweep merge = sweep<LinearFaces>(handle);  // relabels a whole s-gon
+  EXPECT_GT(loglog_slope(merge.s, merge.y), 0.9);
+}
+
+TEST(ComplexityGate, BalancedPolicyGrowsLikeLogS) {
+  for (const Sweep& w : {sweep<BalancedFaces>(chord), sweep<BalancedFaces>(handle)}) {
+    const double slope = loglog_slope(w.s, w.y);
+    EXPECT_LT(slope, 0.45) << "grows like a power of s, not like log s";
+    EXPECT_GT(w.y.back(), w.y.front()) << "a tree operation must cost something";
+    // y = a + b log2 s within 35% at every point (treap depths vary with the priorities)
+    EXPECT_LT(log_fit_residual(w.s, w.y), 0.35);
+    // from 2^10 to 2^16 a linear cost grows 64x; log s grows 1.6x
+    EXPECT_LT(w.y.back() / w.y[6], 2.5);
+  }
+}
+
+TEST(ComplexityGate, HybridPolicyIsLinearBelowItsThresholdAndLogarithmicAbove) {
+  const Sweep below = sweep<HybridFaces>(chord, 2, 4);  // faces of at most 16 + 1 darts
+  const Sweep linear = sweep<LinearFaces>(chord, 2, 4);
+  EXPECT_EQ(below.y, linear.y);  // plain cycles: the very same work as LinearFaces
+  const Sweep above = sweep<HybridFaces>(chord, 8, 16);
+  EXPECT_LT(loglog_slope(above.s, above.y), 0.45);
+}
+
+}  // namespace
+}  // namespace topofuzz
