@@ -2,7 +2,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(topofuzz main.cpp check.cpp convert.cpp demo.cpp diff.cpp fuzz.cpp load.cpp mutants.cpp replay.cpp)
+add_executable(topofuzz main.cpp bench.cpp check.cpp convert.cpp demo.cpp diff.cpp fuzz.cpp load.cpp mutants.cpp replay.cpp)
 target_link_libraries(topofuzz PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz topofuzz::diff CLI11::CLI11
                       fmt::fmt nlohmann_json::nlohmann_json
                       topofuzz_warnings)
@@ -10,3 +10,4 @@ if(TOPOFUZZ_BUILD_ADAPTERS)
   target_link_libraries(topofuzz PRIVATE topofuzz::cgal topofuzz::openmesh)
   target_compile_definitions(topofuzz PRIVATE TOPOFUZZ_HAVE_ADAPTERS=1)
 endif()
+target_compile_definitions(topofuzz PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

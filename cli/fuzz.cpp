@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
+#include <nlohmann/json.hpp>
 
 namespace topofuzz::cli {
 
@@ -18,6 +19,7 @@ struct FuzzOptions {
   gen::CampaignOptions campaign;
   std::string mix = "V:2,X:1,E:6,D:3";
   std::string out = "fuzz-findings";
+  std::string stats;
   bool keep_going = false;
 };
 
@@ -70,6 +72,17 @@ int run_fuzz(FuzzOptions& o) {
     std::cerr << (tty ? "\r" : "") << line << (final ? "\n" : "") << std::flush;
   };
   const auto r = gen::run_campaign(o.campaign, progress);
+  if (!o.stats.empty()) {
+    std::ofstream(o.stats) << nlohmann::json{{"seed", o.campaign.seed},
+                                             {"policies", o.campaign.policies},
+                                             {"operators", r.operators},
+                                             {"sequences", r.sequences},
+                                             {"seconds", r.seconds},
+                                             {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
+                                             {"failures", r.failures}}
+                                  .dump(2)
+                           << "\n";
+  }
   if (r.findings.empty()) {
     fmt::print("fuzz: seed {}, policies {}: {} operators in {} sequences, every oracle held\n", o.campaign.seed,
                fmt::format("{}", fmt::join(o.campaign.policies, ",")), r.operators, r.sequences);
@@ -102,6 +115,7 @@ void add_fuzz(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-edges", o->campaign.max_edges, "edge limit")->capture_default_str();
   cmd->add_option("--length", o->campaign.sequence_length, "statements per sequence")->capture_default_str();
   cmd->add_option("-o,--out", o->out, "folder for reproducers")->capture_default_str();
+  cmd->add_option("--stats", o->stats, "write the campaign's statistics as JSON to this file");
   cmd->add_flag("--keep-going", o->keep_going, "do not stop at the first failure");
   cmd->footer("Exit status: 0 no finding, 1 a finding (its reproducer is written and printed), 2 usage error.");
   cmd->callback([o, &exit_code] { exit_code = run_fuzz(*o); });

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   topofuzz::cli::add_fuzz(app, exit_code);
   topofuzz::cli::add_mutants(app, exit_code);
   topofuzz::cli::add_diff(app, exit_code);
+  topofuzz::cli::add_bench(app, exit_code);
   topofuzz::cli::add_demo(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -7,7 +7,7 @@ packages=(
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libcgal-dev libcgal-demo libopenmesh-dev
-  afl++ gcovr python3-matplotlib
+  afl++ gcovr python3-matplotlib chromium
 )
 
 missing=()

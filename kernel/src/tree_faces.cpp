@@ -70,23 +70,23 @@ void TreeFaces<T>::make_tree(FaceId f, Index root) noexcept {
   faces_[f.value].rep = root;
   faces_[f.value].point_sphere = false;
   faces_[f.value].tree = true;
-  root_face_[root] = f.value;
+  nodes_[root].root_face = f.value;
 }
 
 // ---- the treap ------------------------------------------------------------------------
 
 template <Index T>
 void TreeFaces<T>::make_node(Index d) noexcept {
-  left_[d] = right_[d] = parent_[d] = kNil;
-  size_[d] = 1;
-  root_face_[d] = kNoIndex;
+  nodes_[d].left = nodes_[d].right = nodes_[d].parent = kNil;
+  nodes_[d].size = 1;
+  nodes_[d].root_face = kNoIndex;
 }
 
 template <Index T>
 void TreeFaces<T>::pull(Index x) noexcept {
-  size_[x] = 1 + sz(left_[x]) + sz(right_[x]);
-  if (left_[x] != kNil) parent_[left_[x]] = x;
-  if (right_[x] != kNil) parent_[right_[x]] = x;
+  nodes_[x].size = 1 + sz(nodes_[x].left) + sz(nodes_[x].right);
+  if (nodes_[x].left != kNil) nodes_[nodes_[x].left].parent = x;
+  if (nodes_[x].right != kNil) nodes_[nodes_[x].right].parent = x;
 }
 
 template <Index T>
@@ -96,23 +96,23 @@ void TreeFaces<T>::split(Index t, Index k, Index& a, Index& b) noexcept {
     return;
   }
   ++counters_.tree_nodes_visited;
-  if (sz(left_[t]) < k) {
+  if (sz(nodes_[t].left) < k) {
     Index r1, r2;
-    split(right_[t], k - sz(left_[t]) - 1, r1, r2);
-    right_[t] = r1;
+    split(nodes_[t].right, k - sz(nodes_[t].left) - 1, r1, r2);
+    nodes_[t].right = r1;
     pull(t);
     a = t;
     b = r2;
   } else {
     Index l1, l2;
-    split(left_[t], k, l1, l2);
-    left_[t] = l2;
+    split(nodes_[t].left, k, l1, l2);
+    nodes_[t].left = l2;
     pull(t);
     a = l1;
     b = t;
   }
-  if (a != kNil) parent_[a] = kNil;
-  if (b != kNil) parent_[b] = kNil;
+  if (a != kNil) nodes_[a].parent = kNil;
+  if (b != kNil) nodes_[b].parent = kNil;
 }
 
 template <Index T>
@@ -120,24 +120,24 @@ Index TreeFaces<T>::join(Index a, Index b) noexcept {
   if (a == kNil) return b;
   if (b == kNil) return a;
   ++counters_.tree_nodes_visited;
-  if (prio_[a] > prio_[b]) {
-    right_[a] = join(right_[a], b);
+  if (nodes_[a].prio > nodes_[b].prio) {
+    nodes_[a].right = join(nodes_[a].right, b);
     if (!TOPOFUZZ_MUTANT(33)) pull(a);
-    else if (right_[a] != kNil) parent_[right_[a]] = a;
-    parent_[a] = kNil;
+    else if (nodes_[a].right != kNil) nodes_[nodes_[a].right].parent = a;
+    nodes_[a].parent = kNil;
     return a;
   }
-  left_[b] = join(a, left_[b]);
+  nodes_[b].left = join(a, nodes_[b].left);
   pull(b);
-  parent_[b] = kNil;
+  nodes_[b].parent = kNil;
   return b;
 }
 
 template <Index T>
 Index TreeFaces<T>::root_of(Index x) const noexcept {
-  Index guard = static_cast<Index>(parent_.size());
-  while (parent_[x] != kNil && guard-- > 0) {
-    x = parent_[x];
+  Index guard = static_cast<Index>(nodes_.size());
+  while (nodes_[x].parent != kNil && guard-- > 0) {
+    x = nodes_[x].parent;
     ++counters_.tree_nodes_visited;
   }
   return x;
@@ -145,11 +145,11 @@ Index TreeFaces<T>::root_of(Index x) const noexcept {
 
 template <Index T>
 Index TreeFaces<T>::position(Index x) const noexcept {
-  Index pos = sz(left_[x]);
-  Index guard = static_cast<Index>(parent_.size());
-  while (parent_[x] != kNil && guard-- > 0) {
-    const Index p = parent_[x];
-    if (right_[p] == x) pos += sz(left_[p]) + (TOPOFUZZ_MUTANT(31) ? 0 : 1);
+  Index pos = sz(nodes_[x].left);
+  Index guard = static_cast<Index>(nodes_.size());
+  while (nodes_[x].parent != kNil && guard-- > 0) {
+    const Index p = nodes_[x].parent;
+    if (nodes_[p].right == x) pos += sz(nodes_[p].left) + (TOPOFUZZ_MUTANT(31) ? 0 : 1);
     x = p;
     ++counters_.tree_nodes_visited;
   }
@@ -186,7 +186,7 @@ FaceId TreeFaces<T>::face_of(Dart d) const {
   if (d.value >= dart_face_.size()) return FaceId{};
   const Index label = dart_face_[d.value];
   if (label != kInTree) return FaceId{label};
-  return FaceId{root_face_[root_of(d.value)]};
+  return FaceId{nodes_[root_of(d.value)].root_face};
 }
 
 template <Index T>
@@ -200,15 +200,15 @@ std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) con
   // in-order walk with an explicit stack
   std::vector<Index> stack;
   Index x = faces_[f.value].rep;
-  while ((x != kNil || !stack.empty()) && out.size() <= parent_.size()) {
+  while ((x != kNil || !stack.empty()) && out.size() <= nodes_.size()) {
     while (x != kNil) {
       stack.push_back(x);
-      x = left_[x];
+      x = nodes_[x].left;
     }
     x = stack.back();
     stack.pop_back();
     out.push_back(Dart{x});
-    x = right_[x];
+    x = nodes_[x].right;
   }
   return out;
 }
@@ -292,7 +292,7 @@ template <Index T>
 Index TreeFaces<T>::tree_starting_at(FaceId f, Dart start) noexcept {
   const Index root = rotate_to_front(faces_[f.value].rep, start.value);
   faces_[f.value].rep = root;
-  root_face_[root] = f.value;
+  nodes_[root].root_face = f.value;
   return root;
 }
 
@@ -306,7 +306,7 @@ void TreeFaces<T>::normalise(const RotationSystem& rs, FaceId f) noexcept {
     FaceRecord& r = faces_[f.value];
     if (r.tree && r.degree <= T / 2) {  // flatten: label every dart, drop the tree
       const std::vector<Dart> darts = boundary(rs, f);
-      root_face_[r.rep] = kNoIndex;
+      nodes_[r.rep].root_face = kNoIndex;
       for (Dart d : darts) {
         make_node(d.value);
         dart_face_[d.value] = TOPOFUZZ_MUTANT(34) ? kInTree : f.value;
@@ -340,13 +340,8 @@ void TreeFaces<T>::rebuild(const RotationSystem& rs) {
   *this = TreeFaces{};
   const Index n = rs.dart_id_bound();
   dart_face_.assign(n, kNoIndex);
-  left_.assign(n, kNil);
-  right_.assign(n, kNil);
-  parent_.assign(n, kNil);
-  size_.assign(n, 1);
-  root_face_.assign(n, kNoIndex);
-  prio_.resize(n);
-  for (Index d = 0; d < n; ++d) prio_[d] = priority_of(d);
+  nodes_.assign(n, Node{});
+  for (Index d = 0; d < n; ++d) nodes_[d].prio = priority_of(d);
   vertex_face_.assign(rs.vertex_id_bound(), kNoIndex);
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
     if (rs.is_isolated(VertexId{v})) {
@@ -392,8 +387,8 @@ template <Index T>
 typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSystem& rs, Corner c1, Corner c2) {
   InsertPlan plan{face_of(rs, c1), face_of(rs, c2), c1.is_vertex() ? Dart{} : rs.next(c1.dart()),
                   c2.is_vertex() ? Dart{} : rs.next(c2.dart())};
-  for (auto* v : {&dart_face_, &left_, &right_, &parent_, &size_, &root_face_}) detail::reserve_more(*v, 2);
-  detail::reserve_more(prio_, 2);
+  detail::reserve_more(dart_face_, 2);
+  detail::reserve_more(nodes_, 2);
   if (plan.face1 == plan.face2) reserve_face();
   return plan;
 }
@@ -403,12 +398,8 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, Insert
   const Dart plus = Dart::plus(e), minus = Dart::minus(e);
   for (Dart d : {plus, minus}) {
     dart_face_.push_back(kNoIndex);
-    left_.push_back(kNil);
-    right_.push_back(kNil);
-    parent_.push_back(kNil);
-    size_.push_back(1);
-    root_face_.push_back(kNoIndex);
-    prio_.push_back(priority_of(d.value));
+    nodes_.push_back(Node{});
+    nodes_.back().prio = priority_of(d.value);
   }
   const FaceId f1 = plan.face1, f2 = plan.face2;
   const bool had_point_sphere = is_point_sphere(f1) || is_point_sphere(f2);
@@ -457,7 +448,7 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, Insert
     const Index t1 = part(f1, plan.n1, plus), t2 = part(f2, plan.n2, minus);
     dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
     for (FaceId f : {f1, f2})
-      if (faces_[f.value].tree) root_face_[faces_[f.value].rep] = kNoIndex;
+      if (faces_[f.value].tree) nodes_[faces_[f.value].rep].root_face = kNoIndex;
     const Index root = TOPOFUZZ_MUTANT(30) ? join(join(join(t2, plus.value), t1), minus.value)
                                            : join(join(join(t1, plus.value), t2), minus.value);
     free_face(gone);
@@ -496,7 +487,7 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
     auto rest = [&](FaceId f, Dart first) -> Index {
       Index r;
       if (faces_[f.value].tree) {
-        root_face_[faces_[f.value].rep] = kNoIndex;
+        nodes_[faces_[f.value].rep].root_face = kNoIndex;
         r = rotate_to_front(faces_[f.value].rep, first.value);
       } else {
         r = tree_of_run(rs, first, first);
@@ -519,15 +510,15 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
   }
   if (!faces_[fp.value].tree) return;  // a plain cycle splits after the change
   // [k+][A][k-][B]: cut into A and B now; which is which is decided after the change
-  root_face_[faces_[fp.value].rep] = kNoIndex;
+  nodes_[faces_[fp.value].rep].root_face = kNoIndex;
   const Index root = rotate_to_front(faces_[fp.value].rep, plus.value);
   Index head, rest, a, rest2, head2, b;
   split(root, 1, head, rest);
   split(rest, position(minus.value), a, rest2);
   split(rest2, 1, head2, b);
   // park the two pieces' roots in the edge's own nodes until after_delete
-  left_[plus.value] = a;
-  right_[plus.value] = b;
+  nodes_[plus.value].left = a;
+  nodes_[plus.value].right = b;
   plan.done = true;
 }
 
@@ -550,7 +541,7 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     kind = DeleteCase::merge_faces;
     normalise(rs, plan.kept);
   } else if (plan.done) {  // a tree cut in before_delete
-    const Index p = left_[plus.value], q = right_[plus.value];
+    const Index p = nodes_[plus.value].left, q = nodes_[plus.value].right;
     // piece of seed a: found by a root lookup
     Index side_a, side_b;
     if (a.valid()) {
@@ -577,8 +568,7 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
 
 template <Index T>
 bool TreeFaces<T>::operator==(const TreeFaces& o) const {
-  return dart_face_ == o.dart_face_ && left_ == o.left_ && right_ == o.right_ && parent_ == o.parent_ &&
-         size_ == o.size_ && prio_ == o.prio_ && root_face_ == o.root_face_ && vertex_face_ == o.vertex_face_ &&
+  return dart_face_ == o.dart_face_ && nodes_ == o.nodes_ && vertex_face_ == o.vertex_face_ &&
          faces_ == o.faces_ && free_faces_ == o.free_faces_ && live_faces_ == o.live_faces_;
 }
 

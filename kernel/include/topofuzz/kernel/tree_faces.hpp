@@ -105,7 +105,7 @@ class TreeFaces {
   void make_tree(FaceId f, Index root) noexcept;
 
   // the treap (nodes are dart ids)
-  [[nodiscard]] Index sz(Index x) const { return x == kNil ? 0 : size_[x]; }
+  [[nodiscard]] Index sz(Index x) const { return x == kNil ? 0 : nodes_[x].size; }
   void pull(Index x) noexcept;
   void split(Index t, Index k, Index& a, Index& b) noexcept;  // first k nodes into a
   Index join(Index a, Index b) noexcept;
@@ -129,10 +129,15 @@ class TreeFaces {
   void assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va, Index root_b, Dart b,
                     VertexId vb) noexcept;
 
+  /// A tree node per dart, in one array (one allocation, one cache line).
+  struct Node {
+    Index left = kNoIndex, right = kNoIndex, parent = kNoIndex, size = 1;
+    Index root_face = kNoIndex;  // at a root: the face the tree holds
+    std::uint32_t prio = 0;
+    bool operator==(const Node&) const = default;
+  };
   std::vector<Index> dart_face_;  // per dart: face id (plain cycle), kInTree, or kNoIndex
-  std::vector<Index> left_, right_, parent_, size_;
-  std::vector<std::uint32_t> prio_;
-  std::vector<Index> root_face_;  // per dart: the face of the tree it is the root of
+  std::vector<Node> nodes_;       // per dart
   std::vector<Index> vertex_face_;
   std::vector<FaceRecord> faces_;
   std::vector<Index> free_faces_;
