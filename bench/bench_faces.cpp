@@ -64,6 +64,9 @@ void pair_on_policy(benchmark::State& state, bool handle) {
   const Index s = static_cast<Index>(state.range(0));
   Mesh<P> m{bench::two_sided_polygon(s)};
   const auto [c1, c2] = handle ? bench::handle_corners(m.rotations()) : bench::chord_corners(m.rotations());
+  // A first pair outside the timing: the bulk-built arrays are full, and their one
+  // reallocation (ids are never reused, so every insert appends two darts) is not an operator cost.
+  m.delete_edge(m.insert_edge(c1, c2).edge);
   m.reset_cost_counters_if_any();
   for (auto _ : state) {
     const InsertResult r = m.insert_edge(c1, c2);
@@ -80,6 +83,8 @@ void pair_on_peer(benchmark::State& state, const diff::AdapterFactory& make, boo
   a->load(rs);
   const auto [c1, c2] = handle ? bench::handle_corners(rs) : bench::chord_corners(rs);
   Index next = rs.edge_id_bound();
+  a->insert_edge(EdgeId{next}, c1, c2);  // a first pair outside the timing (see pair_on_policy)
+  a->delete_edge(EdgeId{next++});
   for (auto _ : state) {
     const EdgeId e{next++};
     a->insert_edge(e, c1, c2);
@@ -108,8 +113,10 @@ void small_faces_on_policy(benchmark::State& state, bool triangles) {
   const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
   const Script& script = small_faces_script(rs, static_cast<Index>(state.range(0)) * 2 + triangles);
   Mesh<P> m{RotationSystem(rs)};
+  apply_op(m, script[0]);  // a first pair outside the timing (see pair_on_policy)
+  apply_op(m, script[1]);
   m.reset_cost_counters_if_any();
-  std::size_t i = 0;
+  std::size_t i = 2;
   for (auto _ : state) {
     apply_op(m, script[i]);
     apply_op(m, script[i + 1]);
@@ -124,7 +131,9 @@ void small_faces_on_peer(benchmark::State& state, const diff::AdapterFactory& ma
   auto a = make();
   a->load(rs);
   Index next = rs.edge_id_bound();
-  std::size_t i = 0;
+  a->delete_edge(script[0].edge);  // a first pair outside the timing (see pair_on_policy)
+  a->insert_edge(EdgeId{next++}, script[1].c1, script[1].c2);
+  std::size_t i = 2;
   for (auto _ : state) {
     a->delete_edge(script[i].edge);
     a->insert_edge(EdgeId{next++}, script[i + 1].c1, script[i + 1].c2);

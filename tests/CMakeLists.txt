@@ -60,3 +60,11 @@ if(TOPOFUZZ_BUILD_CLI AND NOT TOPOFUZZ_SANITIZE AND NOT TOPOFUZZ_FUZZ)
                    ${CMAKE_CURRENT_BINARY_DIR}/installed-example)
   set_tests_properties(installed_package_example PROPERTIES TIMEOUT 300)
 endif()
+
+# The committed report renders in a browser: headless Chromium (Debian chromium) loads
+# reports/index.html, and its tables and plot images must all be there.
+find_program(CHROMIUM NAMES chromium chromium-browser)
+add_test(NAME report_renders_in_chromium
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_render_check.py
+                 ${PROJECT_SOURCE_DIR}/reports/index.html ${CHROMIUM})
+set_tests_properties(report_renders_in_chromium PROPERTIES TIMEOUT 180)

@@ -574,6 +574,6 @@ bool TreeFaces<T>::operator==(const TreeFaces& o) const {
 
 template class TreeFaces<0>;
 template class TreeFaces<4>;
-template class TreeFaces<32>;
+template class TreeFaces<64>;
 
 }  // namespace topofuzz

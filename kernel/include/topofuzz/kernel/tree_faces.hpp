@@ -147,14 +147,18 @@ class TreeFaces {
 
 /// The DLFL with balanced trees for every face.
 using BalancedFaces = TreeFaces<0>;
-/// Plain cycles up to 32 darts, trees above (threshold from bench/bench_faces.cpp).
-using HybridFaces = TreeFaces<32>;
+/// Plain cycles up to 64 darts, trees above. The threshold comes from bench_faces (full
+/// run, reports/summary.md): relabelling the smaller side of a merge costs about 5.5 ns a
+/// dart, a tree operation about 0.4-0.6 µs at these sizes, so 64 is the largest power of two
+/// where the worst plain-cycle operation (a merge relabelling 64 darts, measured 352 ns) is
+/// still no slower than the tree (427 ns); at 128 it is (717 ns against 492 ns).
+using HybridFaces = TreeFaces<64>;
 
 /// A hybrid with a tiny threshold, so that tests cross it all the time.
 using HybridFaces4 = TreeFaces<4>;
 
 extern template class TreeFaces<0>;
 extern template class TreeFaces<4>;
-extern template class TreeFaces<32>;
+extern template class TreeFaces<64>;
 
 }  // namespace topofuzz
