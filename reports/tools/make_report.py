@@ -232,7 +232,7 @@ def main():
             for x in sizes:
                 rows.append([x] + [fmt_time(data[s][x][0]) if s in data and x in data[s] else "–" for s in STRUCTURES])
             table(["s" if xlabel.startswith("face") else "faces"] + STRUCTURES, rows, "time per operator")
-            if xlabel.startswith("face"):
+            if w in ("split_merge", "handle"):
                 fits = []
                 for s in STRUCTURES:
                     if s in data:
