@@ -287,9 +287,10 @@ def main():
     if imp:
         section("Workload 5: import of a large polygon soup")
         rows = []
+        medians = any(b.get("aggregate_name") == "median" for b in imp.get("benchmarks", []))
         for b in imp.get("benchmarks", []):
-            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
-                continue
+            if medians and b.get("aggregate_name") != "median":
+                continue  # the median of the repetitions only
             rows.append([b["name"], fmt_time(b["real_time"] * UNIT[b.get("time_unit", "ns")]),
                          "%.3g M/s" % (b.get("faces_per_s", 0) / 1e6)])
         table(["reader", "time", "faces/s"], rows, "a 1000 × 1000 quad grid (one million faces) from an OFF file")
