@@ -154,6 +154,7 @@ void add_diff(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", o->out, "findings folder (index.json, findings.md, reproducers)")->capture_default_str();
   cmd->add_option("--baseline", o->baseline, "a findings index.json: findings with its signatures are known, not new");
   cmd->add_flag("--fail-on-any", o->fail_on_any, "exit 1 on any finding, known or not");
+  cmd->add_flag("--stop-at-first", o->options.stop_at_first_finding, "end the campaign at the first finding");
   cmd->add_option("--replay", o->replay, "replay .ops reproducers on the adapters instead of a campaign")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--workarounds", o->workarounds,

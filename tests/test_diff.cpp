@@ -340,6 +340,7 @@ TEST(DiffIsolation, AnEndlessLoopBecomesAHangEvent) {
 TEST(DiffCampaign, AnInjectedBugIsFoundAndShrunk) {
   DiffOptions o;
   o.max_operators = 20000;
+  o.stop_at_first_finding = true;
   const auto r = run_diff_campaign({kernel(Fault::swap_same_gap)}, o);
   ASSERT_FALSE(r.findings.empty());
   const Finding& f = r.findings.front();
@@ -379,6 +380,7 @@ TEST(DiffCampaign, UndeclaredFeaturesAreNeverGenerated) {
 TEST(DiffCampaign, AWrongVertexMapIsADisagreement) {
   DiffOptions o;
   o.max_operators = 2000;
+  o.stop_at_first_finding = true;
   const auto r = run_diff_campaign({kernel(Fault::wrong_vertex_map)}, o);
   ASSERT_FALSE(r.findings.empty());
   EXPECT_EQ(r.findings.front().event.check, "mapping");

@@ -13,7 +13,21 @@
 namespace topofuzz {
 namespace {
 
+// 10^5 operators per policy; a quarter of that under ASan + UBSan (the debug preset), where
+// every operator costs about 30 times more and the release and clang runs cover the rest.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint64_t kOperators = 25000;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr std::uint64_t kOperators = 25000;
+#else
 constexpr std::uint64_t kOperators = 100000;
+#endif
+#else
+constexpr std::uint64_t kOperators = 100000;
+#endif
+/// Each case must occur at least this often: 1000 in 10^5 operators.
+constexpr std::uint64_t kEachCase = kOperators / 100;
 // Ids are never reused, so arrays grow with a mesh's history; sequences restart from the
 // empty mesh after this many operators, as fuzz inputs do.
 constexpr std::uint64_t kPerSequence = 1000;
@@ -75,13 +89,13 @@ void run_policy() {
   EXPECT_GE(t.accepted + t.rejected, kOperators);
   // the sequence really exercised every case
   for (auto c : {InsertCase::split_face, InsertCase::add_handle, InsertCase::join_components})
-    EXPECT_GT(t.inserts.count(c) ? t.inserts.at(c) : 0, 1000u) << to_string(c);
+    EXPECT_GT(t.inserts.count(c) ? t.inserts.at(c) : 0, kEachCase) << to_string(c);
   for (auto c : {DeleteCase::merge_faces, DeleteCase::remove_handle, DeleteCase::split_component})
-    EXPECT_GT(t.deletes.count(c) ? t.deletes.at(c) : 0, 1000u) << to_string(c);
-  EXPECT_GT(t.same_gap, 1000u);
-  EXPECT_GT(t.self_loops, 1000u);
-  EXPECT_GT(t.rejected, 1000u);
-  EXPECT_GT(t.vertex_ops, 1000u);
+    EXPECT_GT(t.deletes.count(c) ? t.deletes.at(c) : 0, kEachCase) << to_string(c);
+  EXPECT_GT(t.same_gap, kEachCase);
+  EXPECT_GT(t.self_loops, kEachCase);
+  EXPECT_GT(t.rejected, kEachCase);
+  EXPECT_GT(t.vertex_ops, kEachCase);
 }
 
 TEST(RandomSequences, ImplicitPolicy100kOperators) { run_policy<ImplicitFaces>(); }
@@ -91,7 +105,7 @@ TEST(RandomSequences, HybridPolicy100kOperators) { run_policy<HybridFaces>(); }
 TEST(RandomSequences, HybridThreshold4Policy100kOperators) { run_policy<HybridFaces4>(); }
 
 TEST(RandomSequences, ManySeedsShortRuns) {
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 40 * kOperators / 100000; ++seed) {
     run<LinearFaces>(seed, 500);
     run<ImplicitFaces>(seed, 500);
     run<BalancedFaces>(seed, 500);

@@ -127,8 +127,10 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
         classify_finding(f);
         f.ops = reproducer_text(f, body, state.rotations());
         r.findings.push_back(std::move(f));
+        if (o.stop_at_first_finding) break;
       }
     }
+    if (o.stop_at_first_finding && !r.findings.empty()) break;
     if (progress && std::chrono::duration<double>(Clock::now() - last).count() >= 0.25) {
       last = Clock::now();
       r.seconds = elapsed();

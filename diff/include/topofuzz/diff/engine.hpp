@@ -35,6 +35,7 @@ struct DiffOptions {
   bool isolate = true;             ///< run each sequence in a forked worker
   unsigned timeout_seconds = 20;   ///< a worker that takes longer is a "hang" finding
   bool library_verdicts = true;    ///< run the library's own checkers on every state
+  bool stop_at_first_finding = false;  ///< end the campaign after the first (shrunk) finding
   /// The generator options these translate to (no rejected operators: libraries do not
   /// validate their arguments, the reference kernel's rejections are tested elsewhere).
   [[nodiscard]] gen::CampaignOptions generator() const;
