@@ -63,7 +63,8 @@ template <class P>
 void pair_on_policy(benchmark::State& state, bool handle) {
   const Index s = static_cast<Index>(state.range(0));
   Mesh<P> m{bench::two_sided_polygon(s)};
-  const auto [c1, c2] = handle ? bench::handle_corners(m.rotations()) : bench::chord_corners(m.rotations());
+  const auto [c1, c2] =
+      handle ? bench::handle_corners(m.rotations()) : bench::chord_corners(m.rotations());
   // A first pair outside the timing: the bulk-built arrays are full, and their one
   // reallocation (ids are never reused, so every insert appends two darts) is not an operator cost.
   m.delete_edge(m.insert_edge(c1, c2).edge);
@@ -96,7 +97,8 @@ void pair_on_peer(benchmark::State& state, const diff::AdapterFactory& make, boo
 // ---- workload 3: small faces --------------------------------------------------------------
 
 Index side_for(Index faces, bool triangles) {
-  return static_cast<Index>(std::lround(std::sqrt(static_cast<double>(faces) / (triangles ? 2.0 : 1.0))));
+  return static_cast<Index>(
+      std::lround(std::sqrt(static_cast<double>(faces) / (triangles ? 2.0 : 1.0))));
 }
 
 constexpr std::size_t kPairs = 20000;
@@ -104,13 +106,15 @@ constexpr std::size_t kPairs = 20000;
 const Script& small_faces_script(const RotationSystem& rs, Index key) {
   static std::map<Index, Script> cache;
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, bench::delete_reinsert_script(rs, kPairs, 7)).first;
+  if (it == cache.end())
+    it = cache.emplace(key, bench::delete_reinsert_script(rs, kPairs, 7)).first;
   return it->second;
 }
 
 template <class P>
 void small_faces_on_policy(benchmark::State& state, bool triangles) {
-  const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
+  const RotationSystem rs =
+      bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
   const Script& script = small_faces_script(rs, static_cast<Index>(state.range(0)) * 2 + triangles);
   Mesh<P> m{RotationSystem(rs)};
   apply_op(m, script[0]);  // a first pair outside the timing (see pair_on_policy)
@@ -125,8 +129,10 @@ void small_faces_on_policy(benchmark::State& state, bool triangles) {
   per_op(state, visits_of(m), 4);
 }
 
-void small_faces_on_peer(benchmark::State& state, const diff::AdapterFactory& make, bool triangles) {
-  const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
+void small_faces_on_peer(benchmark::State& state, const diff::AdapterFactory& make,
+                         bool triangles) {
+  const RotationSystem rs =
+      bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
   const Script& script = small_faces_script(rs, static_cast<Index>(state.range(0)) * 2 + triangles);
   auto a = make();
   a->load(rs);
@@ -151,7 +157,8 @@ void report_darts(benchmark::State& state, const RotationSystem& rs) {
 }
 
 void validate_half_edge_bench(benchmark::State& state) {
-  const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
+  const RotationSystem rs =
+      bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
   const HalfEdgeStructure he = to_half_edge(rs);
   for (auto _ : state) {
     const Verdict v = validate_half_edge(he);
@@ -161,7 +168,8 @@ void validate_half_edge_bench(benchmark::State& state) {
 }
 
 void validate_rotation_system_bench(benchmark::State& state) {
-  const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
+  const RotationSystem rs =
+      bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
   for (auto _ : state) {
     const Verdict v = check_rotation_system(rs);
     if (v) state.SkipWithError(v->to_string().c_str());
@@ -169,8 +177,10 @@ void validate_rotation_system_bench(benchmark::State& state) {
   report_darts(state, rs);
 }
 
-void validate_peer_bench(benchmark::State& state, const diff::AdapterFactory& make, const std::string& check) {
-  const RotationSystem rs = bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
+void validate_peer_bench(benchmark::State& state, const diff::AdapterFactory& make,
+                         const std::string& check) {
+  const RotationSystem rs =
+      bench::torus(side_for(static_cast<Index>(state.range(0)), false), false);
   auto a = make();
   a->load(rs);
   for (auto _ : state) {
@@ -183,7 +193,8 @@ void validate_peer_bench(benchmark::State& state, const diff::AdapterFactory& ma
 // ---- registration -----------------------------------------------------------------------
 
 template <class P>
-void register_policy(const std::string& name, Index max_s, const std::vector<Index>& face_counts, double min_time) {
+void register_policy(const std::string& name, Index max_s, const std::vector<Index>& face_counts,
+                     double min_time) {
   for (const bool handle : {false, true})
     benchmark::RegisterBenchmark(((handle ? "handle/" : "split_merge/") + name).c_str(),
                                  [handle](benchmark::State& st) { pair_on_policy<P>(st, handle); })
@@ -191,8 +202,9 @@ void register_policy(const std::string& name, Index max_s, const std::vector<Ind
         ->Range(4, max_s)
         ->MinTime(min_time);
   for (const bool tri : {true, false}) {
-    auto* b = benchmark::RegisterBenchmark(("small_faces/" + std::string(tri ? "tri/" : "quad/") + name).c_str(),
-                                           [tri](benchmark::State& st) { small_faces_on_policy<P>(st, tri); });
+    auto* b = benchmark::RegisterBenchmark(
+        ("small_faces/" + std::string(tri ? "tri/" : "quad/") + name).c_str(),
+        [tri](benchmark::State& st) { small_faces_on_policy<P>(st, tri); });
     for (Index f : face_counts) b->Arg(f);
     b->Iterations(kPairs / 2);
   }
@@ -209,7 +221,8 @@ int main(int argc, char** argv) {
       args.push_back(argv[i]);
   }
   const Index max_s = g_quick ? (1u << 12) : (1u << 20);
-  const std::vector<Index> faces = g_quick ? std::vector<Index>{1000, 10000} : std::vector<Index>{1000, 10000, 100000, 1000000};
+  const std::vector<Index> faces =
+      g_quick ? std::vector<Index>{1000, 10000} : std::vector<Index>{1000, 10000, 100000, 1000000};
   const double min_time = g_quick ? 0.01 : 0.05;
   register_policy<ImplicitFaces>("implicit", max_s, faces, min_time);
   register_policy<LinearFaces>("linear", max_s, faces, min_time);
@@ -217,26 +230,31 @@ int main(int argc, char** argv) {
   register_policy<HybridFaces>("hybrid", max_s, faces, min_time);
   for (const auto& [name, make] : peers()) {
     for (const bool handle : {false, true})
-      benchmark::RegisterBenchmark(((handle ? "handle/" : "split_merge/") + name).c_str(),
-                                   [make = make, handle](benchmark::State& st) { pair_on_peer(st, make, handle); })
+      benchmark::RegisterBenchmark(
+          ((handle ? "handle/" : "split_merge/") + name).c_str(),
+          [make = make, handle](benchmark::State& st) { pair_on_peer(st, make, handle); })
           ->RangeMultiplier(2)
           ->Range(4, max_s)
           ->MinTime(min_time);
     for (const bool tri : {true, false}) {
-      auto* b = benchmark::RegisterBenchmark(("small_faces/" + std::string(tri ? "tri/" : "quad/") + name).c_str(),
-                                             [make = make, tri](benchmark::State& st) { small_faces_on_peer(st, make, tri); });
+      auto* b = benchmark::RegisterBenchmark(
+          ("small_faces/" + std::string(tri ? "tri/" : "quad/") + name).c_str(),
+          [make = make, tri](benchmark::State& st) { small_faces_on_peer(st, make, tri); });
       for (Index f : faces) b->Arg(f);
       b->Iterations(kPairs / 2);
     }
   }
   auto* v1 = benchmark::RegisterBenchmark("validate/topofuzz_half_edge", validate_half_edge_bench);
-  auto* v2 = benchmark::RegisterBenchmark("validate/topofuzz_rotation_system", validate_rotation_system_bench);
-  auto* v3 = benchmark::RegisterBenchmark("validate/cgal_is_valid_polygon_mesh", [](benchmark::State& st) {
-    validate_peer_bench(st, peers()[0].second, "CGAL::is_valid_polygon_mesh");
-  });
-  auto* v4 = benchmark::RegisterBenchmark("validate/openmesh_MeshChecker", [](benchmark::State& st) {
-    validate_peer_bench(st, peers()[1].second, "OpenMesh::MeshCheckerT::check");
-  });
+  auto* v2 = benchmark::RegisterBenchmark("validate/topofuzz_rotation_system",
+                                          validate_rotation_system_bench);
+  auto* v3 =
+      benchmark::RegisterBenchmark("validate/cgal_is_valid_polygon_mesh", [](benchmark::State& st) {
+        validate_peer_bench(st, peers()[0].second, "CGAL::is_valid_polygon_mesh");
+      });
+  auto* v4 =
+      benchmark::RegisterBenchmark("validate/openmesh_MeshChecker", [](benchmark::State& st) {
+        validate_peer_bench(st, peers()[1].second, "OpenMesh::MeshCheckerT::check");
+      });
   for (auto* b : {v1, v2, v3, v4}) {
     for (Index f : faces) b->Arg(f);
     b->MinTime(min_time)->Unit(benchmark::kMillisecond);

@@ -18,7 +18,8 @@ namespace {
 const std::string& grid_file(int n) {
   static std::string path;
   if (!path.empty()) return path;
-  path = (std::filesystem::temp_directory_path() / ("topofuzz-grid-" + std::to_string(n) + ".off")).string();
+  path = (std::filesystem::temp_directory_path() / ("topofuzz-grid-" + std::to_string(n) + ".off"))
+             .string();
   std::ofstream out(path);
   const int v = n + 1;
   out << "OFF\n" << v * v << " " << n * n << " 0\n";
@@ -111,7 +112,8 @@ BENCHMARK(BM_Import_OpenMesh)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Import_CGAL)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("peers", topofuzz::cgal::version() + ", " + topofuzz::openmesh::version());
+  benchmark::AddCustomContext("peers",
+                              topofuzz::cgal::version() + ", " + topofuzz::openmesh::version());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -21,7 +21,8 @@ inline RotationSystem from_target(const RotationTarget& t) {
       next[r[i].value] = r[(i + 1) % r.size()].value;
     }
   }
-  return RotationSystem::from_arrays(static_cast<Index>(t.rotation.size()), std::move(origin), std::move(next));
+  return RotationSystem::from_arrays(static_cast<Index>(t.rotation.size()), std::move(origin),
+                                     std::move(next));
 }
 
 /// The two-sided s-gon: vertices 0…s-1 on a cycle, edge i from i to i+1; two faces of s darts.
@@ -76,7 +77,8 @@ inline RotationSystem torus(Index n, bool triangles) {
 /// `pairs` random DELETEEDGE + re-INSERTEDGE pairs on `rs` (the edge goes back where it was,
 /// under a new id), computed once on the implicit kernel so every structure replays the
 /// same operators.
-inline Script delete_reinsert_script(const RotationSystem& rs, std::size_t pairs, std::uint64_t seed) {
+inline Script delete_reinsert_script(const RotationSystem& rs, std::size_t pairs,
+                                     std::uint64_t seed) {
   ImplicitMesh m{RotationSystem(rs)};
   std::mt19937_64 rng(seed);
   std::vector<EdgeId> live;

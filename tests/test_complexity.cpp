@@ -54,7 +54,8 @@ double log_fit_residual(const std::vector<double>& s, const std::vector<double>&
   }
   const double b = num / den, a = my - b * mx;
   double worst = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, std::abs(y[i] - (a + b * std::log2(s[i]))) / y[i]);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    worst = std::max(worst, std::abs(y[i] - (a + b * std::log2(s[i]))) / y[i]);
   return worst;
 }
 

@@ -2,7 +2,6 @@
 // adapters in lockstep, crash isolation, shrinking, and the validators on corrupted
 // structures.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <csignal>
@@ -69,7 +68,8 @@ class KernelAdapter final : public Adapter {
           std::swap(v.next[h], v.next[h + 1]);
           break;
         }
-    if (fault_ == Fault::wrong_vertex_map && v.vertex_index.size() >= 2) std::swap(v.vertex_index[0], v.vertex_index[1]);
+    if (fault_ == Fault::wrong_vertex_map && v.vertex_index.size() >= 2)
+      std::swap(v.vertex_index[0], v.vertex_index[1]);
     return v;
   }
   Capabilities caps_;
@@ -103,7 +103,8 @@ std::vector<std::pair<std::string, RotationSystem>> known() {
 }
 
 /// The CGAL meshes of Debian's libcgal-demo that topofuzz reads as valid manifolds.
-std::vector<std::pair<std::string, RotationSystem>> real_meshes(std::vector<std::string>* paths = nullptr) {
+std::vector<std::pair<std::string, RotationSystem>> real_meshes(
+    std::vector<std::string>* paths = nullptr) {
   std::vector<std::pair<std::string, RotationSystem>> out;
   const char* dir = std::getenv("TOPOFUZZ_CGAL_MESHES");
   if (!dir) return out;
@@ -168,22 +169,29 @@ TEST(DiffCompare, RotationDifferenceNamesTheVertex) {
 }
 
 TEST(DiffConvert, NeutralFormRoundTripIsTheIdentity) {
-  for (const auto& [name, rs] : known()) EXPECT_EQ(rotation_from_view(reference_view(rs)), rs) << name;
+  for (const auto& [name, rs] : known())
+    EXPECT_EQ(rotation_from_view(reference_view(rs)), rs) << name;
 }
 
-void round_trip_through(const AdapterFactory& make, const std::vector<std::pair<std::string, RotationSystem>>& meshes) {
+void round_trip_through(const AdapterFactory& make,
+                        const std::vector<std::pair<std::string, RotationSystem>>& meshes) {
   auto a = make();
   for (const auto& [name, rs] : meshes) {
     a->load(rs);
     const HalfEdgeView v = a->view();
     const auto mm = compare(rs, v);
-    EXPECT_FALSE(mm) << a->name() << " " << name << ": " << (mm ? mm->check + ": " + mm->actual : "");
+    EXPECT_FALSE(mm) << a->name() << " " << name << ": "
+                     << (mm ? mm->check + ": " + mm->actual : "");
     EXPECT_EQ(rotation_from_view(v), rs) << a->name() << " " << name;
   }
 }
 
-TEST(DiffConvert, KnownMeshesRoundTripThroughCgal) { round_trip_through(cgal_factory(false), known()); }
-TEST(DiffConvert, KnownMeshesRoundTripThroughOpenMesh) { round_trip_through(openmesh_factory(false), known()); }
+TEST(DiffConvert, KnownMeshesRoundTripThroughCgal) {
+  round_trip_through(cgal_factory(false), known());
+}
+TEST(DiffConvert, KnownMeshesRoundTripThroughOpenMesh) {
+  round_trip_through(openmesh_factory(false), known());
+}
 
 TEST(DiffConvert, RealMeshesRoundTripThroughBothLibraries) {
   const auto meshes = real_meshes();
@@ -217,7 +225,8 @@ bool has_comments_or_face_colours(const std::string& path) {
   std::size_t nv = 0, nf = 0, ne = 0;
   in >> nv >> nf >> ne;
   std::getline(in, line);
-  for (std::size_t i = 0; i < nv && std::getline(in, line);) i += line.find_first_not_of(" \t\r") != std::string::npos;
+  for (std::size_t i = 0; i < nv && std::getline(in, line);)
+    i += line.find_first_not_of(" \t\r") != std::string::npos;
   while (std::getline(in, line)) {
     std::istringstream face(line);
     std::size_t n = 0;
@@ -244,7 +253,8 @@ TEST(DiffConvert, LibrariesReadRealMeshesAsTopofuzzDoes) {
     EXPECT_EQ(count_faces(from_cgal), count_faces(rs)) << "CGAL " << name;
     bool same = false;
     try {
-      same = neighbour_cycles(rotation_from_view(openmesh::read_view(paths[i]))) == neighbour_cycles(rs);
+      same = neighbour_cycles(rotation_from_view(openmesh::read_view(paths[i]))) ==
+             neighbour_cycles(rs);
     } catch (const std::runtime_error&) {
     }
     if (!same) {
@@ -256,7 +266,8 @@ TEST(DiffConvert, LibrariesReadRealMeshesAsTopofuzzDoes) {
   if (std::getenv("TOPOFUZZ_CGAL_MESHES")) {
     EXPECT_GE(compared, 100u);
     EXPECT_LT(openmesh_misread, compared / 2);
-    std::cout << "OpenMesh's reader misread " << openmesh_misread << " of " << compared << " files\n";
+    std::cout << "OpenMesh's reader misread " << openmesh_misread << " of " << compared
+              << " files\n";
   }
 }
 
@@ -269,9 +280,12 @@ void lockstep_clean(const AdapterFactory& make, unsigned sequences, std::size_t 
   std::uint64_t operators = 0;
   std::map<std::string, std::uint64_t> routes;
   for (unsigned s = 0; s < sequences; ++s) {
-    const Script script = decode_for(a->capabilities(), gen::random_choices(gen::sequence_seed(7, s), 80, false), o);
+    const Script script =
+        decode_for(a->capabilities(), gen::random_choices(gen::sequence_seed(7, s), 80, false), o);
     const LockstepResult r = run_lockstep_isolated(make, script, o);
-    for (const Event& e : r.events) ADD_FAILURE() << a->name() << " sequence " << s << ": " << e.kind << " " << e.check << " at " << e.op << ": " << e.actual;
+    for (const Event& e : r.events)
+      ADD_FAILURE() << a->name() << " sequence " << s << ": " << e.kind << " " << e.check << " at "
+                    << e.op << ": " << e.actual;
     operators += r.stats.operators;
     for (const auto& [k, n] : r.stats.routes) routes[k] += n;
   }
@@ -280,8 +294,12 @@ void lockstep_clean(const AdapterFactory& make, unsigned sequences, std::size_t 
   EXPECT_GE(routes.size(), min_routes) << a->name();
 }
 
-TEST(DiffLockstep, CgalAgreesOnTheWholeDomainWithWorkarounds) { lockstep_clean(cgal_factory(true), 300); }
-TEST(DiffLockstep, OpenMeshAgreesOnTheWholeDomainWithWorkarounds) { lockstep_clean(openmesh_factory(true), 300); }
+TEST(DiffLockstep, CgalAgreesOnTheWholeDomainWithWorkarounds) {
+  lockstep_clean(cgal_factory(true), 300);
+}
+TEST(DiffLockstep, OpenMeshAgreesOnTheWholeDomainWithWorkarounds) {
+  lockstep_clean(openmesh_factory(true), 300);
+}
 TEST(DiffLockstep, KernelAdapterAgreesWithItself) { lockstep_clean(kernel(Fault::none), 100, 1); }
 
 TEST(DiffLockstep, CommittedBugReproducersStillReproduce) {
@@ -294,8 +312,10 @@ TEST(DiffLockstep, CommittedBugReproducersStillReproduce) {
     const char* kind;
   };
   const Case cases[] = {
-      {"cgal/cgal-disagreement-0fbf5bc1.ops", cgal_factory(false), cgal_factory(true), "disagreement"},
-      {"openmesh/openmesh-disagreement-4d985b6e.ops", openmesh_factory(false), openmesh_factory(true), "disagreement"},
+      {"cgal/cgal-disagreement-0fbf5bc1.ops", cgal_factory(false), cgal_factory(true),
+       "disagreement"},
+      {"openmesh/openmesh-disagreement-4d985b6e.ops", openmesh_factory(false),
+       openmesh_factory(true), "disagreement"},
   };
   DiffOptions o;
   o.library_verdicts = false;
@@ -304,7 +324,8 @@ TEST(DiffLockstep, CommittedBugReproducersStillReproduce) {
     const auto bad = replay(c.plain, script, o);
     ASSERT_FALSE(bad.events.empty()) << c.file;
     EXPECT_EQ(bad.events.back().kind, c.kind) << c.file;
-    EXPECT_EQ(bad.events.back().statement, script.size() - 1) << c.file << ": the last operator shows it";
+    EXPECT_EQ(bad.events.back().statement, script.size() - 1)
+        << c.file << ": the last operator shows it";
     EXPECT_TRUE(replay(c.worked_around, script, o).events.empty()) << c.file;
   }
 }
@@ -313,7 +334,9 @@ TEST(DiffLockstep, CommittedBugReproducersStillReproduce) {
 
 TEST(DiffIsolation, AnAbortBecomesACrashEventAtItsOperator) {
   DiffOptions o;
-  const Script s = read_ops_file(std::string(TOPOFUZZ_SOURCE_DIR) + "/corpus/seeds/ops/tetrahedron.ops").script();
+  const Script s =
+      read_ops_file(std::string(TOPOFUZZ_SOURCE_DIR) + "/corpus/seeds/ops/tetrahedron.ops")
+          .script();
   const auto r = run_lockstep_isolated(kernel(Fault::abort_on_third_insert), s, o);
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].kind, "crash");
@@ -328,7 +351,9 @@ TEST(DiffIsolation, AnAbortBecomesACrashEventAtItsOperator) {
 TEST(DiffIsolation, AnEndlessLoopBecomesAHangEvent) {
   DiffOptions o;
   o.timeout_seconds = 1;
-  const Script s = read_ops_file(std::string(TOPOFUZZ_SOURCE_DIR) + "/corpus/seeds/ops/tetrahedron.ops").script();
+  const Script s =
+      read_ops_file(std::string(TOPOFUZZ_SOURCE_DIR) + "/corpus/seeds/ops/tetrahedron.ops")
+          .script();
   Script with_delete = s;
   with_delete.push_back(Op::delete_edge(EdgeId{0}));
   const auto r = run_lockstep_isolated(kernel(Fault::hang_on_delete), with_delete, o);
@@ -359,12 +384,14 @@ TEST(DiffCampaign, UndeclaredFeaturesAreNeverGenerated) {
   Capabilities no_loops, no_merges;
   no_loops.self_loops = no_loops.multi_edges = false;
   no_merges.merge_faces = no_merges.one_gons = false;
-  for (const auto& [caps, off] : {std::pair{no_loops, std::vector<std::string>{"self_loop", "multi_edge"}},
-                                  std::pair{no_merges, std::vector<std::string>{"merge_faces", "one_gon"}}}) {
+  for (const auto& [caps, off] :
+       {std::pair{no_loops, std::vector<std::string>{"self_loop", "multi_edge"}},
+        std::pair{no_merges, std::vector<std::string>{"merge_faces", "one_gon"}}}) {
     LockstepStats stats;
     std::size_t ops = 0;
     for (unsigned s = 0; s < 200; ++s) {
-      const Script script = decode_for(caps, gen::random_choices(gen::sequence_seed(3, s), 60, false), o, &stats);
+      const Script script =
+          decode_for(caps, gen::random_choices(gen::sequence_seed(3, s), 60, false), o, &stats);
       LinearMesh m;
       for (const Op& op : script) {
         EXPECT_EQ(unsupported_feature(caps, classify(m, op)), "") << to_string(op);
@@ -396,27 +423,31 @@ TEST(DiffValidators, TopofuzzRejectsEveryCorruption) {
         const auto bad = corrupt(reference_view(rs), c, seed);
         if (!bad) continue;
         ++tried;
-        EXPECT_TRUE(validate_half_edge(to_structure(*bad))) << name << " " << to_string(c) << " seed " << seed;
+        EXPECT_TRUE(validate_half_edge(to_structure(*bad)))
+            << name << " " << to_string(c) << " seed " << seed;
       }
   EXPECT_GE(tried, 300u);
 }
 
 TEST(DiffValidators, SurveyRecordsEveryLibraryVerdict) {
   std::vector<Finding> findings;
-  const auto rows = judge_corruptions({cgal_factory(false), openmesh_factory(false)}, corruption_meshes(), 2, &findings);
+  const auto rows = judge_corruptions({cgal_factory(false), openmesh_factory(false)},
+                                      corruption_meshes(), 2, &findings);
   ASSERT_GE(rows.size(), 50u);
   std::size_t unrepresentable = 0;
   for (const JudgeRow& row : rows) {
     EXPECT_EQ(row.topofuzz.rfind("rejects", 0), 0u) << row.mesh << " " << row.corruption;
     EXPECT_FALSE(row.libraries.empty());
     if (row.corruption == "twin_not_involution")
-      for (const auto& [lib, verdict] : row.libraries) unrepresentable += verdict.rfind("not representable", 0) == 0;
+      for (const auto& [lib, verdict] : row.libraries)
+        unrepresentable += verdict.rfind("not representable", 0) == 0;
   }
   EXPECT_GT(unrepresentable, 0u);  // both libraries pair half-edges implicitly
   // CGAL's Surface_mesh::is_valid never looks at faces: a stale face passes it
   bool stale_face_passes_surface_mesh = false;
   for (const Finding& f : findings)
-    stale_face_passes_surface_mesh |= f.event.check == "Surface_mesh::is_valid" && f.shapes.front().find("stale_face") != std::string::npos;
+    stale_face_passes_surface_mesh |= f.event.check == "Surface_mesh::is_valid" &&
+                                      f.shapes.front().find("stale_face") != std::string::npos;
   EXPECT_TRUE(stale_face_passes_surface_mesh);
 }
 

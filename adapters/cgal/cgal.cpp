@@ -71,11 +71,13 @@ std::string captured(Fn&& f) {
   }
   std::cout.rdbuf(out);
   std::cerr.rdbuf(err);
-  // Keep what went wrong: drop the checkers' "… is valid." progress lines and "NOT VALID" summaries.
+  // Keep what went wrong: drop the checkers' "… is valid." progress lines and "NOT VALID"
+  // summaries.
   std::istringstream lines(sink.str());
   std::string s, line;
   while (std::getline(lines, line)) {
-    if (line.empty() || line.find("is valid.") != std::string::npos || line.find("NOT VALID") != std::string::npos)
+    if (line.empty() || line.find("is valid.") != std::string::npos ||
+        line.find("NOT VALID") != std::string::npos)
       continue;
     s += (s.empty() ? "" : "\n") + line;
   }
@@ -102,8 +104,10 @@ diff::HalfEdgeView view_of(const SM& m) {
   std::vector<int> hi(m.num_halfedges(), -1), vi(m.num_vertices(), -1), fi(m.num_faces(), -1);
   int n = 0;
   for (H h : m.halfedges()) hi[h.idx()] = n++;
-  for (V x : m.vertices()) vi[x.idx()] = static_cast<int>(v.vertex_out.size()), v.vertex_out.push_back(-1);
-  for (F f : m.faces()) fi[f.idx()] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
+  for (V x : m.vertices())
+    vi[x.idx()] = static_cast<int>(v.vertex_out.size()), v.vertex_out.push_back(-1);
+  for (F f : m.faces())
+    fi[f.idx()] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
   auto h_of = [&](H h) { return h.is_valid() && h.idx() < hi.size() ? hi[h.idx()] : -1; };
   auto v_of = [&](V x) { return x.is_valid() && x.idx() < vi.size() ? vi[x.idx()] : -1; };
   auto f_of = [&](F f) { return f.is_valid() && f.idx() < fi.size() ? fi[f.idx()] : -1; };
@@ -131,13 +135,16 @@ diff::HalfEdgeView view_of(const SM& m) {
 
 /// Makes `m` hold `raw` exactly (corrupt or not). Returns false with `why` when Surface_mesh
 /// cannot represent it: its opposite is implicit (h ^ 1), so twin must pair half-edges.
-bool build(SM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs, std::string& why) {
+bool build(SM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs,
+           std::string& why) {
   m.clear();
   const int n = static_cast<int>(raw.next.size());
   for (int h = 0; h < n; ++h) {
     const int t = raw.twin[h];
     if (t < 0 || t >= n || t == h || raw.twin[t] != h) {
-      why = "Surface_mesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an involution";
+      why =
+          "Surface_mesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an "
+          "involution";
       return false;
     }
   }
@@ -152,10 +159,13 @@ bool build(SM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector
     hs[h] = a;
     hs[raw.twin[h]] = m.opposite(a);
   }
-  auto vert = [&](int x) { return x >= 0 && x < static_cast<int>(vs.size()) ? vs[x] : SM::null_vertex(); };
+  auto vert = [&](int x) {
+    return x >= 0 && x < static_cast<int>(vs.size()) ? vs[x] : SM::null_vertex();
+  };
   auto half = [&](int x) { return x >= 0 && x < n ? hs[x] : SM::null_halfedge(); };
   for (int h = 0; h < n; ++h) {
-    m.set_target(hs[h], vert(raw.origin[raw.twin[h]]));  // CGAL stores heads; origin(h) = head(twin h)
+    m.set_target(hs[h],
+                 vert(raw.origin[raw.twin[h]]));  // CGAL stores heads; origin(h) = head(twin h)
     m.set_next(hs[h], half(raw.next[h]));
     const int f = raw.face[h];
     m.set_face(hs[h], f >= 0 && f < static_cast<int>(fs.size()) ? fs[f] : SM::null_face());
@@ -173,7 +183,9 @@ class CgalAdapter final : public diff::Adapter {
   explicit CgalAdapter(bool workarounds) : workarounds_(workarounds) {}
   std::string name() const override { return "cgal"; }
   std::string version() const override { return cgal::version() + " Surface_mesh"; }
-  diff::Capabilities capabilities() const override { return {}; }  // everything, via low-level calls
+  diff::Capabilities capabilities() const override {
+    return {};
+  }  // everything, via low-level calls
 
   void clear() override {
     m_.clear();
@@ -211,8 +223,8 @@ class CgalAdapter final : public diff::Adapter {
     H kp;
     std::string route;
     const bool split_ok = in1 != SM::null_halfedge() && in2 != SM::null_halfedge() && in1 != in2 &&
-                          !m_.is_border(in1) && m_.face(in1) == m_.face(in2) && m_.next(in1) != in2 &&
-                          m_.next(in2) != in1;
+                          !m_.is_border(in1) && m_.face(in1) == m_.face(in2) &&
+                          m_.next(in1) != in2 && m_.next(in2) != in1;
     if (split_ok) {
       kp = CGAL::Euler::split_face(in1, in2, m_);  // next(in1) is the new half-edge, from v1
       route = "CGAL::Euler::split_face";
@@ -221,7 +233,8 @@ class CgalAdapter final : public diff::Adapter {
       kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
       route = "low-level insert (add_edge, set_next, set_face)";
     }
-    if (darts_.size() < 2 * std::size_t{e.value} + 2) darts_.resize(2 * std::size_t{e.value} + 2, SM::null_halfedge());
+    if (darts_.size() < 2 * std::size_t{e.value} + 2)
+      darts_.resize(2 * std::size_t{e.value} + 2, SM::null_halfedge());
     darts_[2 * e.value] = kp;
     darts_[2 * e.value + 1] = m_.opposite(kp);
     return diff::Applied::by(route);
@@ -230,8 +243,8 @@ class CgalAdapter final : public diff::Adapter {
     const H kp = darts_.at(2 * e.value);
     std::string route;
     const bool known_bug = workarounds_ && m_.source(kp) == m_.target(kp);  // join_face on a loop
-    if (m_.face(kp) != m_.face(m_.opposite(kp)) && m_.degree(m_.source(kp)) >= 3 && m_.degree(m_.target(kp)) >= 3 &&
-        !known_bug) {
+    if (m_.face(kp) != m_.face(m_.opposite(kp)) && m_.degree(m_.source(kp)) >= 3 &&
+        m_.degree(m_.target(kp)) >= 3 && !known_bug) {
       CGAL::Euler::join_face(kp, m_);  // removes face(opposite(kp))
       route = "CGAL::Euler::join_face";
     } else {
@@ -253,16 +266,20 @@ class CgalAdapter final : public diff::Adapter {
     for (V x : m_.vertices()) vi[x.idx()] = n++;
     v.dart_halfedge.assign(darts_.size(), -1);
     for (std::size_t d = 0; d < darts_.size(); ++d)
-      if (darts_[d].is_valid() && darts_[d].idx() < hi.size()) v.dart_halfedge[d] = hi[darts_[d].idx()];
+      if (darts_[d].is_valid() && darts_[d].idx() < hi.size())
+        v.dart_halfedge[d] = hi[darts_[d].idx()];
     v.vertex_index.assign(verts_.size(), -1);
     for (std::size_t i = 0; i < verts_.size(); ++i)
-      if (verts_[i].is_valid() && verts_[i].idx() < vi.size()) v.vertex_index[i] = vi[verts_[i].idx()];
+      if (verts_[i].is_valid() && verts_[i].idx() < vi.size())
+        v.vertex_index[i] = vi[verts_[i].idx()];
     return v;
   }
   std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
   std::optional<diff::LibraryVerdict> verdict(const std::string& check) const override {
-    if (check == "CGAL::is_valid_polygon_mesh") return diff::LibraryVerdict{check, CGAL::is_valid_polygon_mesh(m_, false), {}};
-    if (check == "Surface_mesh::is_valid") return diff::LibraryVerdict{check, m_.is_valid(false), {}};
+    if (check == "CGAL::is_valid_polygon_mesh")
+      return diff::LibraryVerdict{check, CGAL::is_valid_polygon_mesh(m_, false), {}};
+    if (check == "Surface_mesh::is_valid")
+      return diff::LibraryVerdict{check, m_.is_valid(false), {}};
     return diff::Adapter::verdict(check);
   }
   diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
@@ -303,11 +320,14 @@ ImportCounts read_surface_mesh(const std::string& path) {
 
 std::string version() { return std::string("CGAL ") + CGAL_STR(CGAL_VERSION); }
 
-std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) { return std::make_unique<CgalAdapter>(workarounds); }
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) {
+  return std::make_unique<CgalAdapter>(workarounds);
+}
 
 diff::HalfEdgeView read_view(const std::string& path) {
   SM mesh;
-  if (!CGAL::IO::read_polygon_mesh(path, mesh)) throw std::runtime_error(path + ": CGAL::IO::read_polygon_mesh failed");
+  if (!CGAL::IO::read_polygon_mesh(path, mesh))
+    throw std::runtime_error(path + ": CGAL::IO::read_polygon_mesh failed");
   return view_of(mesh);
 }
 

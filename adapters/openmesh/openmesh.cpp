@@ -2,7 +2,6 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Utils/MeshCheckerT.hh>
-
 #include <sstream>
 #include <stdexcept>
 
@@ -59,13 +58,15 @@ static_assert(diff::LowLevelHalfEdges<LowLevel>);
 
 std::vector<diff::LibraryVerdict> verdicts_of(const PM& m) {
   std::ostringstream out;
-  const bool ok = OpenMesh::Utils::MeshCheckerT<PM>(m).check(OpenMesh::Utils::MeshCheckerT<PM>::CHECK_ALL, out);
+  const bool ok =
+      OpenMesh::Utils::MeshCheckerT<PM>(m).check(OpenMesh::Utils::MeshCheckerT<PM>::CHECK_ALL, out);
   std::string msg = out.str();
   while (!msg.empty() && msg.back() == '\n') msg.pop_back();
   return {diff::LibraryVerdict{"OpenMesh::MeshCheckerT::check", ok, ok ? std::string() : msg}};
 }
 
-diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr, std::vector<int>* vi_out = nullptr) {
+diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr,
+                           std::vector<int>* vi_out = nullptr) {
   const bool has_status = m.has_vertex_status() && m.has_face_status() && m.has_edge_status();
   diff::HalfEdgeView v;
   std::vector<int> hi(m.n_halfedges(), -1), vi(m.n_vertices(), -1), fi(m.n_faces(), -1);
@@ -78,9 +79,15 @@ diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr, std:
   for (std::size_t i = 0; i < m.n_faces(); ++i)
     if (!has_status || !m.status(F(static_cast<int>(i))).deleted())
       fi[i] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
-  auto h_of = [&](H h) { return h.is_valid() && static_cast<std::size_t>(h.idx()) < hi.size() ? hi[h.idx()] : -1; };
-  auto v_of = [&](V x) { return x.is_valid() && static_cast<std::size_t>(x.idx()) < vi.size() ? vi[x.idx()] : -1; };
-  auto f_of = [&](F f) { return f.is_valid() && static_cast<std::size_t>(f.idx()) < fi.size() ? fi[f.idx()] : -1; };
+  auto h_of = [&](H h) {
+    return h.is_valid() && static_cast<std::size_t>(h.idx()) < hi.size() ? hi[h.idx()] : -1;
+  };
+  auto v_of = [&](V x) {
+    return x.is_valid() && static_cast<std::size_t>(x.idx()) < vi.size() ? vi[x.idx()] : -1;
+  };
+  auto f_of = [&](F f) {
+    return f.is_valid() && static_cast<std::size_t>(f.idx()) < fi.size() ? fi[f.idx()] : -1;
+  };
   v.origin.resize(n);
   v.next.resize(n);
   v.twin.resize(n);
@@ -93,7 +100,8 @@ diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr, std:
     v.twin[hi[i]] = h_of(m.opposite_halfedge_handle(h));
     const F f = m.face_handle(h);
     v.face[hi[i]] = f.is_valid() ? f_of(f) : diff::HalfEdgeView::kBorder;
-    if (f.is_valid() && f_of(f) < 0) v.face[hi[i]] = -2;  // names a deleted face: the validator reports it
+    if (f.is_valid() && f_of(f) < 0)
+      v.face[hi[i]] = -2;  // names a deleted face: the validator reports it
   }
   for (std::size_t i = 0; i < m.n_vertices(); ++i)
     if (vi[i] >= 0) v.vertex_out[vi[i]] = h_of(m.halfedge_handle(V(static_cast<int>(i))));
@@ -106,7 +114,8 @@ diff::HalfEdgeView view_of(const PM& m, std::vector<int>* hi_out = nullptr, std:
 
 /// Makes `m` hold `raw` exactly (corrupt or not), or says why PolyMesh cannot: its
 /// halfedges come in implicit pairs (opposite(h) = h ^ 1).
-bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs, std::string& why) {
+bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector<V>& vs,
+           std::string& why) {
   m.clear();
   request_status(m);
   const int n = static_cast<int>(raw.next.size());
@@ -114,7 +123,8 @@ bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector
   for (int h = 0; h < n; ++h) {
     const int t = raw.twin[h];
     if (t < 0 || t >= n || t == h || raw.twin[t] != h) {
-      why = "PolyMesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an involution";
+      why =
+          "PolyMesh pairs half-edges implicitly (opposite(h) = h ^ 1): twin must be an involution";
       return false;
     }
     if (raw.origin[h] < 0 || raw.origin[h] >= nv) {
@@ -130,17 +140,20 @@ bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector
   for (int h = 0; h < n; ++h) {
     if (hs[h].is_valid()) continue;
     const int t = raw.twin[h];
-    hs[h] = m.new_edge(vs[raw.origin[h]], vs[raw.origin[t]]);  // OpenMesh stores heads: head(h) = origin(twin h)
+    hs[h] = m.new_edge(vs[raw.origin[h]],
+                       vs[raw.origin[t]]);  // OpenMesh stores heads: head(h) = origin(twin h)
     hs[t] = m.opposite_halfedge_handle(hs[h]);
   }
   auto half = [&](int x) { return x >= 0 && x < n ? hs[x] : H(); };
   for (int h = 0; h < n; ++h) {
-    if (half(raw.next[h]).is_valid()) m.set_next_halfedge_handle(hs[h], half(raw.next[h]));  // asserts on invalid
+    if (half(raw.next[h]).is_valid())
+      m.set_next_halfedge_handle(hs[h], half(raw.next[h]));  // asserts on invalid
     const int f = raw.face[h];
     m.set_face_handle(hs[h], f >= 0 && f < static_cast<int>(fs.size()) ? fs[f] : F());
   }
   for (int i = 0; i < nv; ++i) m.set_halfedge_handle(vs[i], half(raw.vertex_out[i]));
-  for (std::size_t i = 0; i < fs.size(); ++i) m.set_halfedge_handle(fs[i], half(raw.face_halfedge[i]));
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    m.set_halfedge_handle(fs[i], half(raw.face_halfedge[i]));
   return true;
 }
 
@@ -149,7 +162,9 @@ class OpenMeshAdapter final : public diff::Adapter {
   explicit OpenMeshAdapter(bool workarounds) : workarounds_(workarounds) { request_status(m_); }
   std::string name() const override { return "openmesh"; }
   std::string version() const override { return openmesh::version() + " PolyMesh_ArrayKernelT"; }
-  diff::Capabilities capabilities() const override { return {}; }  // everything, via low-level calls
+  diff::Capabilities capabilities() const override {
+    return {};
+  }  // everything, via low-level calls
 
   void clear() override {
     m_.clear();
@@ -186,8 +201,8 @@ class OpenMeshAdapter final : public diff::Adapter {
     const auto [v2, in2] = corner(c2);
     H kp;
     std::string route;
-    const bool ok = in1.is_valid() && in2.is_valid() && in1 != in2 && m_.face_handle(in1).is_valid() &&
-                    m_.face_handle(in1) == m_.face_handle(in2);
+    const bool ok = in1.is_valid() && in2.is_valid() && in1 != in2 &&
+                    m_.face_handle(in1).is_valid() && m_.face_handle(in1) == m_.face_handle(in2);
     if (ok) {
       // insert_edge(prev, next): an edge from to(prev) to from(next) with next(prev) = it.
       kp = m_.insert_edge(in1, m_.next_halfedge_handle(in2));
@@ -197,7 +212,8 @@ class OpenMeshAdapter final : public diff::Adapter {
       kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
       route = "low-level insert (new_edge, set_next_halfedge_handle, set_face_handle)";
     }
-    if (darts_.size() < 2 * std::size_t{e.value} + 2) darts_.resize(2 * std::size_t{e.value} + 2, H());
+    if (darts_.size() < 2 * std::size_t{e.value} + 2)
+      darts_.resize(2 * std::size_t{e.value} + 2, H());
     darts_[2 * e.value] = kp;
     darts_[2 * e.value + 1] = m_.opposite_halfedge_handle(kp);
     return diff::Applied::by(route);
@@ -207,7 +223,8 @@ class OpenMeshAdapter final : public diff::Adapter {
     const auto eh = m_.edge_handle(kp);
     const F a = m_.face_handle(kp), b = m_.face_handle(m_.opposite_halfedge_handle(kp));
     std::string route;
-    const bool known_bug = workarounds_ && m_.from_vertex_handle(kp) == m_.to_vertex_handle(kp);  // a loop
+    const bool known_bug =
+        workarounds_ && m_.from_vertex_handle(kp) == m_.to_vertex_handle(kp);  // a loop
     if (a.is_valid() && b.is_valid() && a != b && m_.is_simple_link(eh) && !known_bug) {
       m_.remove_edge(eh);
       route = "PolyConnectivity::remove_edge";
@@ -269,14 +286,18 @@ ImportCounts read_poly_mesh(const std::string& path) {
 }
 
 std::string version() {
-  return "OpenMesh " + std::to_string(OM_VERSION >> 16) + "." + std::to_string((OM_VERSION >> 8) & 0xff);
+  return "OpenMesh " + std::to_string(OM_VERSION >> 16) + "." +
+         std::to_string((OM_VERSION >> 8) & 0xff);
 }
 
-std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) { return std::make_unique<OpenMeshAdapter>(workarounds); }
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) {
+  return std::make_unique<OpenMeshAdapter>(workarounds);
+}
 
 diff::HalfEdgeView read_view(const std::string& path) {
   PM mesh;
-  if (!OpenMesh::IO::read_mesh(mesh, path)) throw std::runtime_error(path + ": OpenMesh::IO::read_mesh failed");
+  if (!OpenMesh::IO::read_mesh(mesh, path))
+    throw std::runtime_error(path + ": OpenMesh::IO::read_mesh failed");
   return view_of(mesh);
 }
 

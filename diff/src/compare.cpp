@@ -1,12 +1,12 @@
 #include "topofuzz/diff/compare.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <map>
 #include <numeric>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "topofuzz/kernel/queries.hpp"
 
@@ -29,11 +29,15 @@ Seq canonical(Seq s) {
 
 std::string show(const Seq& s) { return fmt::format("({})", fmt::join(s, " ")); }
 
-std::string dart_name(int d) { return d < 0 ? std::string("none") : to_string(Dart{static_cast<Index>(d)}); }
+std::string dart_name(int d) {
+  return d < 0 ? std::string("none") : to_string(Dart{static_cast<Index>(d)});
+}
 
 struct Counts {
   long v = 0, e = 0, f = 0, c = 0, g = 0;
-  [[nodiscard]] std::string str() const { return fmt::format("V={} E={} F={} C={} G={}", v, e, f, c, g); }
+  [[nodiscard]] std::string str() const {
+    return fmt::format("V={} E={} F={} C={} G={}", v, e, f, c, g);
+  }
   bool operator==(const Counts&) const = default;
 };
 
@@ -112,7 +116,8 @@ HalfEdgeView reference_view(const RotationSystem& rs) {
     if (v.face[h] != HalfEdgeView::kNone) continue;
     const int f = static_cast<int>(v.face_halfedge.size());
     v.face_halfedge.push_back(static_cast<int>(h));
-    for (int x = static_cast<int>(h); v.face[x] == HalfEdgeView::kNone; x = v.next[x]) v.face[x] = f;
+    for (int x = static_cast<int>(h); v.face[x] == HalfEdgeView::kNone; x = v.next[x])
+      v.face[x] = f;
   }
   v.reported_vertices = static_cast<long>(rs.vertex_count());
   v.reported_edges = static_cast<long>(rs.edge_count());
@@ -123,7 +128,9 @@ HalfEdgeView reference_view(const RotationSystem& rs) {
 HalfEdgeStructure to_structure(const HalfEdgeView& v) {
   HalfEdgeStructure s;
   const int n = static_cast<int>(v.next.size());
-  auto in = [&](int x, std::size_t bound) { return x >= 0 && static_cast<std::size_t>(x) < bound ? x : -1; };
+  auto in = [&](int x, std::size_t bound) {
+    return x >= 0 && static_cast<std::size_t>(x) < bound ? x : -1;
+  };
   s.next.resize(n);
   s.twin.resize(n);
   s.origin.resize(n);
@@ -137,15 +144,18 @@ HalfEdgeStructure to_structure(const HalfEdgeView& v) {
     if (s.next[h] >= 0) s.prev[s.next[h]] = h;
   }
   s.vertex_halfedge.resize(v.vertex_out.size());
-  for (std::size_t i = 0; i < v.vertex_out.size(); ++i) s.vertex_halfedge[i] = in(v.vertex_out[i], n);
+  for (std::size_t i = 0; i < v.vertex_out.size(); ++i)
+    s.vertex_halfedge[i] = in(v.vertex_out[i], n);
   s.face_halfedge.resize(v.face_halfedge.size());
-  for (std::size_t i = 0; i < v.face_halfedge.size(); ++i) s.face_halfedge[i] = in(v.face_halfedge[i], n);
+  for (std::size_t i = 0; i < v.face_halfedge.size(); ++i)
+    s.face_halfedge[i] = in(v.face_halfedge[i], n);
   return s;
 }
 
 std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& lib) {
   for (std::size_t h = 0; h < lib.face.size(); ++h)
-    if (lib.face[h] < HalfEdgeView::kBorder || lib.face[h] >= static_cast<int>(lib.face_halfedge.size()))
+    if (lib.face[h] < HalfEdgeView::kBorder ||
+        lib.face[h] >= static_cast<int>(lib.face_halfedge.size()))
       return Mismatch{"structure", "every half-edge names a live face or the border",
                       fmt::format("half-edge {} names a deleted or unknown face", h)};
   if (auto bad = validate_half_edge(to_structure(lib)))
@@ -156,11 +166,14 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
                       fmt::format("half-edge {} is a border half-edge", h)};
   const Counts want = counts_of(rs), got = counts_of(lib);
   if (want != got) return Mismatch{"counts", want.str(), got.str()};
-  const long nv = static_cast<long>(lib.vertex_out.size()), ne = static_cast<long>(lib.origin.size() / 2),
+  const long nv = static_cast<long>(lib.vertex_out.size()),
+             ne = static_cast<long>(lib.origin.size() / 2),
              nf = static_cast<long>(lib.face_halfedge.size());
   if ((lib.reported_vertices >= 0 && lib.reported_vertices != nv) ||
-      (lib.reported_edges >= 0 && lib.reported_edges != ne) || (lib.reported_faces >= 0 && lib.reported_faces != nf))
-    return Mismatch{"reported_counts", fmt::format("V={} E={} F={} (elements the library holds)", nv, ne, nf),
+      (lib.reported_edges >= 0 && lib.reported_edges != ne) ||
+      (lib.reported_faces >= 0 && lib.reported_faces != nf))
+    return Mismatch{"reported_counts",
+                    fmt::format("V={} E={} F={} (elements the library holds)", nv, ne, nf),
                     fmt::format("V={} E={} F={} (what the library reports)", lib.reported_vertices,
                                 lib.reported_edges, lib.reported_faces)};
 
@@ -180,8 +193,10 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
     if (!rs.has_dart(Dart{d})) continue;
     const int h = d < lib.dart_halfedge.size() ? lib.dart_halfedge[d] : -1;
     if (h < 0 || h >= n || dart_of[h] >= 0)
-      return Mismatch{"mapping", fmt::format("dart {} mapped to a half-edge of its own", dart_name(static_cast<int>(d))),
-                      fmt::format("half-edge {}", h)};
+      return Mismatch{
+          "mapping",
+          fmt::format("dart {} mapped to a half-edge of its own", dart_name(static_cast<int>(d))),
+          fmt::format("half-edge {}", h)};
     dart_of[h] = static_cast<int>(d);
   }
   for (Index d = 0; d < rs.dart_id_bound(); ++d) {
@@ -190,11 +205,13 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
     const Index want_v = rs.origin(Dart{d}).value;
     const int got_v = vertex_id[lib.origin[h]];
     if (got_v != static_cast<int>(want_v))
-      return Mismatch{"mapping", fmt::format("dart {} leaves v{}", dart_name(static_cast<int>(d)), want_v),
+      return Mismatch{"mapping",
+                      fmt::format("dart {} leaves v{}", dart_name(static_cast<int>(d)), want_v),
                       fmt::format("its half-edge {} leaves v{}", h, got_v)};
     if (dart_of[lib.twin[h]] != static_cast<int>(Dart{d}.rev().value))
-      return Mismatch{"mapping", fmt::format("the twin of dart {} is {}", dart_name(static_cast<int>(d)),
-                                             dart_name(static_cast<int>(Dart{d}.rev().value))),
+      return Mismatch{"mapping",
+                      fmt::format("the twin of dart {} is {}", dart_name(static_cast<int>(d)),
+                                  dart_name(static_cast<int>(Dart{d}.rev().value))),
                       dart_name(dart_of[lib.twin[h]])};
   }
 
@@ -226,9 +243,10 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
     if (want_faces != got_faces) {
       std::size_t i = 0;
       while (i < want_faces.size() && i < got_faces.size() && want_faces[i] == got_faces[i]) ++i;
-      return Mismatch{"faces",
-                      i < want_faces.size() ? "face " + show(want_faces[i]) : std::string("no further face"),
-                      i < got_faces.size() ? "face " + show(got_faces[i]) : std::string("no further face")};
+      return Mismatch{
+          "faces",
+          i < want_faces.size() ? "face " + show(want_faces[i]) : std::string("no further face"),
+          i < got_faces.size() ? "face " + show(got_faces[i]) : std::string("no further face")};
     }
   }
 
@@ -277,7 +295,8 @@ RotationSystem rotation_from_view(const HalfEdgeView& v) {
     origin[dart[h]] = static_cast<Index>(v.origin[h]);
     rot[dart[h]] = dart[v.next[v.twin[h]]];
   }
-  return RotationSystem::from_arrays(static_cast<Index>(v.vertex_out.size()), std::move(origin), std::move(rot));
+  return RotationSystem::from_arrays(static_cast<Index>(v.vertex_out.size()), std::move(origin),
+                                     std::move(rot));
 }
 
 std::string_view to_string(Corruption c) {
@@ -316,7 +335,8 @@ std::optional<HalfEdgeView> corrupt(const HalfEdgeView& valid, Corruption c, std
       for (std::size_t i = 0; i < v.vertex_out.size(); ++i)
         if (v.vertex_out[i] >= 0) with.push_back(static_cast<int>(i));
       if (with.size() < 2) return std::nullopt;
-      const int a = with[seed % with.size()], b = with[(seed / 7 + 1 + seed % with.size()) % with.size()];
+      const int a = with[seed % with.size()],
+                b = with[(seed / 7 + 1 + seed % with.size()) % with.size()];
       if (a == b) return std::nullopt;
       for (int x = 0; x < n; ++x)
         if (v.origin[x] == b) v.origin[x] = a;

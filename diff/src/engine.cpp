@@ -1,5 +1,6 @@
 #include "topofuzz/diff/engine.hpp"
 
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -7,11 +8,9 @@
 
 #include <cctype>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "topofuzz/diff/compare.hpp"
 #include "worker.hpp"
@@ -63,7 +62,8 @@ Features classify(const LinearMesh& m, const Op& op) {
       break;
     }
     case OpKind::delete_edge: {
-      f.same_face_delete = m.faces().face_of(Dart::plus(op.edge)) == m.faces().face_of(Dart::minus(op.edge));
+      f.same_face_delete =
+          m.faces().face_of(Dart::plus(op.edge)) == m.faces().face_of(Dart::minus(op.edge));
       const DeleteResult r = after.delete_edge(op.edge);
       const auto& faces = after.faces();
       for (Corner c : {r.left_plus, r.left_minus})
@@ -99,13 +99,15 @@ std::vector<std::string> shapes_of(const RotationSystem& rs) {
     const EdgeId k{e};
     if (!rs.has_edge(k)) continue;
     const Dart p = Dart::plus(k), q = Dart::minus(k);
-    if (rs.origin(p) == rs.target(p)) out.insert("self-loop");
+    if (rs.origin(p) == rs.target(p))
+      out.insert("self-loop");
     else {
       int parallel = 0;
       rs.for_each_dart_at(rs.origin(p), [&](Dart d) { parallel += rs.target(d) == rs.target(p); });
       if (parallel > 1) out.insert("multi-edge");
     }
-    if (m.faces().face_of(p) == m.faces().face_of(q)) out.insert("edge with one face on both sides");
+    if (m.faces().face_of(p) == m.faces().face_of(q))
+      out.insert("edge with one face on both sides");
     for (Dart d : {p, q}) {
       const std::size_t s = m.faces().degree(m.faces().face_of(d));
       if (s == 1) out.insert("1-gon");
@@ -146,8 +148,9 @@ std::string Event::signature(const std::string& library) const {
   return library + "|" + kind + "|" + check + "|" + op_word(op) + "|" + route;
 }
 
-Script decode_for(const Capabilities& caps, const std::vector<gen::Choice>& choices, const DiffOptions& o,
-                  LockstepStats* stats, std::vector<std::size_t>* choice_of_op) {
+Script decode_for(const Capabilities& caps, const std::vector<gen::Choice>& choices,
+                  const DiffOptions& o, LockstepStats* stats,
+                  std::vector<std::size_t>* choice_of_op) {
   const gen::CampaignOptions g = o.generator();
   LinearMesh m;
   Script script;
@@ -205,9 +208,13 @@ LockstepResult lockstep(Adapter& adapter, const Script& script, const DiffOption
     set_phase(0);
     try {
       switch (op.kind) {
-        case OpKind::create_vertex: done = adapter.create_vertex(VertexId{rs.vertex_id_bound()}); break;
+        case OpKind::create_vertex:
+          done = adapter.create_vertex(VertexId{rs.vertex_id_bound()});
+          break;
         case OpKind::delete_vertex: done = adapter.delete_vertex(op.vertex); break;
-        case OpKind::insert_edge: done = adapter.insert_edge(EdgeId{rs.edge_id_bound()}, op.c1, op.c2); break;
+        case OpKind::insert_edge:
+          done = adapter.insert_edge(EdgeId{rs.edge_id_bound()}, op.c1, op.c2);
+          break;
         case OpKind::delete_edge: done = adapter.delete_edge(op.edge); break;
       }
     } catch (const std::exception& ex) {
@@ -299,7 +306,8 @@ LockstepResult run_lockstep(Adapter& adapter, const Script& script, const DiffOp
   return lockstep(adapter, script, o, at_statement, {});
 }
 
-LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& script, const DiffOptions& o) {
+LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& script,
+                                     const DiffOptions& o) {
   if (!o.isolate) {
     auto adapter = make();
     return run_lockstep(*adapter, script, o);
@@ -310,7 +318,8 @@ LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& s
     std::size_t statement;
     int phase;
   };
-  void* shared = ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* shared =
+      ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (shared == MAP_FAILED) throw std::runtime_error("mmap failed");
   auto* state = static_cast<volatile Shared*>(shared);
   state->statement = 0;
@@ -365,7 +374,8 @@ LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& s
   e.op = at < script.size() ? to_string(script[at]) : std::string("(after the last operator)");
   if (w.signal) {
     e.kind = w.signal == SIGALRM ? "hang" : "crash";
-    e.check = w.signal == SIGALRM ? fmt::format("no answer within {} s", o.timeout_seconds) : std::string(strsignal(w.signal));
+    e.check = w.signal == SIGALRM ? fmt::format("no answer within {} s", o.timeout_seconds)
+                                  : std::string(strsignal(w.signal));
   } else {
     e.kind = "crash";
     e.check = fmt::format("exit status {}", w.exit_status);
@@ -375,7 +385,8 @@ LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& s
   e.route = kPhaseNames[phase < 0 || phase > 2 ? 0 : phase];
   r.events.push_back(e);
   r.stats.operators = at;
-  r.script.assign(script.begin(), script.begin() + static_cast<std::ptrdiff_t>(std::min(at + 1, script.size())));
+  r.script.assign(script.begin(),
+                  script.begin() + static_cast<std::ptrdiff_t>(std::min(at + 1, script.size())));
   return r;
 }
 

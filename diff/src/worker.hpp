@@ -45,7 +45,8 @@ inline WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned t
   ::close(fds[1]);
   WorkerExit w;
   char buf[4096];
-  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;) w.output.append(buf, static_cast<std::size_t>(k));
+  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;)
+    w.output.append(buf, static_cast<std::size_t>(k));
   ::close(fds[0]);
   int status = 0;
   ::waitpid(pid, &status, 0);

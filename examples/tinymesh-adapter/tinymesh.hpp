@@ -78,13 +78,17 @@ class Mesh {
     hs[h].alive = hs[t].alive = false;
     if (fh != ft) {
       const int seed = rest_a >= 0 ? rest_a : rest_b;
-      if (seed >= 0) paint(seed, fh); else fs[fh].alive = false;
+      if (seed >= 0)
+        paint(seed, fh);
+      else
+        fs[fh].alive = false;
       fs[ft].alive = false;
     } else if (rest_a < 0 && rest_b < 0) {
       fs[fh].alive = false;
     } else {
       paint(rest_a >= 0 ? rest_a : rest_b, fh);
-      if (rest_a >= 0 && rest_b >= 0 && hs[rest_b].face == fh && !on_cycle(rest_a, rest_b)) paint(rest_b, new_face());
+      if (rest_a >= 0 && rest_b >= 0 && hs[rest_b].face == fh && !on_cycle(rest_a, rest_b))
+        paint(rest_b, new_face());
     }
     if (a == b) {
       vs[a].out = rest_b >= 0 ? rest_b : rest_a;

@@ -20,14 +20,18 @@ class TinyMeshAdapter final : public diff::Adapter {
  public:
   explicit TinyMeshAdapter(bool bug) : bug_(bug), m_(bug) {}
   std::string name() const override { return "tinymesh"; }
-  std::string version() const override { return bug_ ? "tinymesh 1.0 (planted bug)" : "tinymesh 1.0"; }
+  std::string version() const override {
+    return bug_ ? "tinymesh 1.0 (planted bug)" : "tinymesh 1.0";
+  }
   diff::Capabilities capabilities() const override { return {}; }  // tinymesh handles every case
   void clear() override {
     m_ = tinymesh::Mesh(bug_);
     darts_.clear();
     verts_.clear();
   }
-  void load(const RotationSystem&) override { throw std::logic_error("tinymesh has no bulk loader"); }
+  void load(const RotationSystem&) override {
+    throw std::logic_error("tinymesh has no bulk loader");
+  }
 
   diff::Applied create_vertex(VertexId v) override {
     if (verts_.size() <= v.value) verts_.resize(v.value + 1, -1);
@@ -40,9 +44,12 @@ class TinyMeshAdapter final : public diff::Adapter {
   }
   diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
     // The corner after dart d lies after the incoming half-edge of rev(d) on its face.
-    auto vertex_of = [&](Corner c) { return c.is_vertex() ? verts_[c.vertex().value] : m_.hs[in_of(c)].to; };
+    auto vertex_of = [&](Corner c) {
+      return c.is_vertex() ? verts_[c.vertex().value] : m_.hs[in_of(c)].to;
+    };
     const int h = m_.connect(vertex_of(c1), in_of(c1), vertex_of(c2), in_of(c2));
-    if (darts_.size() < 2 * std::size_t{e.value} + 2) darts_.resize(2 * std::size_t{e.value} + 2, -1);
+    if (darts_.size() < 2 * std::size_t{e.value} + 2)
+      darts_.resize(2 * std::size_t{e.value} + 2, -1);
     darts_[2 * e.value] = h;
     darts_[2 * e.value + 1] = tinymesh::Mesh::twin(h);
     return diff::Applied::by("connect");
@@ -61,14 +68,18 @@ class TinyMeshAdapter final : public diff::Adapter {
     for (std::size_t x = 0; x < m_.vs.size(); ++x)
       if (m_.vs[x].alive) vi[x] = static_cast<int>(v.vertex_out.size()), v.vertex_out.push_back(-1);
     for (std::size_t f = 0; f < m_.fs.size(); ++f)
-      if (m_.fs[f].alive) fi[f] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
-    auto at = [](const std::vector<int>& map, int i) { return i >= 0 && i < static_cast<int>(map.size()) ? map[i] : -1; };
+      if (m_.fs[f].alive)
+        fi[f] = static_cast<int>(v.face_halfedge.size()), v.face_halfedge.push_back(-1);
+    auto at = [](const std::vector<int>& map, int i) {
+      return i >= 0 && i < static_cast<int>(map.size()) ? map[i] : -1;
+    };
     for (std::size_t h = 0; h < m_.hs.size(); ++h) {
       if (!m_.hs[h].alive) continue;
       v.origin.push_back(at(vi, m_.from(static_cast<int>(h))));
       v.next.push_back(at(hi, m_.hs[h].next));
       v.twin.push_back(at(hi, tinymesh::Mesh::twin(static_cast<int>(h))));
-      v.face.push_back(m_.hs[h].face >= 0 && at(fi, m_.hs[h].face) < 0 ? -2 : at(fi, m_.hs[h].face));
+      v.face.push_back(m_.hs[h].face >= 0 && at(fi, m_.hs[h].face) < 0 ? -2
+                                                                       : at(fi, m_.hs[h].face));
     }
     for (std::size_t x = 0; x < m_.vs.size(); ++x)
       if (vi[x] >= 0) v.vertex_out[vi[x]] = at(hi, m_.vs[x].out);
@@ -96,21 +107,29 @@ int main(int argc, char** argv) {
   bool bug = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--seconds" && i + 1 < argc) o.max_seconds = std::atof(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) o.seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (a == "--plant-bug") bug = true;
+    if (a == "--seconds" && i + 1 < argc)
+      o.max_seconds = std::atof(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc)
+      o.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else if (a == "--plant-bug")
+      bug = true;
     else {
       std::cerr << "usage: tinymesh_diff [--seconds S] [--seed N] [--out DIR] [--plant-bug]\n";
       return 2;
     }
   }
-  const diff::AdapterFactory make = [bug] { return std::unique_ptr<diff::Adapter>(new TinyMeshAdapter(bug)); };
+  const diff::AdapterFactory make = [bug] {
+    return std::unique_ptr<diff::Adapter>(new TinyMeshAdapter(bug));
+  };
   diff::DiffResult r = diff::run_diff_campaign({make}, o);
   diff::write_findings(out, r, {}, "tinymesh_diff");
   const auto& s = r.adapters.front();
-  std::cout << "tinymesh: " << s.operators << " operators in " << s.sequences << " sequences, " << r.findings.size()
-            << " finding(s); report in " << out << "/findings.md\n";
-  for (const auto& f : r.findings) std::cout << "  " << f.id << ": " << f.event.kind << " " << f.event.check << " (" << f.statements << " operators) " << out << "/" << f.reproducer << "\n";
+  std::cout << "tinymesh: " << s.operators << " operators in " << s.sequences << " sequences, "
+            << r.findings.size() << " finding(s); report in " << out << "/findings.md\n";
+  for (const auto& f : r.findings)
+    std::cout << "  " << f.id << ": " << f.event.kind << " " << f.event.check << " ("
+              << f.statements << " operators) " << out << "/" << f.reproducer << "\n";
   return r.findings.empty() ? 0 : 1;
 }

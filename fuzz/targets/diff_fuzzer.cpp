@@ -23,14 +23,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   diff::DiffOptions o;
   o.library_verdicts = false;
-  static const std::unique_ptr<diff::Adapter> adapters[] = {cgal::make_adapter(true), openmesh::make_adapter(true)};
+  static const std::unique_ptr<diff::Adapter> adapters[] = {cgal::make_adapter(true),
+                                                            openmesh::make_adapter(true)};
   for (const auto& a : adapters) {
     const Script script = diff::decode_for(a->capabilities(), choices, o);
     const diff::LockstepResult r = diff::run_lockstep(*a, script, o);
     for (const diff::Event& e : r.events) {
-      std::fprintf(stderr, "diff_fuzzer: %s %s (%s) after operator %zu `%s` done by %s\n  expected: %s\n  actual:   %s\n",
-                   a->name().c_str(), e.kind.c_str(), e.check.c_str(), e.statement, e.op.c_str(), e.route.c_str(),
-                   e.expected.c_str(), e.actual.c_str());
+      std::fprintf(stderr,
+                   "diff_fuzzer: %s %s (%s) after operator %zu `%s` done by %s\n  expected: %s\n  "
+                   "actual:   %s\n",
+                   a->name().c_str(), e.kind.c_str(), e.check.c_str(), e.statement, e.op.c_str(),
+                   e.route.c_str(), e.expected.c_str(), e.actual.c_str());
       std::fprintf(stderr, "reproducer:\ntopofuzz-ops 1\n");
       for (std::size_t i = 0; i <= e.statement && i < r.script.size(); ++i)
         std::fprintf(stderr, "%s\n", to_string(r.script[i]).c_str());

@@ -122,8 +122,10 @@ Index TreeFaces<T>::join(Index a, Index b) noexcept {
   ++counters_.tree_nodes_visited;
   if (nodes_[a].prio > nodes_[b].prio) {
     nodes_[a].right = join(nodes_[a].right, b);
-    if (!TOPOFUZZ_MUTANT(33)) pull(a);
-    else if (nodes_[a].right != kNil) nodes_[nodes_[a].right].parent = a;
+    if (!TOPOFUZZ_MUTANT(33))
+      pull(a);
+    else if (nodes_[a].right != kNil)
+      nodes_[nodes_[a].right].parent = a;
     nodes_[a].parent = kNil;
     return a;
   }
@@ -226,8 +228,8 @@ void TreeFaces<T>::relabel_run(const RotationSystem& rs, Dart first, Dart stop, 
 }
 
 template <Index T>
-bool TreeFaces<T>::list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb,
-                              Index total) noexcept {
+bool TreeFaces<T>::list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b,
+                              VertexId vb, Index total) noexcept {
   bool a_smaller;
   Index small = 0;
   if (!a.valid()) {
@@ -319,16 +321,22 @@ void TreeFaces<T>::normalise(const RotationSystem& rs, FaceId f) noexcept {
 }
 
 template <Index T>
-void TreeFaces<T>::assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va,
-                                Index root_b, Dart b, VertexId vb) noexcept {
+void TreeFaces<T>::assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a,
+                                VertexId va, Index root_b, Dart b, VertexId vb) noexcept {
   (void)a;
   (void)b;
   bool a_smaller = root_a == kNil ? true : root_b == kNil ? false : sz(root_a) <= sz(root_b);
   if (TOPOFUZZ_MUTANT(32) && root_a != kNil && root_b != kNil) a_smaller = !a_smaller;
   const FaceId fresh = allocate_face();
   const FaceId id_a = a_smaller ? fresh : old, id_b = a_smaller ? old : fresh;
-  if (root_a == kNil) make_point_sphere(id_a, va); else make_tree(id_a, root_a);
-  if (root_b == kNil) make_point_sphere(id_b, vb); else make_tree(id_b, root_b);
+  if (root_a == kNil)
+    make_point_sphere(id_a, va);
+  else
+    make_tree(id_a, root_a);
+  if (root_b == kNil)
+    make_point_sphere(id_b, vb);
+  else
+    make_tree(id_b, root_b);
   normalise(rs, fresh);
   normalise(rs, old);
 }
@@ -384,7 +392,8 @@ void TreeFaces<T>::before_delete_vertex(const RotationSystem&, VertexId v) noexc
 // ---- INSERTEDGE -----------------------------------------------------------------------
 
 template <Index T>
-typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSystem& rs, Corner c1, Corner c2) {
+typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSystem& rs, Corner c1,
+                                                               Corner c2) {
   InsertPlan plan{face_of(rs, c1), face_of(rs, c2), c1.is_vertex() ? Dart{} : rs.next(c1.dart()),
                   c2.is_vertex() ? Dart{} : rs.next(c2.dart())};
   detail::reserve_more(dart_face_, 2);
@@ -394,7 +403,8 @@ typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSys
 }
 
 template <Index T>
-InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, InsertPlan& plan) noexcept {
+InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
+                                      InsertPlan& plan) noexcept {
   const Dart plus = Dart::plus(e), minus = Dart::minus(e);
   for (Dart d : {plus, minus}) {
     dart_face_.push_back(kNoIndex);
@@ -406,7 +416,7 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, Insert
   vertex_face_[rs.origin(plus).value] = kNoIndex;
   vertex_face_[rs.origin(minus).value] = kNoIndex;
 
-  if (f1 == f2) {  // a split
+  if (f1 == f2) {               // a split
     if (is_point_sphere(f1)) {  // a loop on a point-sphere: two 1-gons
       dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
       assign_split(rs, f1, plus.value, plus, {}, minus.value, minus, {});
@@ -461,14 +471,17 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e, Insert
 // ---- DELETEEDGE -----------------------------------------------------------------------
 
 template <Index T>
-typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSystem&, const DeleteContext& ctx) {
-  DeletePlan plan{face_of(Dart::plus(ctx.edge)), face_of(Dart::minus(ctx.edge)), FaceId{}, false, DeleteCase::unknown};
+typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSystem&,
+                                                               const DeleteContext& ctx) {
+  DeletePlan plan{face_of(Dart::plus(ctx.edge)), face_of(Dart::minus(ctx.edge)), FaceId{}, false,
+                  DeleteCase::unknown};
   if (plan.face_plus == plan.face_minus) reserve_face();
   return plan;
 }
 
 template <Index T>
-void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept {
+void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& ctx,
+                                 DeletePlan& plan) noexcept {
   const Dart plus = Dart::plus(ctx.edge), minus = Dart::minus(ctx.edge);
   const FaceId fp = plan.face_plus, fm = plan.face_minus;
   if (fp != fm) {
@@ -523,7 +536,8 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
 }
 
 template <Index T>
-DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept {
+DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteContext& ctx,
+                                      DeletePlan& plan) noexcept {
   const Dart plus = Dart::plus(ctx.edge), minus = Dart::minus(ctx.edge);
   const auto seed = [&](Corner c) { return c.is_vertex() ? Dart{} : rs.next(c.dart()); };
   const Dart a = seed(ctx.left_plus), b = seed(ctx.left_minus);
@@ -555,8 +569,8 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     assign_split(rs, fp, side_a, a, ctx.left_plus.vertex(), side_b, b, ctx.left_minus.vertex());
     kind = side_a == kNil || side_b == kNil ? DeleteCase::split_component : DeleteCase::split_face;
   } else {
-    const bool point_sphere = list_split(rs, fp, a, ctx.left_plus.vertex(), b, ctx.left_minus.vertex(),
-                                         faces_[fp.value].degree - 2);
+    const bool point_sphere = list_split(rs, fp, a, ctx.left_plus.vertex(), b,
+                                         ctx.left_minus.vertex(), faces_[fp.value].degree - 2);
     kind = point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
   }
   for (Dart d : {plus, minus}) {

@@ -31,22 +31,22 @@ namespace topofuzz::diff {
 /// What a library can represent or do. The generator only produces operators whose features
 /// (classify()) are all declared; the others are counted as "unsupported".
 struct Capabilities {
-  bool self_loops = true;           ///< an edge whose two ends are one vertex
-  bool multi_edges = true;          ///< two edges between the same two vertices
-  bool one_gons = true;             ///< a face bounded by a single half-edge
-  bool two_gons = true;             ///< a face bounded by two half-edges
-  bool merge_faces = true;          ///< INSERTEDGE across two faces (a handle or a join)
-  bool same_face_delete = true;     ///< DELETEEDGE of an edge with one face on both sides
-  bool delete_vertex = true;        ///< DELETEVERTEX
+  bool self_loops = true;        ///< an edge whose two ends are one vertex
+  bool multi_edges = true;       ///< two edges between the same two vertices
+  bool one_gons = true;          ///< a face bounded by a single half-edge
+  bool two_gons = true;          ///< a face bounded by two half-edges
+  bool merge_faces = true;       ///< INSERTEDGE across two faces (a handle or a join)
+  bool same_face_delete = true;  ///< DELETEEDGE of an edge with one face on both sides
+  bool delete_vertex = true;     ///< DELETEVERTEX
   // CREATEVERTEX makes a point-sphere (an isolated vertex with one face). Nothing can be
   // built with the minimal operators without it, so every adapter must represent one.
 };
 
 /// The outcome of one operator on the library.
 struct Applied {
-  bool done = true;          ///< false: this instance is outside the library's domain
-  std::string route;         ///< how it was done, e.g. "Euler::split_face" or "low-level"
-  std::string reason;        ///< when !done: why (the reference skips the operator too)
+  bool done = true;    ///< false: this instance is outside the library's domain
+  std::string route;   ///< how it was done, e.g. "Euler::split_face" or "low-level"
+  std::string reason;  ///< when !done: why (the reference skips the operator too)
 
   static Applied by(std::string r) { return Applied{true, std::move(r), {}}; }
   static Applied outside(std::string why) { return Applied{false, {}, std::move(why)}; }
@@ -74,15 +74,15 @@ struct HalfEdgeView {
 
 /// A library's own validity checker on one state.
 struct LibraryVerdict {
-  std::string check;    ///< e.g. "CGAL::is_valid_polygon_mesh"
+  std::string check;  ///< e.g. "CGAL::is_valid_polygon_mesh"
   bool valid = true;
   std::string message;  ///< what it printed or why, when invalid
 };
 
 /// The library's verdicts on a raw structure it was made to hold (judge()).
 struct RawJudgement {
-  bool representable = true;      ///< false: the library cannot hold this structure at all
-  std::string why_not;            ///< when !representable
+  bool representable = true;  ///< false: the library cannot hold this structure at all
+  std::string why_not;        ///< when !representable
   std::vector<LibraryVerdict> verdicts;
 };
 

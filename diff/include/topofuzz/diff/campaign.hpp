@@ -17,17 +17,17 @@ struct Finding {
   std::string id;         ///< library-kind-<8 hex of the signature>: stable across runs
   std::string signature;  ///< Event::signature
   std::string library, version;
-  Event event;            ///< in the shrunk reproducer
+  Event event;                      ///< in the shrunk reproducer
   std::vector<std::string> shapes;  ///< of the reference state where it happens
-  std::string ops;        ///< the reproducer, .ops text with a comment header
+  std::string ops;                  ///< the reproducer, .ops text with a comment header
   std::size_t statements = 0;       ///< operators in the reproducer
   std::size_t original_statements = 0;
-  std::uint64_t sequence = 0;       ///< which sequence of the campaign found it
-  std::string classification;       ///< bug | limitation | convention | unclassified
+  std::uint64_t sequence = 0;  ///< which sequence of the campaign found it
+  std::string classification;  ///< bug | limitation | convention | unclassified
   std::string explanation;
-  std::string reproducer;           ///< path relative to the findings folder, once written
-  std::string standalone;           ///< a standalone program reproducing it, if there is one
-  bool known = false;               ///< its signature is in the baseline
+  std::string reproducer;  ///< path relative to the findings folder, once written
+  std::string standalone;  ///< a standalone program reproducing it, if there is one
+  bool known = false;      ///< its signature is in the baseline
 };
 
 struct AdapterStats {
@@ -71,9 +71,10 @@ struct JudgeRow {
 
 /// Every corruption of every given mesh, judged by topofuzz's validator and by each adapter's
 /// checkers (in a worker each). A checker that accepts a corrupt structure is a finding.
-std::vector<JudgeRow> judge_corruptions(const std::vector<AdapterFactory>& adapters,
-                                        const std::vector<std::pair<std::string, RotationSystem>>& meshes,
-                                        unsigned timeout_seconds, std::vector<Finding>* findings);
+std::vector<JudgeRow> judge_corruptions(
+    const std::vector<AdapterFactory>& adapters,
+    const std::vector<std::pair<std::string, RotationSystem>>& meshes, unsigned timeout_seconds,
+    std::vector<Finding>* findings);
 
 /// The meshes judge_corruptions uses by default: the platonic meshes, a torus, and small
 /// exotic ones (a self-loop, a 2-gon, a point-sphere beside a triangle).

@@ -16,7 +16,7 @@ namespace topofuzz::diff {
 
 /// The first way a library's state differs from the reference.
 struct Mismatch {
-  std::string check;     ///< "structure", "counts", "reported_counts", "mapping", "faces", "rotation"
+  std::string check;  ///< "structure", "counts", "reported_counts", "mapping", "faces", "rotation"
   std::string expected;  ///< what the reference says
   std::string actual;    ///< what the library has
 };
@@ -42,11 +42,11 @@ RotationSystem rotation_from_view(const HalfEdgeView& v);
 
 /// Small pointer mutations that make a valid structure invalid.
 enum class Corruption : std::uint8_t {
-  stale_face,             ///< one half-edge names a face other than its cycle's
-  broken_next,            ///< next(h) points into another cycle: next is no longer a valid cycle set
-  two_fans,               ///< two vertices merged into one: one vertex with two fans
-  twin_not_involution,    ///< twin(twin(h)) != h
-  wrong_origin,           ///< a half-edge leaves a vertex its predecessor does not enter
+  stale_face,           ///< one half-edge names a face other than its cycle's
+  broken_next,          ///< next(h) points into another cycle: next is no longer a valid cycle set
+  two_fans,             ///< two vertices merged into one: one vertex with two fans
+  twin_not_involution,  ///< twin(twin(h)) != h
+  wrong_origin,         ///< a half-edge leaves a vertex its predecessor does not enter
   stale_vertex_halfedge,  ///< a vertex's half-edge does not leave it
 };
 inline constexpr Corruption kCorruptions[] = {

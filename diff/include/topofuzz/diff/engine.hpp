@@ -27,14 +27,14 @@ std::string unsupported_feature(const Capabilities& c, const Features& f);
 
 struct DiffOptions {
   std::uint64_t seed = 1;
-  unsigned sequence_length = 60;   ///< statements per sequence
+  unsigned sequence_length = 60;  ///< statements per sequence
   Index max_vertices = 8;
   Index max_edges = 16;
-  std::uint64_t max_operators = 0; ///< stop after this many operators per adapter (0: none)
-  double max_seconds = 0;          ///< stop after this long in all (0: none)
-  bool isolate = true;             ///< run each sequence in a forked worker
-  unsigned timeout_seconds = 20;   ///< a worker that takes longer is a "hang" finding
-  bool library_verdicts = true;    ///< run the library's own checkers on every state
+  std::uint64_t max_operators = 0;     ///< stop after this many operators per adapter (0: none)
+  double max_seconds = 0;              ///< stop after this long in all (0: none)
+  bool isolate = true;                 ///< run each sequence in a forked worker
+  unsigned timeout_seconds = 20;       ///< a worker that takes longer is a "hang" finding
+  bool library_verdicts = true;        ///< run the library's own checkers on every state
   bool stop_at_first_finding = false;  ///< end the campaign after the first (shrunk) finding
   /// The generator options these translate to (no rejected operators: libraries do not
   /// validate their arguments, the reference kernel's rejections are tested elsewhere).
@@ -43,11 +43,13 @@ struct DiffOptions {
 
 /// One thing that went wrong.
 struct Event {
-  std::string kind;      ///< disagreement | crash | hang | exception | validator_rejects_valid | validator_accepts_invalid
-  std::string check;     ///< the comparison ("rotation", "faces", …), the library checker, or the signal
+  std::string kind;  ///< disagreement | crash | hang | exception | validator_rejects_valid |
+                     ///< validator_accepts_invalid
+  std::string
+      check;  ///< the comparison ("rotation", "faces", …), the library checker, or the signal
   std::size_t statement = 0;  ///< index of the operator after which it happened
-  std::string op;        ///< that operator as an .ops statement
-  std::string route;     ///< how the adapter did that operator
+  std::string op;             ///< that operator as an .ops statement
+  std::string route;          ///< how the adapter did that operator
   std::string expected, actual;
   /// library | kind | check | message with the numbers blanked: equal signatures are one
   /// finding.
@@ -56,22 +58,23 @@ struct Event {
 };
 
 struct LockstepStats {
-  std::uint64_t operators = 0;                         ///< applied to both sides
-  std::map<std::string, std::uint64_t> unsupported;    ///< skipped, by feature
-  std::map<std::string, std::uint64_t> routes;         ///< how the adapter did them
+  std::uint64_t operators = 0;                       ///< applied to both sides
+  std::map<std::string, std::uint64_t> unsupported;  ///< skipped, by feature
+  std::map<std::string, std::uint64_t> routes;       ///< how the adapter did them
 };
 
 struct LockstepResult {
   std::vector<Event> events;  ///< non-fatal ones first, at most one fatal event, last
   LockstepStats stats;
-  Script script;              ///< the operators actually applied (the reproducer body)
+  Script script;  ///< the operators actually applied (the reproducer body)
 };
 
 /// The operators a choice list makes for an adapter with capabilities `caps`: an operator
 /// with an undeclared feature is skipped (and counted), so the list stays in the domain.
 /// `choice_of_op`, when given, receives for each operator the index of its choice.
-Script decode_for(const Capabilities& caps, const std::vector<gen::Choice>& choices, const DiffOptions& o,
-                  LockstepStats* stats = nullptr, std::vector<std::size_t>* choice_of_op = nullptr);
+Script decode_for(const Capabilities& caps, const std::vector<gen::Choice>& choices,
+                  const DiffOptions& o, LockstepStats* stats = nullptr,
+                  std::vector<std::size_t>* choice_of_op = nullptr);
 
 /// Runs `script` on the reference and on `adapter` (cleared first), comparing after every
 /// operator. Stops at the first fatal event. `at_statement` is told the index before each
@@ -81,7 +84,8 @@ LockstepResult run_lockstep(Adapter& adapter, const Script& script, const DiffOp
 
 /// The same in a forked worker: a signal, an abort or a timeout becomes a "crash" or "hang"
 /// event at the operator it happened in. With o.isolate false, runs in-process.
-LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& script, const DiffOptions& o);
+LockstepResult run_lockstep_isolated(const AdapterFactory& make, const Script& script,
+                                     const DiffOptions& o);
 
 /// Shapes of the final reference state worth naming in a finding ("self-loop", "2-gon",
 /// "point-sphere", "vertex of degree 1", "edge with one face on both sides", "genus 1", …).

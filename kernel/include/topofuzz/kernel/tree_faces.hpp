@@ -39,7 +39,7 @@ class TreeFaces {
   };
   struct DeletePlan {
     FaceId face_plus, face_minus;
-    FaceId kept;  // list-mode merge: the id that survives
+    FaceId kept;        // list-mode merge: the id that survives
     bool done = false;  // tree mode: before_delete did all the work
     DeleteCase kind = DeleteCase::unknown;
   };
@@ -47,7 +47,9 @@ class TreeFaces {
   // ---- queries (the same as LinearFaces) ------------------------------------------------
   [[nodiscard]] std::size_t face_count() const { return live_faces_; }
   [[nodiscard]] Index face_id_bound() const { return static_cast<Index>(faces_.size()); }
-  [[nodiscard]] bool has_face(FaceId f) const { return f.value < faces_.size() && faces_[f.value].alive; }
+  [[nodiscard]] bool has_face(FaceId f) const {
+    return f.value < faces_.size() && faces_[f.value].alive;
+  }
   /// The face whose boundary contains `d`: O(1) for a plain cycle, a root lookup in a tree.
   [[nodiscard]] FaceId face_of(Dart d) const;
   [[nodiscard]] FaceId point_sphere_face(VertexId v) const {
@@ -56,8 +58,12 @@ class TreeFaces {
   [[nodiscard]] FaceId face_of(const RotationSystem& rs, Corner c) const {
     return c.is_vertex() ? point_sphere_face(c.vertex()) : face_of(rs.next(c.dart()));
   }
-  [[nodiscard]] std::size_t degree(FaceId f) const { return has_face(f) ? faces_[f.value].degree : 0; }
-  [[nodiscard]] bool is_point_sphere(FaceId f) const { return has_face(f) && faces_[f.value].point_sphere; }
+  [[nodiscard]] std::size_t degree(FaceId f) const {
+    return has_face(f) ? faces_[f.value].degree : 0;
+  }
+  [[nodiscard]] bool is_point_sphere(FaceId f) const {
+    return has_face(f) && faces_[f.value].point_sphere;
+  }
   [[nodiscard]] Dart some_dart(FaceId f) const {
     return has_face(f) && !faces_[f.value].point_sphere ? Dart{faces_[f.value].rep} : Dart{};
   }
@@ -81,7 +87,8 @@ class TreeFaces {
   InsertCase after_insert(const RotationSystem& rs, EdgeId e, InsertPlan& plan) noexcept;
   DeletePlan prepare_delete(const RotationSystem& rs, const DeleteContext& ctx);
   void before_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept;
-  DeleteCase after_delete(const RotationSystem& rs, const DeleteContext& ctx, DeletePlan& plan) noexcept;
+  DeleteCase after_delete(const RotationSystem& rs, const DeleteContext& ctx,
+                          DeletePlan& plan) noexcept;
 
   bool operator==(const TreeFaces& o) const;
 
@@ -118,7 +125,8 @@ class TreeFaces {
 
   // plain cycles
   void relabel_run(const RotationSystem& rs, Dart first, Dart stop, FaceId f) noexcept;
-  bool list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb, Index total) noexcept;
+  bool list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb,
+                  Index total) noexcept;
   /// Hybrid: a tree face of few darts becomes a plain cycle, a plain cycle of many a tree.
   void normalise(const RotationSystem& rs, FaceId f) noexcept;
   /// Makes f a tree whose sequence starts at `start` (f must be a plain cycle).
@@ -126,8 +134,8 @@ class TreeFaces {
   /// The tree of face f rotated so that `start` is first (f must be a tree).
   Index tree_starting_at(FaceId f, Dart start) noexcept;
   /// Gives the pieces of a split their ids by the LinearFaces rules and normalises both.
-  void assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va, Index root_b, Dart b,
-                    VertexId vb) noexcept;
+  void assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va,
+                    Index root_b, Dart b, VertexId vb) noexcept;
 
   /// A tree node per dart, in one array (one allocation, one cache line).
   struct Node {
