@@ -14,6 +14,7 @@
 #include "cgal_io.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
+#include "topofuzz/diff/id_maps.hpp"
 
 namespace topofuzz::cgal {
 
@@ -99,7 +100,9 @@ std::vector<diff::LibraryVerdict> verdicts_of(const SM& m) {
 }
 
 /// Surface_mesh → neutral view (dense indices over the elements not removed).
-diff::HalfEdgeView view_of(const SM& m) {
+/// `hi_out` and `vi_out`, when given, receive the dense index of each half-edge and vertex.
+diff::HalfEdgeView view_of(const SM& m, std::vector<int>* hi_out = nullptr,
+                           std::vector<int>* vi_out = nullptr) {
   diff::HalfEdgeView v;
   std::vector<int> hi(m.num_halfedges(), -1), vi(m.num_vertices(), -1), fi(m.num_faces(), -1);
   int n = 0;
@@ -130,6 +133,8 @@ diff::HalfEdgeView view_of(const SM& m) {
   v.reported_vertices = static_cast<long>(m.number_of_vertices());
   v.reported_edges = static_cast<long>(m.number_of_edges());
   v.reported_faces = static_cast<long>(m.number_of_faces());
+  if (hi_out) *hi_out = std::move(hi);
+  if (vi_out) *vi_out = std::move(vi);
   return v;
 }
 
@@ -189,8 +194,7 @@ class CgalAdapter final : public diff::Adapter {
 
   void clear() override {
     m_.clear();
-    darts_.clear();
-    verts_.clear();
+    ids_.clear();
   }
   void load(const RotationSystem& rs) override {
     const diff::HalfEdgeView v = diff::reference_view(rs);
@@ -198,23 +202,18 @@ class CgalAdapter final : public diff::Adapter {
     std::vector<V> vs;
     std::string why;
     if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
-    darts_.assign(v.dart_halfedge.size(), SM::null_halfedge());
-    for (std::size_t d = 0; d < v.dart_halfedge.size(); ++d)
-      if (v.dart_halfedge[d] >= 0) darts_[d] = hs[v.dart_halfedge[d]];
-    verts_.assign(v.vertex_index.size(), SM::null_vertex());
-    for (std::size_t i = 0; i < v.vertex_index.size(); ++i)
-      if (v.vertex_index[i] >= 0) verts_[i] = vs[v.vertex_index[i]];
+    ids_.adopt(v, hs, vs);
   }
 
   diff::Applied create_vertex(VertexId v) override {
-    if (verts_.size() <= v.value) verts_.resize(v.value + 1, SM::null_vertex());
-    verts_[v.value] = m_.add_vertex();
-    m_.set_halfedge(verts_[v.value], SM::null_halfedge());
+    const V x = m_.add_vertex();
+    m_.set_halfedge(x, SM::null_halfedge());
+    ids_.set_vertex(v, x);
     return diff::Applied::by("Surface_mesh::add_vertex");
   }
   diff::Applied delete_vertex(VertexId v) override {
-    m_.remove_vertex(verts_.at(v.value));
-    verts_[v.value] = SM::null_vertex();
+    m_.remove_vertex(ids_.verts.at(v.value));
+    ids_.set_vertex(v, SM::null_vertex());
     return diff::Applied::by("Surface_mesh::remove_vertex");
   }
   diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
@@ -233,14 +232,11 @@ class CgalAdapter final : public diff::Adapter {
       kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
       route = "low-level insert (add_edge, set_next, set_face)";
     }
-    if (darts_.size() < 2 * std::size_t{e.value} + 2)
-      darts_.resize(2 * std::size_t{e.value} + 2, SM::null_halfedge());
-    darts_[2 * e.value] = kp;
-    darts_[2 * e.value + 1] = m_.opposite(kp);
+    ids_.set_edge(e, kp, m_.opposite(kp));
     return diff::Applied::by(route);
   }
   diff::Applied delete_edge(EdgeId e) override {
-    const H kp = darts_.at(2 * e.value);
+    const H kp = ids_.darts.at(2 * e.value);
     std::string route;
     const bool known_bug = workarounds_ && m_.source(kp) == m_.target(kp);  // join_face on a loop
     if (m_.face(kp) != m_.face(m_.opposite(kp)) && m_.degree(m_.source(kp)) >= 3 &&
@@ -252,26 +248,14 @@ class CgalAdapter final : public diff::Adapter {
       diff::delete_edge_low_level(ll, kp);
       route = "low-level delete (set_next, set_face, remove_edge)";
     }
-    darts_[2 * e.value] = darts_[2 * e.value + 1] = SM::null_halfedge();
+    ids_.drop_edge(e);
     return diff::Applied::by(route);
   }
 
   diff::HalfEdgeView view() const override {
-    diff::HalfEdgeView v = view_of(m_);
-    // the id maps: library half-edge index -> dense index, as view_of numbered them
-    std::vector<int> hi(m_.num_halfedges(), -1), vi(m_.num_vertices(), -1);
-    int n = 0;
-    for (H h : m_.halfedges()) hi[h.idx()] = n++;
-    n = 0;
-    for (V x : m_.vertices()) vi[x.idx()] = n++;
-    v.dart_halfedge.assign(darts_.size(), -1);
-    for (std::size_t d = 0; d < darts_.size(); ++d)
-      if (darts_[d].is_valid() && darts_[d].idx() < hi.size())
-        v.dart_halfedge[d] = hi[darts_[d].idx()];
-    v.vertex_index.assign(verts_.size(), -1);
-    for (std::size_t i = 0; i < verts_.size(); ++i)
-      if (verts_[i].is_valid() && verts_[i].idx() < vi.size())
-        v.vertex_index[i] = vi[verts_[i].idx()];
+    std::vector<int> hi, vi;
+    diff::HalfEdgeView v = view_of(m_, &hi, &vi);
+    ids_.fill(v, hi, vi);
     return v;
   }
   std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
@@ -295,15 +279,14 @@ class CgalAdapter final : public diff::Adapter {
   /// The vertex of a corner and the incoming half-edge after which it lies (null for the
   /// corner of an isolated vertex). The corner after dart d follows H(rev d) on its face.
   std::pair<V, H> corner(Corner c) const {
-    if (c.is_vertex()) return {verts_.at(c.vertex().value), SM::null_halfedge()};
-    const H in = darts_.at(c.dart().rev().value);
+    if (c.is_vertex()) return {ids_.verts.at(c.vertex().value), SM::null_halfedge()};
+    const H in = ids_.darts.at(c.dart().rev().value);
     return {m_.target(in), in};
   }
 
   bool workarounds_;
   SM m_;
-  std::vector<H> darts_;  // per topofuzz dart id
-  std::vector<V> verts_;  // per topofuzz vertex id
+  diff::IdMaps<H, V> ids_;
 };
 
 }  // namespace

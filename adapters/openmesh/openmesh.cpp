@@ -9,6 +9,7 @@
 #include "openmesh_io.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
+#include "topofuzz/diff/id_maps.hpp"
 
 namespace topofuzz::openmesh {
 
@@ -169,8 +170,7 @@ class OpenMeshAdapter final : public diff::Adapter {
   void clear() override {
     m_.clear();
     request_status(m_);
-    darts_.clear();
-    verts_.clear();
+    ids_.clear();
   }
   void load(const RotationSystem& rs) override {
     const diff::HalfEdgeView v = diff::reference_view(rs);
@@ -178,22 +178,16 @@ class OpenMeshAdapter final : public diff::Adapter {
     std::vector<V> vs;
     std::string why;
     if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
-    darts_.assign(v.dart_halfedge.size(), H());
-    for (std::size_t d = 0; d < v.dart_halfedge.size(); ++d)
-      if (v.dart_halfedge[d] >= 0) darts_[d] = hs[v.dart_halfedge[d]];
-    verts_.assign(v.vertex_index.size(), V());
-    for (std::size_t i = 0; i < v.vertex_index.size(); ++i)
-      if (v.vertex_index[i] >= 0) verts_[i] = vs[v.vertex_index[i]];
+    ids_.adopt(v, hs, vs);
   }
 
   diff::Applied create_vertex(VertexId v) override {
-    if (verts_.size() <= v.value) verts_.resize(v.value + 1, V());
-    verts_[v.value] = m_.new_vertex();
+    ids_.set_vertex(v, m_.new_vertex());
     return diff::Applied::by("PolyMesh::new_vertex");
   }
   diff::Applied delete_vertex(VertexId v) override {
-    m_.status(verts_.at(v.value)).set_deleted(true);
-    verts_[v.value] = V();
+    m_.status(ids_.verts.at(v.value)).set_deleted(true);
+    ids_.set_vertex(v, V());
     return diff::Applied::by("status(v).set_deleted");
   }
   diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
@@ -212,14 +206,11 @@ class OpenMeshAdapter final : public diff::Adapter {
       kp = diff::insert_edge_low_level(ll, v1, in1, v2, in2);
       route = "low-level insert (new_edge, set_next_halfedge_handle, set_face_handle)";
     }
-    if (darts_.size() < 2 * std::size_t{e.value} + 2)
-      darts_.resize(2 * std::size_t{e.value} + 2, H());
-    darts_[2 * e.value] = kp;
-    darts_[2 * e.value + 1] = m_.opposite_halfedge_handle(kp);
+    ids_.set_edge(e, kp, m_.opposite_halfedge_handle(kp));
     return diff::Applied::by(route);
   }
   diff::Applied delete_edge(EdgeId e) override {
-    const H kp = darts_.at(2 * e.value);
+    const H kp = ids_.darts.at(2 * e.value);
     const auto eh = m_.edge_handle(kp);
     const F a = m_.face_handle(kp), b = m_.face_handle(m_.opposite_halfedge_handle(kp));
     std::string route;
@@ -233,21 +224,14 @@ class OpenMeshAdapter final : public diff::Adapter {
       diff::delete_edge_low_level(ll, kp);
       route = "low-level delete (set_next_halfedge_handle, set_face_handle, status)";
     }
-    darts_[2 * e.value] = darts_[2 * e.value + 1] = H();
+    ids_.drop_edge(e);
     return diff::Applied::by(route);
   }
 
   diff::HalfEdgeView view() const override {
     std::vector<int> hi, vi;
     diff::HalfEdgeView v = view_of(m_, &hi, &vi);
-    v.dart_halfedge.assign(darts_.size(), -1);
-    for (std::size_t d = 0; d < darts_.size(); ++d)
-      if (darts_[d].is_valid() && static_cast<std::size_t>(darts_[d].idx()) < hi.size())
-        v.dart_halfedge[d] = hi[darts_[d].idx()];
-    v.vertex_index.assign(verts_.size(), -1);
-    for (std::size_t i = 0; i < verts_.size(); ++i)
-      if (verts_[i].is_valid() && static_cast<std::size_t>(verts_[i].idx()) < vi.size())
-        v.vertex_index[i] = vi[verts_[i].idx()];
+    ids_.fill(v, hi, vi);
     return v;
   }
   std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
@@ -262,15 +246,14 @@ class OpenMeshAdapter final : public diff::Adapter {
 
  private:
   std::pair<V, H> corner(Corner c) const {
-    if (c.is_vertex()) return {verts_.at(c.vertex().value), H()};
-    const H in = darts_.at(c.dart().rev().value);
+    if (c.is_vertex()) return {ids_.verts.at(c.vertex().value), H()};
+    const H in = ids_.darts.at(c.dart().rev().value);
     return {m_.to_vertex_handle(in), in};
   }
 
   bool workarounds_;
   PM m_;
-  std::vector<H> darts_;
-  std::vector<V> verts_;
+  diff::IdMaps<H, V> ids_;
 };
 
 }  // namespace
