@@ -41,6 +41,10 @@ if(TOPOFUZZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
+# The static topofuzz libraries are linked into adapter plugins (shared objects), here and by
+# consumers of the installed package: compile them position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 if(TOPOFUZZ_BUILD_TESTS)
   enable_testing()
 endif()
@@ -80,6 +84,10 @@ install(TARGETS topofuzz_kernel topofuzz_oracles topofuzz_formats topofuzz_fuzz 
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TOPOFUZZ_BUILD_CLI)
   install(TARGETS topofuzz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TOPOFUZZ_BUILD_ADAPTERS)  # the CGAL and OpenMesh adapters as plugins (topofuzz diff --adapter)
+  install(TARGETS topofuzz_adapter_cgal topofuzz_adapter_openmesh
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/topofuzz/adapters)
 endif()
 find_package(rapidcheck CONFIG QUIET)  # the fuzz target links it when found; so must consumers
 set(topofuzz_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/topofuzz)

@@ -8,7 +8,9 @@
 
 #include "commands.hpp"
 #include "topofuzz/diff/campaign.hpp"
+#include "topofuzz/diff/plugin.hpp"
 #include "topofuzz/formats/ops.hpp"
+#include "weights.hpp"
 #ifdef TOPOFUZZ_HAVE_ADAPTERS
 #include "cgal_adapter.hpp"
 #include "openmesh_adapter.hpp"
@@ -21,6 +23,11 @@ namespace {
 struct DiffCommand {
   diff::DiffOptions options;
   std::vector<std::string> against = {"all"};
+  std::vector<std::string> plugins;  ///< --adapter PATH[:OPTIONS]
+  std::string mix = "V:2,X:1,E:6,D:3", corners = "same-gap:1,same-face:1,any:2";
+  std::vector<std::string> without;  ///< capabilities taken out of every adapter's domain
+  std::string policy;                ///< a findings policy file
+  bool print_policy = false;
   std::string out = "reports/findings";
   std::string baseline;
   std::vector<std::string> replay;
@@ -39,6 +46,18 @@ std::vector<std::pair<std::string, diff::AdapterFactory>> registry(bool workarou
   (void)workarounds;
 #endif
   return r;
+}
+
+/// The line of the `index`-th statement of an .ops file (for FILE:LINE messages).
+std::size_t line_of(const std::string& file, std::size_t index) {
+  try {
+    const auto program = read_ops_file(file);
+    std::size_t n = 0;
+    for (const auto& st : program.statements)
+      if (!st.is_expectation && n++ == index) return static_cast<std::size_t>(st.line);
+  } catch (const std::exception&) {
+  }
+  return 0;
 }
 
 int run_replay(const DiffCommand& c,
@@ -61,23 +80,74 @@ int run_replay(const DiffCommand& c,
                   << "\n";
         return 2;
       }
+      if (r.declined_at) {
+        // not a verdict: the adapter cannot run this reproducer past that statement
+        std::cerr << fmt::format(
+            "{}:{}: the {} adapter declined statement {} `{}` ({}); the {} statements after it "
+            "were not run\n",
+            file, line_of(file, *r.declined_at), name, *r.declined_at,
+            to_string(script[*r.declined_at]), r.declined_reason,
+            script.size() - *r.declined_at - 1);
+        if (code == 0) code = 2;
+        for (const auto& e : r.events)
+          fmt::print("{}: {}: {} ({}) after operator {} `{}`\n", file, name, e.kind, e.check,
+                     e.statement, e.op);
+        continue;
+      }
       if (r.events.empty())
         fmt::print("{}: {}: {} operators, agrees with the reference\n", file, name,
                    r.stats.operators);
       for (const auto& e : r.events) {
         code = 1;
-        fmt::print("{}: {}: {} ({}) after operator {} `{}`{}\n  expected: {}\n  actual:   {}\n",
-                   file, name, e.kind, e.check, e.statement, e.op,
-                   e.route.empty() ? "" : " done by " + e.route, e.expected, e.actual);
+        fmt::print("{}: {}: {} ({}{}) after operator {} `{}`{}\n  expected: {}\n  actual:   {}\n",
+                   file, name, e.kind, e.check, e.rule.empty() ? "" : ": " + e.rule, e.statement,
+                   e.op, e.route.empty() ? "" : " done by " + e.route, e.expected, e.actual);
+        if (!e.log.empty()) fmt::print("  the worker printed:\n{}\n", e.log);
       }
     }
   }
   return code;
 }
 
+/// Shell-quotes `text` when it holds anything but plain path characters.
+std::string shell_word(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_./:+=,@%-") == std::string::npos)
+    return text;
+  std::string quoted = "'";
+  for (char ch : text) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return quoted + "'";
+}
+
+/// Adds the --adapter plugins to `chosen`, with their replay arguments; false (after a
+/// message) when one does not load or its name is taken.
+bool add_plugins(DiffCommand& c,
+                 std::vector<std::pair<std::string, diff::AdapterFactory>>& chosen) {
+  for (const std::string& spec : c.plugins) {
+    diff::LoadedAdapter plugin;
+    try {
+      plugin = diff::load_adapter_plugin(spec);
+    } catch (const std::exception& e) {
+      std::cerr << "diff: " << e.what() << "\n";
+      return false;
+    }
+    if (std::any_of(chosen.begin(), chosen.end(),
+                    [&](const auto& x) { return x.first == plugin.name; })) {
+      std::cerr << fmt::format("diff: two adapters are named '{}' ({} and an earlier one)\n",
+                               plugin.name, plugin.path);
+      return false;
+    }
+    c.options.replay_args[plugin.name] =
+        "--adapter " +
+        shell_word(plugin.path + (plugin.options.empty() ? "" : ":" + plugin.options));
+    chosen.emplace_back(plugin.name, plugin.make);
+  }
+  return true;
+}
+
 int run_diff(DiffCommand& c) {
   const auto all = registry(c.workarounds);
-  if (all.empty()) {
+  if (all.empty() && !c.against.empty()) {
     std::cerr << "diff: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
   }
@@ -99,6 +169,37 @@ int run_diff(DiffCommand& c) {
       return 2;
     }
   }
+  for (const auto& a : chosen)
+    c.options.replay_args[a.first] =
+        "--against " + a.first + (c.workarounds ? " --workarounds" : "");
+  if (!add_plugins(c, chosen)) return 2;
+  if (!parse_mix(c.mix, c.options.mix)) {
+    std::cerr << "diff: --mix takes weights like V:2,X:1,E:6,D:3\n";
+    return 2;
+  }
+  if (!parse_corners(c.corners, c.options.corners)) {
+    std::cerr << "diff: --corners takes weights like same-gap:1,same-face:1,any:2\n";
+    return 2;
+  }
+  for (const std::string& name : c.without) {
+    const auto& table = diff::feature_table();
+    const auto it = std::find_if(table.begin(), table.end(),
+                                 [&](const diff::FeatureInfo& f) { return name == f.name; });
+    if (it == table.end()) {
+      std::vector<std::string> names;
+      for (const auto& f : table) names.push_back(f.name);
+      std::cerr << fmt::format("diff: --without: unknown feature '{}' ({})\n", name,
+                               fmt::join(names, ", "));
+      return 2;
+    }
+    c.options.domain.*(it->capability) = false;
+  }
+  if (!c.policy.empty()) try {
+      c.options.policy = diff::read_policy(c.policy);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
   c.options.isolate = !c.no_isolate;
   c.options.library_verdicts = !c.no_verdicts;
   if (!c.replay.empty()) return run_replay(c, chosen);
@@ -128,6 +229,14 @@ int run_diff(DiffCommand& c) {
   if (!c.no_validators)
     judged =
         diff::judge_corruptions(makers, diff::corruption_meshes(), c.judge_timeout, &r.findings);
+  for (auto& f : r.findings)
+    if (f.original_statements == 0) diff::classify_finding(f, c.options.policy);  // validators
+  for (const auto& a : r.adapters)
+    if (a.declines_dominate())
+      std::cerr << fmt::format(
+          "diff: warning: {} declined {} of {} operator instances; declare its Capabilities so "
+          "the generator stays in its domain\n",
+          a.name, a.declined_total(), a.declined_total() + a.operators);
   std::size_t fresh = 0;
   for (auto& f : r.findings) {
     f.known = baseline.count(f.signature) > 0;
@@ -154,6 +263,10 @@ void add_diff(CLI::App& app, int& exit_code) {
                   "adapters: cgal, openmesh or all (repeat or comma-separate)")
       ->delimiter(',')
       ->capture_default_str();
+  cmd->add_option("--adapter", o->plugins,
+                  "a topofuzz adapter plugin (.so) built against this topofuzz, as "
+                  "PATH[:OPTIONS] (repeatable); with --adapter and no --against, only the "
+                  "plugins run");
   cmd->add_option("-s,--seed", o->options.seed, "seed (the campaign is deterministic for a seed)")
       ->capture_default_str();
   cmd->add_option("-t,--seconds", o->options.max_seconds,
@@ -173,6 +286,22 @@ void add_diff(CLI::App& app, int& exit_code) {
   cmd->add_option("--baseline", o->baseline,
                   "a findings index.json: findings with its signatures are known, not new");
   cmd->add_flag("--fail-on-any", o->fail_on_any, "exit 1 on any finding, known or not");
+  cmd->add_option("--mix", o->mix, "operator weights, V X E D")->capture_default_str();
+  cmd->add_option("--corners", o->corners,
+                  "how INSERTEDGE draws its second corner: the same gap, on the same face, any")
+      ->capture_default_str();
+  cmd->add_option("--without", o->without,
+                  "features no adapter is given (repeat or comma-separate): self_loops, "
+                  "same_corner, handles, delete_bridge, … (docs/adapter-contract.md)")
+      ->delimiter(',');
+  cmd->add_option("--policy", o->policy,
+                  "a findings policy file (JSON rules that classify findings, tried before the "
+                  "built-in table; docs/findings-policy.md)");
+  cmd->add_flag("--print-policy", o->print_policy,
+                "print the built-in classification table as a policy file and exit");
+  cmd->add_flag(
+      "--no-shrink-operators", [o](std::int64_t) { o->options.shrink_operators = false; },
+      "shrink reproducers over choices only");
   cmd->add_flag("--stop-at-first", o->options.stop_at_first_finding,
                 "end the campaign at the first finding");
   cmd->add_option("--replay", o->replay,
@@ -190,10 +319,18 @@ void add_diff(CLI::App& app, int& exit_code) {
       "Exit status: 0 no new finding, 1 a new finding (or any, with --fail-on-any), 2 usage or "
       "input error.");
   cmd->callback([o, cmd, &exit_code] {
+    if (o->print_policy) {
+      fmt::print("{}", diff::policy_json(diff::builtin_rules()));
+      exit_code = 0;
+      return;
+    }
+    if (!o->plugins.empty() && cmd->count("--against") == 0) o->against.clear();
     o->command_line = "topofuzz diff";
     for (const auto& a : cmd->parse_order()) (void)a;
-    o->command_line +=
-        fmt::format(" --against {} --seed {}", fmt::join(o->against, ","), o->options.seed);
+    if (!o->against.empty())
+      o->command_line += fmt::format(" --against {}", fmt::join(o->against, ","));
+    for (const auto& p : o->plugins) o->command_line += " --adapter " + shell_word(p);
+    o->command_line += fmt::format(" --seed {}", o->options.seed);
     if (o->options.max_seconds > 0)
       o->command_line += fmt::format(" --seconds {}", o->options.max_seconds);
     if (o->options.max_operators > 0)

@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
-#include <nlohmann/json.hpp>
+#include "weights.hpp"
 
 namespace topofuzz::cli {
 
@@ -22,33 +23,6 @@ struct FuzzOptions {
   std::string stats;
   bool keep_going = false;
 };
-
-bool parse_mix(const std::string& text, gen::OperatorMix& mix) {
-  gen::OperatorMix m{0, 0, 0, 0};
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t comma = text.find(',', pos);
-    const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    pos = comma == std::string::npos ? text.size() : comma + 1;
-    const auto colon = item.find(':');
-    if (colon == std::string::npos) return false;
-    const std::string key = item.substr(0, colon);
-    unsigned value = 0;
-    try {
-      value = static_cast<unsigned>(std::stoul(item.substr(colon + 1)));
-    } catch (...) {
-      return false;
-    }
-    if (key == "V") m.create_vertex = value;
-    else if (key == "X") m.delete_vertex = value;
-    else if (key == "E") m.insert_edge = value;
-    else if (key == "D") m.delete_edge = value;
-    else return false;
-  }
-  if (m.create_vertex + m.delete_vertex + m.insert_edge + m.delete_edge == 0) return false;
-  mix = m;
-  return true;
-}
 
 int run_fuzz(FuzzOptions& o) {
   if (!parse_mix(o.mix, o.campaign.mix)) {
@@ -65,36 +39,41 @@ int run_fuzz(FuzzOptions& o) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   auto progress = [&](const gen::CampaignResult& r, bool final) {
     if (!tty && !final) return;
-    const std::string line =
-        fmt::format("{:7.1f} s  {:>10} operators  {:>8.0f} checked ops/s  {:>7} sequences  {} failure{}",
-                    r.seconds, r.operators, static_cast<double>(r.operators) / std::max(r.seconds, 1e-9), r.sequences,
-                    r.failures, r.failures == 1 ? "" : "s");
+    const std::string line = fmt::format(
+        "{:7.1f} s  {:>10} operators  {:>8.0f} checked ops/s  {:>7} sequences  {} failure{}",
+        r.seconds, r.operators, static_cast<double>(r.operators) / std::max(r.seconds, 1e-9),
+        r.sequences, r.failures, r.failures == 1 ? "" : "s");
     std::cerr << (tty ? "\r" : "") << line << (final ? "\n" : "") << std::flush;
   };
   const auto r = gen::run_campaign(o.campaign, progress);
   if (!o.stats.empty()) {
-    std::ofstream(o.stats) << nlohmann::json{{"seed", o.campaign.seed},
-                                             {"policies", o.campaign.policies},
-                                             {"operators", r.operators},
-                                             {"sequences", r.sequences},
-                                             {"seconds", r.seconds},
-                                             {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
-                                             {"failures", r.failures}}
-                                  .dump(2)
-                           << "\n";
+    std::ofstream(o.stats)
+        << nlohmann::json{{"seed", o.campaign.seed},
+                          {"policies", o.campaign.policies},
+                          {"operators", r.operators},
+                          {"sequences", r.sequences},
+                          {"seconds", r.seconds},
+                          {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
+                          {"failures", r.failures}}
+               .dump(2)
+        << "\n";
   }
   if (r.findings.empty()) {
-    fmt::print("fuzz: seed {}, policies {}: {} operators in {} sequences, every oracle held\n", o.campaign.seed,
-               fmt::format("{}", fmt::join(o.campaign.policies, ",")), r.operators, r.sequences);
+    fmt::print("fuzz: seed {}, policies {}: {} operators in {} sequences, every oracle held\n",
+               o.campaign.seed, fmt::format("{}", fmt::join(o.campaign.policies, ",")), r.operators,
+               r.sequences);
     return 0;
   }
   std::filesystem::create_directories(o.out);
   for (std::size_t i = 0; i < r.findings.size(); ++i) {
     const auto& f = r.findings[i];
-    const std::string path = (std::filesystem::path(o.out) / fmt::format("seed-{}-{}.ops", o.campaign.seed, i)).string();
+    const std::string path =
+        (std::filesystem::path(o.out) / fmt::format("seed-{}-{}.ops", o.campaign.seed, i)).string();
     std::ofstream(path) << f.ops;
-    fmt::print("fuzz: FINDING {} ({} statements): {}: {}\n  reproducer: {}\n  replay: topofuzz replay {}\n", i,
-               f.statements, f.failure.oracle, f.failure.message, path, path);
+    fmt::print(
+        "fuzz: FINDING {} ({} statements): {}: {}\n  reproducer: {}\n  replay: topofuzz replay "
+        "{}\n",
+        i, f.statements, f.failure.oracle, f.failure.message, path, path);
     std::cout << f.ops;
   }
   return 1;
@@ -104,20 +83,28 @@ int run_fuzz(FuzzOptions& o) {
 
 void add_fuzz(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<FuzzOptions>();
-  auto* cmd = app.add_subcommand("fuzz", "Seeded in-process fuzzing campaign; failures are shrunk to .ops reproducers");
-  cmd->add_option("-s,--seed", o->campaign.seed, "seed (the campaign is deterministic for a seed)")->capture_default_str();
-  cmd->add_option("-t,--seconds", o->campaign.max_seconds, "time budget in seconds (default 10 when no budget is given)");
+  auto* cmd = app.add_subcommand(
+      "fuzz", "Seeded in-process fuzzing campaign; failures are shrunk to .ops reproducers");
+  cmd->add_option("-s,--seed", o->campaign.seed, "seed (the campaign is deterministic for a seed)")
+      ->capture_default_str();
+  cmd->add_option("-t,--seconds", o->campaign.max_seconds,
+                  "time budget in seconds (default 10 when no budget is given)");
   cmd->add_option("-n,--operators", o->campaign.max_operators, "operator budget");
-  cmd->add_option("-p,--policy", o->campaign.policies, "face policies to run in lockstep (implicit, linear, balanced, hybrid)")
+  cmd->add_option("-p,--policy", o->campaign.policies,
+                  "face policies to run in lockstep (implicit, linear, balanced, hybrid)")
       ->capture_default_str();
   cmd->add_option("--mix", o->mix, "operator weights, V X E D")->capture_default_str();
-  cmd->add_option("--max-vertices", o->campaign.max_vertices, "vertex limit")->capture_default_str();
+  cmd->add_option("--max-vertices", o->campaign.max_vertices, "vertex limit")
+      ->capture_default_str();
   cmd->add_option("--max-edges", o->campaign.max_edges, "edge limit")->capture_default_str();
-  cmd->add_option("--length", o->campaign.sequence_length, "statements per sequence")->capture_default_str();
+  cmd->add_option("--length", o->campaign.sequence_length, "statements per sequence")
+      ->capture_default_str();
   cmd->add_option("-o,--out", o->out, "folder for reproducers")->capture_default_str();
   cmd->add_option("--stats", o->stats, "write the campaign's statistics as JSON to this file");
   cmd->add_flag("--keep-going", o->keep_going, "do not stop at the first failure");
-  cmd->footer("Exit status: 0 no finding, 1 a finding (its reproducer is written and printed), 2 usage error.");
+  cmd->footer(
+      "Exit status: 0 no finding, 1 a finding (its reproducer is written and printed), 2 usage "
+      "error.");
   cmd->callback([o, &exit_code] { exit_code = run_fuzz(*o); });
 }
 

@@ -15,10 +15,19 @@ add_executable(topofuzz_tests
   test_model.cpp
   test_properties.cpp
   test_random_sequences.cpp
+  test_third_party.cpp
   test_validators.cpp)
 target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz
                       rapidcheck_gtest rapidcheck GTest::gtest GTest::gtest_main topofuzz_warnings)
 target_compile_definitions(topofuzz_tests PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(topofuzz_tests PRIVATE topofuzz::diff)
+# -rdynamic: a crashing worker's stack is named from the dynamic symbol table
+set_target_properties(topofuzz_tests PROPERTIES ENABLE_EXPORTS ON)
+
+# ptrmesh, the planted-bug library of test_third_party.cpp, as an adapter plugin too:
+#   topofuzz diff --adapter build/release/tests/libptrmesh_adapter.so:stale-corner
+add_library(ptrmesh_adapter MODULE planted/plugin.cpp)
+target_link_libraries(ptrmesh_adapter PRIVATE topofuzz::diff topofuzz_warnings)
 target_include_directories(topofuzz_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # bench/fixtures.hpp
 if(TOPOFUZZ_BUILD_ADAPTERS)
   target_sources(topofuzz_tests PRIVATE test_diff.cpp)
@@ -59,6 +68,26 @@ if(TOPOFUZZ_BUILD_CLI AND NOT TOPOFUZZ_SANITIZE AND NOT TOPOFUZZ_FUZZ)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/installed-example)
   set_tests_properties(installed_package_example PROPERTIES TIMEOUT 300)
+endif()
+
+# Adapter plugins (`topofuzz diff --adapter`): the CGAL and OpenMesh plugins replay a known
+# finding like the compiled-in adapters, and a plugin of another ABI or build, a shared object
+# without the entry point and a missing file are refused with exit 2 and a message saying why.
+if(TOPOFUZZ_BUILD_CLI AND TOPOFUZZ_BUILD_ADAPTERS)
+  add_library(test_plugin_wrong_abi MODULE plugins/wrong_abi.cpp)
+  target_link_libraries(test_plugin_wrong_abi PRIVATE topofuzz::diff topofuzz_warnings)
+  add_library(test_plugin_wrong_build MODULE plugins/wrong_abi.cpp)
+  target_link_libraries(test_plugin_wrong_build PRIVATE topofuzz::diff topofuzz_warnings)
+  target_compile_definitions(test_plugin_wrong_build PRIVATE TOPOFUZZ_TEST_WRONG_BUILD=1)
+  add_library(test_plugin_not_a_plugin MODULE plugins/not_a_plugin.cpp)
+  target_link_libraries(test_plugin_not_a_plugin PRIVATE topofuzz_warnings)
+  add_test(NAME adapter_plugins
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_check.py
+                   $<TARGET_FILE:topofuzz> $<TARGET_FILE:topofuzz_adapter_cgal>
+                   $<TARGET_FILE:topofuzz_adapter_openmesh> $<TARGET_FILE:test_plugin_wrong_abi>
+                   $<TARGET_FILE:test_plugin_wrong_build> $<TARGET_FILE:test_plugin_not_a_plugin>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(adapter_plugins PROPERTIES TIMEOUT 300)
 endif()
 
 # The committed report renders in a browser: headless Chromium (Debian chromium) loads

@@ -385,8 +385,8 @@ TEST(DiffCampaign, UndeclaredFeaturesAreNeverGenerated) {
   no_loops.self_loops = no_loops.multi_edges = false;
   no_merges.merge_faces = no_merges.one_gons = false;
   for (const auto& [caps, off] :
-       {std::pair{no_loops, std::vector<std::string>{"self_loop", "multi_edge"}},
-        std::pair{no_merges, std::vector<std::string>{"merge_faces", "one_gon"}}}) {
+       {std::pair{no_loops, std::vector<std::string>{"self_loops", "multi_edges"}},
+        std::pair{no_merges, std::vector<std::string>{"merge_faces", "one_gons"}}}) {
     LockstepStats stats;
     std::size_t ops = 0;
     for (unsigned s = 0; s < 200; ++s) {

@@ -7,6 +7,11 @@ target_include_directories(topofuzz_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_cgal PUBLIC topofuzz::diff PRIVATE CGAL::CGAL topofuzz_warnings)
 target_compile_definitions(topofuzz_cgal PRIVATE CGAL_DISABLE_GMP=1)
 
+# The same adapter as a plugin for `topofuzz diff --adapter` (libtopofuzz_adapter_cgal.so,
+# options "workarounds"); plugin.cpp includes no CGAL header.
+add_library(topofuzz_adapter_cgal MODULE plugin.cpp)
+target_link_libraries(topofuzz_adapter_cgal PRIVATE topofuzz::cgal topofuzz_warnings)
+
 # Standalone reproducers of cgal bugs found by topofuzz (reports/findings/standalone/): each
 # uses the library alone and exits 1 while the bug is present. The test expects that; when it
 # starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.

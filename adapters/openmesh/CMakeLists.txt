@@ -6,6 +6,11 @@ add_library(topofuzz::openmesh ALIAS topofuzz_openmesh)
 target_include_directories(topofuzz_openmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_openmesh PUBLIC topofuzz::diff PRIVATE OpenMeshCore OpenMeshTools topofuzz_warnings)
 
+# The same adapter as a plugin for `topofuzz diff --adapter` (libtopofuzz_adapter_openmesh.so,
+# options "workarounds").
+add_library(topofuzz_adapter_openmesh MODULE plugin.cpp)
+target_link_libraries(topofuzz_adapter_openmesh PRIVATE topofuzz::openmesh topofuzz_warnings)
+
 # Standalone reproducers of openmesh bugs found by topofuzz (reports/findings/standalone/): each
 # uses the library alone and exits 1 while the bug is present. The test expects that; when it
 # starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.

@@ -36,17 +36,22 @@ const Event* find_event(const LockstepResult& r, const std::string& library,
   return nullptr;
 }
 
+std::string replay_args(const DiffOptions& o, const std::string& library) {
+  const auto it = o.replay_args.find(library);
+  return it != o.replay_args.end() ? it->second : "--against " + library;
+}
+
 std::string reproducer_text(const Finding& f, const Script& body,
                             const RotationSystem& final_state) {
   const Event& e = f.event;
   std::string head = fmt::format(
       "# finding {} ({})\n# library: {} (adapter {})\n# kind: {}; check: {}\n# at operator {} "
       "({}){}\n"
-      "# expected: {}\n# actual:   {}\n# shapes: {}\n# replay: topofuzz diff --against {} --replay "
-      "THIS_FILE\n",
-      f.id, f.classification, f.version, f.library, e.kind, e.check, e.statement, e.op,
+      "# expected: {}\n# actual:   {}\n# shapes: {}\n# replay: {}\n",
+      f.id, f.classification, f.version, f.library, e.kind,
+      e.check + (e.rule.empty() ? "" : " (" + e.rule + ")"), e.statement, e.op,
       e.route.empty() ? "" : ", done by " + e.route, e.expected, e.actual,
-      fmt::join(f.shapes, ", "), f.library);
+      fmt::join(f.shapes, ", "), f.replay);
   std::string text = write_ops(body, expectation_of(final_state));
   const auto eol = text.find('\n');
   return text.substr(0, eol + 1) + head + text.substr(eol + 1);
@@ -64,15 +69,27 @@ LockstepResult replay(const AdapterFactory& make, const Script& script, const Di
   return run_lockstep_isolated(make, script, o);
 }
 
+std::uint64_t AdapterStats::declined_total() const {
+  std::uint64_t n = 0;
+  for (const auto& [k, v] : declined) n += v;
+  return n;
+}
+
+bool AdapterStats::declines_dominate() const {
+  const std::uint64_t d = declined_total();
+  return d > 0 && 4 * d > operators + d;
+}
+
 DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const DiffOptions& o,
                              const DiffProgress& progress) {
   DiffResult r;
   r.seed = o.seed;
-  std::vector<Capabilities> caps;
   for (const auto& make : adapters) {
     auto a = make();
-    r.adapters.push_back(AdapterStats{a->name(), a->version(), 0, 0, 0, {}, {}});
-    caps.push_back(a->capabilities());
+    AdapterStats st;
+    st.name = a->name();
+    st.version = a->version();
+    r.adapters.push_back(st);
   }
   std::set<std::string> signatures;
   const auto start = Clock::now();
@@ -90,52 +107,64 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
       AdapterStats& st = r.adapters[a];
       if (o.max_operators && st.operators >= o.max_operators) continue;
       const auto t0 = Clock::now();
-      LockstepStats ds;
-      const Script script = decode_for(caps[a], choices, o, &ds);
-      const LockstepResult res = run_lockstep_isolated(adapters[a], script, o);
+      const LockstepResult res = run_lockstep_choices_isolated(adapters[a], choices, o);
       st.seconds +=
           std::chrono::duration<double>(Clock::now() - t0).count();  // shrinking not counted
       ++st.sequences;
       st.operators += res.stats.operators;
-      for (const auto& [k, n] : ds.unsupported) st.unsupported[k] += n;
       for (const auto& [k, n] : res.stats.unsupported) st.unsupported[k] += n;
+      for (const auto& [k, n] : res.stats.declined) st.declined[k] += n;
       for (const auto& [k, n] : res.stats.routes) st.routes[k] += n;
       for (const Event& e : res.events) {
         const std::string sig = e.signature(st.name);
         if (!signatures.insert(sig).second) continue;
-        // Shrink: the prefix of choices up to the event, then delta debugging.
-        std::vector<std::size_t> index;
-        decode_for(caps[a], choices, o, nullptr, &index);
-        std::vector<gen::Choice> prefix(
-            choices.begin(),
-            choices.begin() + static_cast<std::ptrdiff_t>(e.statement < index.size()
-                                                              ? index[e.statement] + 1
-                                                              : choices.size()));
+        Finding f;
+        f.seconds_to_find = elapsed();
+        f.sequences_to_find = st.sequences;
+        const auto t_shrink = Clock::now();
+        // 1. Choices: the prefix up to the event, then delta debugging over the choice list.
+        std::vector<gen::Choice> prefix = choices;
+        if (e.statement < res.source.size()) prefix.resize(res.source[e.statement] + 1);
         const auto fails = [&](const std::vector<gen::Choice>& c) {
-          return find_event(run_lockstep_isolated(adapters[a], decode_for(caps[a], c, o), o),
-                            st.name, sig) != nullptr;
+          return find_event(run_lockstep_choices_isolated(adapters[a], c, o), st.name, sig) !=
+                 nullptr;
         };
         const auto small = fails(prefix) ? gen::shrink(prefix, fails) : prefix;
-        const Script body_all = decode_for(caps[a], small, o);
-        const LockstepResult again = run_lockstep_isolated(adapters[a], body_all, o);
+        const LockstepResult again = run_lockstep_choices_isolated(adapters[a], small, o);
         const Event* ev = find_event(again, st.name, sig);
-        Finding f;
+        const Script& source = ev ? again.script : res.script;
+        const std::size_t upto = (ev ? ev->statement : e.statement) + 1;
+        Script body(source.begin(),
+                    source.begin() + static_cast<std::ptrdiff_t>(std::min(upto, source.size())));
+        Event event = ev ? *ev : e;
+        // 2. Operators: statements, unrelated components, ids and corners.
+        if (o.shrink_operators) {
+          const auto script_fails = [&](const Script& s) {
+            return find_event(run_lockstep_isolated(adapters[a], s, o), st.name, sig) != nullptr;
+          };
+          if (script_fails(body)) {
+            body = shrink_script(body, script_fails);
+            const LockstepResult last_run = run_lockstep_isolated(adapters[a], body, o);
+            if (const Event* x = find_event(last_run, st.name, sig)) {
+              event = *x;
+              body.resize(std::min(body.size(), x->statement + 1));
+            }
+          }
+        }
+        f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - t_shrink).count();
         f.signature = sig;
         f.library = st.name;
         f.version = st.version;
-        f.event = ev ? *ev : e;
+        f.event = event;
         f.id = fmt::format("{}-{}-{}", st.name, f.event.kind, hex8(sig));
         f.sequence = seq;
         f.original_statements = e.statement + 1;
-        const Script& source = ev ? body_all : script;
-        const Script body(source.begin(),
-                          source.begin() + static_cast<std::ptrdiff_t>(
-                                               std::min(f.event.statement + 1, source.size())));
         LinearMesh state;
         apply_script(state, body);
         f.shapes = shapes_of(state.rotations());
         f.statements = body.size();
-        classify_finding(f);
+        f.replay = "topofuzz diff " + replay_args(o, st.name) + " --replay THIS_FILE";
+        classify_finding(f, o.policy);
         f.ops = reproducer_text(f, body, state.rotations());
         r.findings.push_back(std::move(f));
         if (o.stop_at_first_finding) break;
@@ -155,32 +184,133 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
 
 // ---- what is known about the libraries ----------------------------------------------------
 
-void classify_finding(Finding& f) {
+const std::vector<FindingRule>& builtin_rules() {
   struct Known {
     const char* library;
     const char* kind;
-    const char* check;     // prefix of the check
-    const char* contains;  // substring of the actual result ("" = any)
-    const char* route;     // prefix of the route, or of the corrupted structure's name ("" = any)
+    const char* check;
+    const char* contains;
+    const char* route;
     const char* classification;
     const char* explanation;
   };
   static const Known table[] = {
 #include "known_findings.inc"
   };
-  for (const Known& k : table) {
-    if (f.library != k.library || f.event.kind != k.kind) continue;
-    if (f.event.check.rfind(k.check, 0) != 0) continue;
-    if (f.event.actual.find(k.contains) == std::string::npos) continue;
-    const std::string where = f.event.route.empty() ? f.event.op : f.event.route;
-    if (where.find(k.route) == std::string::npos) continue;
-    f.classification = k.classification;
-    f.explanation = k.explanation;
-    return;
-  }
+  static const std::vector<FindingRule> rules = [] {
+    std::vector<FindingRule> out;
+    for (const Known& k : table) {
+      FindingRule rule;
+      rule.library = k.library;
+      rule.kind = k.kind;
+      rule.check = k.check;
+      rule.contains = k.contains;
+      rule.route = k.route;
+      rule.classification = k.classification;
+      rule.explanation = k.explanation;
+      out.push_back(std::move(rule));
+    }
+    return out;
+  }();
+  return rules;
+}
+
+namespace {
+
+bool matches(const FindingRule& k, const Finding& f) {
+  if (!k.id.empty() && f.id != k.id) return false;
+  if (!k.library.empty() && f.library != k.library) return false;
+  if (!k.kind.empty() && f.event.kind != k.kind) return false;
+  if (f.event.check.rfind(k.check, 0) != 0) return false;
+  if (!k.rule.empty() && f.event.rule != k.rule) return false;
+  if (f.event.actual.find(k.contains) == std::string::npos) return false;
+  const std::string where = f.event.route.empty() ? f.event.op : f.event.route;
+  return where.find(k.route) != std::string::npos;
+}
+
+constexpr const char* kClassifications[] = {"bug",      "limitation",     "convention",
+                                            "expected", "outside_domain", "unclassified"};
+constexpr const char* kRuleKeys[] = {"id",       "library", "kind",           "check",      "rule",
+                                     "contains", "route",   "classification", "explanation"};
+
+std::string FindingRule::*rule_field(std::string_view key) {
+  if (key == "id") return &FindingRule::id;
+  if (key == "library") return &FindingRule::library;
+  if (key == "kind") return &FindingRule::kind;
+  if (key == "check") return &FindingRule::check;
+  if (key == "rule") return &FindingRule::rule;
+  if (key == "contains") return &FindingRule::contains;
+  if (key == "route") return &FindingRule::route;
+  if (key == "classification") return &FindingRule::classification;
+  if (key == "explanation") return &FindingRule::explanation;
+  return nullptr;
+}
+
+}  // namespace
+
+void classify_finding(Finding& f, const std::vector<FindingRule>& policy) {
+  for (const auto* rules : {&policy, &builtin_rules()})
+    for (const FindingRule& k : *rules)
+      if (matches(k, f)) {
+        f.classification = k.classification;
+        f.explanation = k.explanation;
+        return;
+      }
   f.classification = "unclassified";
   f.explanation =
-      "Not yet analysed: read the reproducer and add an entry to diff/src/known_findings.inc.";
+      "Not yet analysed: read the reproducer and add a rule to your findings policy file "
+      "(topofuzz diff --policy FILE; docs/findings-policy.md).";
+}
+
+std::vector<FindingRule> read_policy(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error(path + ":0: cannot open the findings policy: " + std::strerror(errno));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n');
+    throw std::runtime_error(fmt::format("{}:{}: not JSON: {}", path, line, e.what()));
+  }
+  auto fail = [&](const std::string& why) { return std::runtime_error(path + ":0: " + why); };
+  if (!j.is_object() || !j.contains("rules") || !j["rules"].is_array())
+    throw fail("a findings policy is an object with a \"rules\" array");
+  std::vector<FindingRule> out;
+  for (std::size_t i = 0; i < j["rules"].size(); ++i) {
+    const auto& r = j["rules"][i];
+    if (!r.is_object()) throw fail(fmt::format("rule {} is not an object", i));
+    FindingRule rule;
+    for (const auto& [key, value] : r.items()) {
+      auto field = rule_field(key);
+      if (!field)
+        throw fail(fmt::format("rule {}: unknown key \"{}\" (known: {})", i, key,
+                               fmt::join(kRuleKeys, ", ")));
+      if (!value.is_string()) throw fail(fmt::format("rule {}: \"{}\" must be a string", i, key));
+      rule.*field = value.get<std::string>();
+    }
+    if (std::find(std::begin(kClassifications), std::end(kClassifications), rule.classification) ==
+        std::end(kClassifications))
+      throw fail(fmt::format("rule {}: classification \"{}\" is not one of {}", i,
+                             rule.classification, fmt::join(kClassifications, ", ")));
+    if (rule.explanation.empty()) throw fail(fmt::format("rule {}: an explanation is required", i));
+    out.push_back(std::move(rule));
+  }
+  return out;
+}
+
+std::string policy_json(const std::vector<FindingRule>& rules) {
+  nlohmann::json j = {{"rules", nlohmann::json::array()}};
+  for (const FindingRule& r : rules) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const char* key : kRuleKeys)
+      if (!(r.*rule_field(key)).empty()) o[key] = r.*rule_field(key);
+    j["rules"].push_back(std::move(o));
+  }
+  return j.dump(2) + "\n";
 }
 
 // ---- validators on corrupted structures ---------------------------------------------------
@@ -337,6 +467,25 @@ std::vector<JudgeRow> judge_corruptions(
 
 // ---- the report ---------------------------------------------------------------------------
 
+namespace {
+
+std::string replay_line(const Finding& f, const std::string& dir) {
+  if (f.replay.empty() || f.reproducer.empty()) return "";
+  std::string line = f.replay;
+  const std::string path = (std::filesystem::path(dir) / f.reproducer).string();
+  const auto at = line.find("THIS_FILE");
+  if (at != std::string::npos) line.replace(at, 9, path);
+  return line;
+}
+
+std::string counts_text(const std::map<std::string, std::uint64_t>& m) {
+  std::string out;
+  for (const auto& [k, n] : m) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", k, n);
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
 std::set<std::string> read_baseline(const std::string& path) {
   std::set<std::string> out;
   std::ifstream in(path);
@@ -376,6 +525,8 @@ void write_findings(const std::string& dir, DiffResult& r, const std::vector<Jud
          {"seconds", a.seconds},
          {"operators_per_second", a.seconds > 0 ? a.operators / a.seconds : 0.0},
          {"unsupported", a.unsupported},
+         {"declined", a.declined},
+         {"declines_dominate", a.declines_dominate()},
          {"routes", a.routes}});
   index["findings"] = nlohmann::json::array();
   for (Finding& f : r.findings) {
@@ -391,6 +542,7 @@ void write_findings(const std::string& dir, DiffResult& r, const std::vector<Jud
                                  {"version", f.version},
                                  {"kind", f.event.kind},
                                  {"check", f.event.check},
+                                 {"rule", f.event.rule},
                                  {"operator_index", f.event.statement},
                                  {"operator", f.event.op},
                                  {"route", f.event.route},
@@ -399,6 +551,11 @@ void write_findings(const std::string& dir, DiffResult& r, const std::vector<Jud
                                  {"shapes", f.shapes},
                                  {"statements", f.statements},
                                  {"original_statements", f.original_statements},
+                                 {"seconds_to_find", f.seconds_to_find},
+                                 {"sequences_to_find", f.sequences_to_find},
+                                 {"seconds_to_shrink", f.seconds_to_shrink},
+                                 {"replay", replay_line(f, dir)},
+                                 {"log", f.event.log.substr(0, 4096)},
                                  {"classification", f.classification},
                                  {"explanation", f.explanation},
                                  {"known", f.known},
@@ -423,16 +580,19 @@ void write_findings(const std::string& dir, DiffResult& r, const std::vector<Jud
       "`index.json` holds the same data for tools.\n\n",
       command_line, r.seed, r.seconds);
   md +=
-      "| adapter | library | operators | sequences | operators/s | unsupported (skipped) "
-      "|\n|---|---|---|---|---|---|\n";
-  for (const auto& a : r.adapters) {
-    std::string un;
-    for (const auto& [k, n] : a.unsupported)
-      un += fmt::format("{}{} {}", un.empty() ? "" : ", ", k, n);
-    md += fmt::format("| {} | {} | {} | {} | {:.0f} | {} |\n", a.name, a.version, a.operators,
+      "| adapter | library | operators | sequences | operators/s | not drawn (undeclared) | "
+      "declined by the adapter |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& a : r.adapters)
+    md += fmt::format("| {} | {} | {} | {} | {:.0f} | {} | {} |\n", a.name, a.version, a.operators,
                       a.sequences, a.seconds > 0 ? a.operators / a.seconds : 0.0,
-                      un.empty() ? "none" : un);
-  }
+                      counts_text(a.unsupported), counts_text(a.declined));
+  for (const auto& a : r.adapters)
+    if (a.declines_dominate())
+      md += fmt::format(
+          "\n**Warning:** {} declined {} of the {} operator instances drawn for it. Declared "
+          "capabilities (Capabilities) keep the generator inside the domain at no cost; "
+          "declines only skip.\n",
+          a.name, a.declined_total(), a.declined_total() + a.operators);
   md += "\nHow the adapters did the operators:\n\n";
   for (const auto& a : r.adapters)
     for (const auto& [route, n] : a.routes) md += fmt::format("- {}: {} × {}\n", a.name, n, route);
@@ -456,6 +616,23 @@ void write_findings(const std::string& dir, DiffResult& r, const std::vector<Jud
     else
       md += fmt::format("- reproducer: [{}]({}) (the corrupted structure)\n", f.reproducer,
                         f.reproducer);
+    if (f.original_statements)
+      md +=
+          fmt::format("- found after {:.2f} s, in sequence {} of its adapter; shrunk in {:.2f} s\n",
+                      f.seconds_to_find, f.sequences_to_find, f.seconds_to_shrink);
+    if (const std::string line = replay_line(f, dir); !line.empty() && f.original_statements)
+      md += fmt::format("- replay: `{}`\n", line);
+    if (!f.event.rule.empty()) md += fmt::format("- rule: `{}`\n", f.event.rule);
+    if (!f.event.log.empty()) {
+      std::string head;
+      std::size_t lines = 0;
+      for (std::size_t i = 0; i < f.event.log.size() && lines < 30; ++i) {
+        head += f.event.log[i];
+        lines += f.event.log[i] == '\n';
+      }
+      md += "- what the worker printed:\n\n```\n" + head + (head.ends_with('\n') ? "" : "\n") +
+            "```\n";
+    }
     if (!f.standalone.empty())
       md += fmt::format("- standalone program: [{}]({})\n", f.standalone, f.standalone);
     md += fmt::format("\n**{}.** {}\n", f.classification, f.explanation);

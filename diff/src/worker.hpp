@@ -1,58 +1,45 @@
 // A forked worker: runs a function in a child process that writes its answer to a pipe, so
-// an abort, a signal or an endless loop in a foreign library ends the child, not the caller.
+// an abort, a signal, a sanitizer report or an endless loop in a foreign library ends the
+// child, not the caller. The child's stderr is kept (a sanitizer's or an assertion's text),
+// the stack of a crashing child is recorded (raw addresses in shared memory, named by the
+// parent: the child is a fork, so every module sits at the same address), and in sanitizer
+// builds the child runs LeakSanitizer before it leaves.
 #pragma once
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
 #include <functional>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace topofuzz::diff {
 
-inline void write_all(int fd, const std::string& s) {
-  std::size_t done = 0;
-  while (done < s.size()) {
-    const ssize_t k = ::write(fd, s.data() + done, s.size() - done);
-    if (k <= 0) return;
-    done += static_cast<std::size_t>(k);
-  }
-}
+void write_all(int fd, const std::string& s);
 
 struct WorkerExit {
-  std::string output;   ///< everything the child wrote
+  std::string output;               ///< everything the child wrote to the pipe
+  std::string log;                  ///< what it wrote to stderr (at most 64 KiB: the beginning)
+  std::vector<std::string> frames;  ///< top frames of a crashing child's stack, named
   int signal = 0;       ///< the signal that ended it (SIGALRM: the timeout), 0 if it exited
   int exit_status = 0;  ///< its exit status when it exited
+  bool leaked = false;  ///< LeakSanitizer reported a leak (exit status kLeakExit)
 };
 
-/// Forks; the child runs `work(fd)` with an alarm of `timeout_seconds` and exits 0.
-inline WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    ::close(fds[0]);
-    ::alarm(timeout_seconds);
-    work(fds[1]);
-    ::close(fds[1]);
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  WorkerExit w;
-  char buf[4096];
-  for (ssize_t k; (k = ::read(fds[0], buf, sizeof buf)) > 0;)
-    w.output.append(buf, static_cast<std::size_t>(k));
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status)) w.signal = WTERMSIG(status);
-  if (WIFEXITED(status)) w.exit_status = WEXITSTATUS(status);
-  return w;
-}
+/// Exit status of a worker in which LeakSanitizer found a leak.
+inline constexpr int kLeakExit = 23;
+
+/// Forks; the child runs `work(fd)` with an alarm of `timeout_seconds`, then (in a
+/// sanitizer build) a leak check, and exits.
+WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds);
+
+/// What a sanitizer said in `log`: its report kind ("AddressSanitizer: heap-use-after-free",
+/// "LeakSanitizer: memory leak", "UndefinedBehaviorSanitizer: …") and the place (the first
+/// frame outside the sanitizer and the allocator, or the file of a UBSan report); both empty
+/// when no sanitizer reported.
+struct SanitizerReport {
+  std::string kind, place;
+};
+SanitizerReport sanitizer_report(const std::string& log);
+
+/// A demangled symbol without its parameter list and template arguments, for signatures.
+std::string short_symbol(const std::string& demangled);
 
 }  // namespace topofuzz::diff

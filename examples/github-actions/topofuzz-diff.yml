@@ -2,9 +2,12 @@
 # .github/workflows/ in the library's repository and adjust the three paths below).
 #
 # It builds topofuzz, installs it as a CMake package, builds the library's adapter project
-# against it (an executable named *_diff, like topofuzz/examples/tinymesh-adapter), runs the
-# differential campaign for a set time, fails the job on any finding and keeps the shrunk
-# reproducers as artifacts. topofuzz's own CI runs the same script on its example adapter.
+# against it (an adapter plugin, one *.so, like topofuzz/examples/tinymesh-adapter), runs
+# `topofuzz diff --adapter` for a set time, fails the job on any finding and keeps the shrunk
+# reproducers (each with the command that replays it) as artifacts. Add
+# `--policy your-findings-policy.json` after the four arguments to classify known findings,
+# and `--baseline findings/index.json` of an earlier run to fail only on new ones.
+# topofuzz's own CI runs the same script on its example adapter.
 name: topofuzz differential gate
 on: [push, pull_request]
 jobs:

@@ -1,6 +1,6 @@
 // tinymesh: a deliberately small half-edge mesh in the style of a third-party library, the
 // kind a user brings to topofuzz. It is not part of topofuzz; it only shows how a library is
-// put under differential test (tinymesh_diff.cpp). Half-edges come in pairs (twin = h ^ 1),
+// put under differential test (tinymesh_adapter.cpp). Half-edges come in pairs (twin = h ^ 1),
 // every half-edge has a face, an isolated vertex has no half-edge.
 #pragma once
 

@@ -44,8 +44,7 @@ std::optional<Op> invalid_op(const Choice& c, const RotationSystem& rs) {
         return Op::insert_edge(bad, bad);
       }
       break;
-    case 2:
-      return Op::delete_edge(EdgeId{rs.edge_id_bound() + c.second % 3});
+    case 2: return Op::delete_edge(EdgeId{rs.edge_id_bound() + c.second % 3});
     default:
       for (Index e = 0; e < rs.edge_id_bound(); ++e)
         if (!rs.has_edge(EdgeId{e})) return Op::delete_edge(EdgeId{e});
@@ -63,13 +62,18 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
       return *op;
     }
   const OperatorMix& w = o.mix;
-  const unsigned total = std::max(1u, w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge);
+  const unsigned total =
+      std::max(1u, w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge);
   unsigned k = c.kind % total;
   enum { create, remove_vertex, insert, remove_edge } what = create;
-  if (k < w.create_vertex) what = create;
-  else if ((k -= w.create_vertex) < w.delete_vertex) what = remove_vertex;
-  else if ((k -= w.delete_vertex) < w.insert_edge) what = insert;
-  else what = remove_edge;
+  if (k < w.create_vertex)
+    what = create;
+  else if ((k -= w.create_vertex) < w.delete_vertex)
+    what = remove_vertex;
+  else if ((k -= w.delete_vertex) < w.insert_edge)
+    what = insert;
+  else
+    what = remove_edge;
 
   const std::vector<Corner> corners = corners_of(rs);
   auto edges = [&] {
@@ -91,8 +95,11 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
   }
   if (corners.empty()) return Op::create_vertex();
   const Corner c1 = corners[c.first % corners.size()];
-  if (c.how % 4 == 0) return Op::insert_edge(c1, c1);
-  if (c.how % 4 == 1 && !c1.is_vertex()) {
+  const CornerMix& cm = o.corners;
+  const unsigned ways = std::max(1u, cm.same_gap + cm.same_face + cm.any);
+  const unsigned how = c.how % ways;
+  if (how < cm.same_gap) return Op::insert_edge(c1, c1);
+  if (how < cm.same_gap + cm.same_face && !c1.is_vertex()) {
     Dart x = rs.next(c1.dart());
     for (int s = c.steps % 16; s > 0; --s) x = rs.phi(x);
     return Op::insert_edge(c1, Corner::after(rs.prev(x)));
@@ -131,7 +138,9 @@ bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
 }  // namespace
 
 std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o) {
-  auto wants = [&](const char* p) { return std::find(o.policies.begin(), o.policies.end(), p) != o.policies.end(); };
+  auto wants = [&](const char* p) {
+    return std::find(o.policies.begin(), o.policies.end(), p) != o.policies.end();
+  };
   std::optional<CheckedMesh<ImplicitFaces>> a;
   std::optional<CheckedMesh<LinearFaces>> b;
   std::optional<CheckedMesh<BalancedFaces>> c;
@@ -141,7 +150,10 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
   if (wants("balanced")) c.emplace();
   if (wants("hybrid")) h.emplace();
   for (std::size_t i = 0; i < choices.size(); ++i) {
-    const RotationSystem& rs = a ? a->mesh().rotations() : b ? b->mesh().rotations() : c ? c->mesh().rotations() : h->mesh().rotations();
+    const RotationSystem& rs = a   ? a->mesh().rotations()
+                               : b ? b->mesh().rotations()
+                               : c ? c->mesh().rotations()
+                                   : h->mesh().rotations();
     bool must_reject = false;
     const Op op = decode(choices[i], rs, o, &must_reject);
     // CheckedMesh checks that the model gives the same verdict and that a rejection changes
@@ -150,7 +162,8 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
       try {
         apply_op(checked, op);
         if (must_reject)
-          return Failure{i, "lockstep/rejects_invalid", to_string(op) + " was accepted but must be rejected"};
+          return Failure{i, "lockstep/rejects_invalid",
+                         to_string(op) + " was accepted but must be rejected"};
       } catch (const TopologyError& e) {
         if (!must_reject)
           return Failure{i, "decoder/valid_operator", to_string(op) + " was rejected: " + e.what()};
@@ -172,17 +185,21 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
     const auto snap = snapshot(rs);
     auto differs = [&](const auto& m) { return !(snapshot(m->mesh().rotations()) == snap); };
     if ((b && differs(b)) || (c && differs(c)) || (h && differs(h)))
-      return Failure{i, "lockstep/same_policies", "the policies' rotations disagree after " + to_string(op)};
+      return Failure{i, "lockstep/same_policies",
+                     "the policies' rotations disagree after " + to_string(op)};
     const RotationSystem& now = b ? b->mesh().rotations() : rs;
     if (b && c && !same_face_ids(now, b->mesh().faces(), c->mesh().faces()))
-      return Failure{i, "lockstep/same_face_ids", "linear and balanced name faces differently after " + to_string(op)};
+      return Failure{i, "lockstep/same_face_ids",
+                     "linear and balanced name faces differently after " + to_string(op)};
     if (b && h && !same_face_ids(now, b->mesh().faces(), h->mesh().faces()))
-      return Failure{i, "lockstep/same_face_ids", "linear and hybrid name faces differently after " + to_string(op)};
+      return Failure{i, "lockstep/same_face_ids",
+                     "linear and hybrid name faces differently after " + to_string(op)};
   }
   return std::nullopt;
 }
 
-std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const std::vector<Choice>&)>& fails) {
+std::vector<Choice> shrink(std::vector<Choice> c,
+                           const std::function<bool(const std::vector<Choice>&)>& fails) {
   // 1. delta debugging over statements
   std::size_t n = 2;
   while (c.size() >= 2) {
@@ -190,7 +207,9 @@ std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const
     bool reduced = false;
     for (std::size_t start = 0; start < c.size(); start += chunk) {
       std::vector<Choice> rest(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(start));
-      rest.insert(rest.end(), c.begin() + static_cast<std::ptrdiff_t>(std::min(c.size(), start + chunk)), c.end());
+      rest.insert(rest.end(),
+                  c.begin() + static_cast<std::ptrdiff_t>(std::min(c.size(), start + chunk)),
+                  c.end());
       if (!rest.empty() && fails(rest)) {
         c = std::move(rest);
         n = std::max<std::size_t>(n - 1, 2);
@@ -210,7 +229,8 @@ std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const
       while (value > 0) {
         const auto old = value;
         bool better = false;
-        for (auto candidate : {decltype(old){0}, static_cast<decltype(old)>(old / 2), static_cast<decltype(old)>(old - 1)}) {
+        for (auto candidate : {decltype(old){0}, static_cast<decltype(old)>(old / 2),
+                               static_cast<decltype(old)>(old - 1)}) {
           value = candidate;
           if (candidate < old && fails(c)) {
             better = true;
@@ -231,16 +251,21 @@ std::vector<Choice> shrink(std::vector<Choice> c, const std::function<bool(const
   return c;
 }
 
-std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq) { return splitmix(seed * 0x100000001B3ull + seq); }
+std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq) {
+  return splitmix(seed * 0x100000001B3ull + seq);
+}
 
 std::vector<Choice> random_choices(std::uint64_t seed, unsigned length, bool allow_invalid) {
   std::mt19937_64 rng(seed);
   std::vector<Choice> choices(length);
   for (auto& c : choices) {
     const std::uint64_t x = rng();
-    c = Choice{static_cast<std::uint8_t>(x),       static_cast<std::uint16_t>(x >> 8),
-               static_cast<std::uint8_t>(x >> 24), static_cast<std::uint8_t>(x >> 32),
-               static_cast<std::uint16_t>(x >> 40), allow_invalid ? static_cast<std::uint8_t>(x >> 56) : std::uint8_t{0}};
+    c = Choice{static_cast<std::uint8_t>(x),
+               static_cast<std::uint16_t>(x >> 8),
+               static_cast<std::uint8_t>(x >> 24),
+               static_cast<std::uint8_t>(x >> 32),
+               static_cast<std::uint16_t>(x >> 40),
+               allow_invalid ? static_cast<std::uint8_t>(x >> 56) : std::uint8_t{0}};
   }
   return choices;
 }
@@ -262,13 +287,19 @@ CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) 
     if (failure) {
       ++r.failures;
       choices.resize(failure->statement + 1);
-      const auto fails = [&](const std::vector<Choice>& c) { return run_choices(c, o).has_value(); };
+      const auto fails = [&](const std::vector<Choice>& c) {
+        return run_choices(c, o).has_value();
+      };
       const auto small = shrink(choices, fails);
       const Failure f = *run_choices(small, o);
-      const Script script = decode_all(std::vector<Choice>(small.begin(), small.begin() + static_cast<std::ptrdiff_t>(f.statement + 1)), o);
-      std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) +
-                        " (sequence " + std::to_string(seq) + ", sequence seed " + std::to_string(seed) + ")\n# " +
-                        f.oracle + ": " + f.message + "\n";
+      const Script script = decode_all(
+          std::vector<Choice>(small.begin(),
+                              small.begin() + static_cast<std::ptrdiff_t>(f.statement + 1)),
+          o);
+      std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " +
+                        std::to_string(o.seed) + " (sequence " + std::to_string(seq) +
+                        ", sequence seed " + std::to_string(seed) + ")\n# " + f.oracle + ": " +
+                        f.message + "\n";
       for (const Op& op : script) ops += to_string(op) + "\n";
       r.findings.push_back(CampaignResult::Finding{seed, f, ops, script.size()});
       if (o.stop_at_first_failure) break;

@@ -28,16 +28,31 @@ class RotationSystem;
 
 namespace topofuzz::diff {
 
-/// What a library can represent or do. The generator only produces operators whose features
-/// (classify()) are all declared; the others are counted as "unsupported".
+/// What a library can represent or do: one flag per distinguishable feature of an operator
+/// instance (docs/adapter-contract.md). The generator draws only instances whose features
+/// (classify()) are all declared; the others are counted, per flag, as "unsupported". An
+/// instance the adapter cannot do after all may still be declined (Applied::outside): the
+/// reference skips it too and the sequence goes on.
 struct Capabilities {
-  bool self_loops = true;        ///< an edge whose two ends are one vertex
-  bool multi_edges = true;       ///< two edges between the same two vertices
-  bool one_gons = true;          ///< a face bounded by a single half-edge
-  bool two_gons = true;          ///< a face bounded by two half-edges
-  bool merge_faces = true;       ///< INSERTEDGE across two faces (a handle or a join)
-  bool same_face_delete = true;  ///< DELETEEDGE of an edge with one face on both sides
-  bool delete_vertex = true;     ///< DELETEVERTEX
+  // what the library can hold
+  bool self_loops = true;   ///< an edge whose two ends are one vertex
+  bool multi_edges = true;  ///< two edges between the same two vertices
+  bool one_gons = true;     ///< a face bounded by a single half-edge
+  bool two_gons = true;     ///< a face bounded by two half-edges
+  // INSERTEDGE instances
+  bool same_corner = true;          ///< both ends in one corner (the same gap, or `v<i> v<i>`)
+  bool point_sphere_corner = true;  ///< an end on a point-sphere (a corner `v<i>`)
+  bool merge_faces = true;          ///< across two different faces (a handle or a join)
+  bool handles = true;              ///< across two faces of one component: genus + 1
+  bool join_components = true;      ///< across two components: C - 1
+  // DELETEEDGE instances
+  bool same_face_delete = true;        ///< of an edge with one face on both sides
+  bool delete_bridge = true;           ///< … whose removal disconnects its component
+  bool delete_handle = true;           ///< … whose removal lowers the genus
+  bool delete_self_loop = true;        ///< of a self-loop
+  bool delete_to_point_sphere = true;  ///< that leaves an end without edges (a point-sphere)
+  // DELETEVERTEX
+  bool delete_vertex = true;  ///< DELETEVERTEX
   // CREATEVERTEX makes a point-sphere (an isolated vertex with one face). Nothing can be
   // built with the minimal operators without it, so every adapter must represent one.
 };
@@ -53,22 +68,57 @@ struct Applied {
 };
 
 /// A library's half-edge structure in a neutral form, indices dense (deleted elements of the
-/// library left out). Everything is -1 where nothing is named.
+/// library left out). Everything is kNone (-1) where nothing is named. The full contract,
+/// field by field, is docs/adapter-contract.md.
 struct HalfEdgeView {
   static constexpr int kNone = -1;
   static constexpr int kBorder = -1;
+  /// A face index the library holds but that names no live face (a dangling face pointer);
+  /// any value outside [kBorder, faces) is reported the same way.
+  static constexpr int kDeadFace = -2;
   /// Per half-edge: the vertex it leaves, its successor on its face, its twin, its face
   /// (kBorder for a border half-edge).
   std::vector<int> origin, next, twin, face;
-  /// Per vertex: an outgoing half-edge, kNone for an isolated vertex.
+  /// Per vertex: an outgoing half-edge, kNone for an isolated vertex (a point-sphere).
   std::vector<int> vertex_out;
-  /// Per face: a half-edge on it.
+  /// Per face the library stores: a half-edge on it. A library that stores a face for each
+  /// point-sphere lists it here with kNone (a face without half-edges); one that does not,
+  /// does not. Either way every point-sphere counts as one face of the surface.
   std::vector<int> face_halfedge;
+  /// Optional (empty when the library does not store point-sphere faces): per vertex, the
+  /// face of its point-sphere (an index with face_halfedge == kNone), kNone for others.
+  std::vector<int> point_sphere_face;
   /// Per topofuzz dart id: the library half-edge that plays it (kNone: dead or unmapped).
   std::vector<int> dart_halfedge;
   /// Per topofuzz vertex id: the library vertex (kNone: dead or unmapped).
   std::vector<int> vertex_index;
-  /// What the library itself reports (number_of_faces() and so on); -1 when unknown.
+  /// What the library itself reports (number_of_faces() and so on), compared with what the
+  /// view lists (vertex_out.size(), origin.size() / 2, face_halfedge.size()); -1: unknown.
+  long reported_vertices = -1, reported_edges = -1, reported_faces = -1;
+};
+
+/// A corner-based structure (a DLFL, a corner table, a quad-edge with corner records) in a
+/// neutral form: what such a library stores, so stale entries of its own lists are visible.
+/// Corner c at vertex v is a gap between two consecutive edge-ends at v; the boundary of
+/// its face arrives at c along one edge and leaves along the next one, corner_edge[c].
+/// docs/adapter-contract.md has the whole contract and a worked example.
+struct CornerView {
+  static constexpr int kNone = -1;
+  /// Per library vertex: its corners in counter-clockwise order, as the library keeps them
+  /// (a point-sphere: its one corner, whose corner_edge is kNone).
+  std::vector<std::vector<int>> vertex_corners;
+  /// Per corner: its vertex; its face (kNone when the library stores none, as for a
+  /// point-sphere); the edge along which its face's boundary leaves it; which end of that
+  /// edge (0 or 1) is at this corner. Edges are numbered 0 … edges-1.
+  std::vector<int> corner_vertex, corner_face, corner_edge, corner_end;
+  /// Optional (empty when not stored): per corner, the next corner along its face.
+  std::vector<int> corner_next;
+  /// Per library face: a corner on it.
+  std::vector<int> face_corner;
+  int edges = 0;
+  /// Per topofuzz dart id: the corner after that dart (contracts: the gap between d and
+  /// next(d)), kNone when dead. Per topofuzz vertex id: the library vertex.
+  std::vector<int> dart_corner, vertex_index;
   long reported_vertices = -1, reported_edges = -1, reported_faces = -1;
 };
 
@@ -112,8 +162,13 @@ class Adapter {
   virtual Applied insert_edge(EdgeId e, Corner c1, Corner c2) = 0;
   virtual Applied delete_edge(EdgeId e) = 0;
 
-  /// Conversion library → neutral form, with the id maps.
-  [[nodiscard]] virtual HalfEdgeView view() const = 0;
+  /// Conversion library → neutral form, with the id maps. A half-edge library implements
+  /// this; a corner-based one implements corner_view() instead (the engine then derives the
+  /// half-edge view from it).
+  [[nodiscard]] virtual HalfEdgeView view() const;
+  /// A corner-based library's own lists (nullopt: the adapter gives view() instead). When
+  /// given, the engine checks the corner lists themselves and compares their half-edge form.
+  [[nodiscard]] virtual std::optional<CornerView> corner_view() const { return std::nullopt; }
   /// The library's own validity checkers on the current state (empty if it has none).
   [[nodiscard]] virtual std::vector<LibraryVerdict> verdicts() const { return {}; }
   /// One of the library's checkers by name (benchmarks time a single checker); the default

@@ -22,7 +22,11 @@ struct Finding {
   std::string ops;                  ///< the reproducer, .ops text with a comment header
   std::size_t statements = 0;       ///< operators in the reproducer
   std::size_t original_statements = 0;
-  std::uint64_t sequence = 0;  ///< which sequence of the campaign found it
+  std::uint64_t sequence = 0;           ///< which sequence of the campaign found it
+  double seconds_to_find = 0;           ///< campaign time when it was first seen
+  std::uint64_t sequences_to_find = 0;  ///< sequences run on its adapter until then
+  double seconds_to_shrink = 0;
+  std::string replay;          ///< the command that replays the reproducer
   std::string classification;  ///< bug | limitation | convention | unclassified
   std::string explanation;
   std::string reproducer;  ///< path relative to the findings folder, once written
@@ -34,7 +38,10 @@ struct AdapterStats {
   std::string name, version;
   std::uint64_t operators = 0, sequences = 0;
   double seconds = 0;  ///< wall time spent on this adapter (workers included)
-  std::map<std::string, std::uint64_t> unsupported, routes;
+  std::map<std::string, std::uint64_t> unsupported, declined, routes;
+  [[nodiscard]] std::uint64_t declined_total() const;
+  /// True when the adapter declined more than a quarter of the instances drawn for it.
+  [[nodiscard]] bool declines_dominate() const;
 };
 
 struct DiffResult {
@@ -47,17 +54,32 @@ struct DiffResult {
 using DiffProgress = std::function<void(const DiffResult&, bool final)>;
 
 /// Runs sequences seeded from o.seed through every adapter until the operator or time budget
-/// is spent. A new signature is shrunk (delta debugging over the choice list, each trial in a
-/// worker) and classified with the table in classify_finding().
+/// is spent. A new signature is shrunk (delta debugging over the choice list, then over the
+/// operators: statements, unrelated components, ids and corners; each trial in a worker) and
+/// classified with o.policy, then the built-in table.
 DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const DiffOptions& o,
                              const DiffProgress& progress = {});
 
 /// Re-runs a reproducer (or any valid script) on one adapter; the events it gives.
 LockstepResult replay(const AdapterFactory& make, const Script& script, const DiffOptions& o);
 
-/// Fills classification and explanation from what is known about the libraries
-/// (docs in findings.md); unknown signatures stay "unclassified".
-void classify_finding(Finding& f);
+/// Fills classification and explanation from the first matching rule of `policy`, then of
+/// the built-in table; unknown signatures stay "unclassified".
+void classify_finding(Finding& f, const std::vector<FindingRule>& policy = {});
+
+/// The built-in classification table (what is known about CGAL and OpenMesh).
+const std::vector<FindingRule>& builtin_rules();
+/// Reads a findings policy file (JSON: {"rules": [{"library": …, "kind": …, …}]}); throws
+/// std::runtime_error naming the file and what is wrong.
+std::vector<FindingRule> read_policy(const std::string& path);
+/// A policy file's text for `rules` (e.g. the built-in table, to start one from).
+std::string policy_json(const std::vector<FindingRule>& rules);
+
+/// Shrinks a failing script: delta debugging over statements (a removed statement takes
+/// the statements that name what it made with it; ids are renumbered), then removal of the
+/// components the failure does not touch, then lower ids and simpler corners. `fails` must
+/// hold for `script`; it is only called on scripts valid on the reference kernel.
+Script shrink_script(Script script, const std::function<bool(const Script&)>& fails);
 
 // ---- validators on corrupted structures -----------------------------------------------
 

@@ -16,7 +16,11 @@ namespace topofuzz::diff {
 
 /// The first way a library's state differs from the reference.
 struct Mismatch {
-  std::string check;  ///< "structure", "counts", "reported_counts", "mapping", "faces", "rotation"
+  /// "structure", "corners", "counts", "reported_counts", "mapping", "faces", "rotation"
+  std::string check;
+  /// Which rule of that check: the half-edge validator's rule, the count that differs
+  /// ("F"), "vertex_map", "dart_map", "origin", "twin", "face_cycle", "rotation", …
+  std::string rule;
   std::string expected;  ///< what the reference says
   std::string actual;    ///< what the library has
 };
@@ -34,6 +38,21 @@ HalfEdgeStructure to_structure(const HalfEdgeView& v);
 /// structure; V, E, F, C and genus; the library's own counts; the dart and vertex maps;
 /// every face as a cyclic vertex sequence; every vertex's rotation. nullopt when all agree.
 std::optional<Mismatch> compare(const RotationSystem& reference, const HalfEdgeView& library);
+
+/// The same for a corner-based library: first the corner lists themselves (check
+/// "corners": every corner in exactly one vertex list, its own vertex's; every edge-end at
+/// exactly one corner; a point-sphere's corner alone at its vertex; corner_next and
+/// face_corner consistent with the lists), then their half-edge form as above.
+std::optional<Mismatch> compare(const RotationSystem& reference, const CornerView& library);
+
+/// The half-edge form of a corner view (half-edge 2e + end leaves the corner at that end of
+/// edge e; rotations from the vertex lists). Indices the lists do not make sense of become
+/// kNone, which compare() reports.
+HalfEdgeView half_edge_view(const CornerView& v);
+
+/// The reference rotation system as a corner-based library would store it (for tests and
+/// as an example of the contract).
+CornerView reference_corner_view(const RotationSystem& rs);
 
 /// Conversion neutral form → topofuzz. Edge k pairs the k-th half-edge h with twin(h) (h the
 /// lower index, playing k+); border loops become faces like any other. Throws

@@ -20,12 +20,12 @@ namespace topofuzz::gen {
 
 /// One statement's choices.
 struct Choice {
-  std::uint8_t kind = 0;       ///< which operator (weighted by the mix)
-  std::uint16_t first = 0;     ///< the vertex, edge or first corner, modulo what exists
-  std::uint8_t how = 0;        ///< second corner: 0 the same gap, 1 on the same face, 2+ any
-  std::uint8_t steps = 0;      ///< for "same face": steps along the boundary
-  std::uint16_t second = 0;    ///< the second corner, modulo what exists
-  std::uint8_t invalid = 0;    ///< 1 in 16: an operator that must be rejected (see decode)
+  std::uint8_t kind = 0;     ///< which operator (weighted by the mix)
+  std::uint16_t first = 0;   ///< the vertex, edge or first corner, modulo what exists
+  std::uint8_t how = 0;      ///< second corner: 0 the same gap, 1 on the same face, 2+ any
+  std::uint8_t steps = 0;    ///< for "same face": steps along the boundary
+  std::uint16_t second = 0;  ///< the second corner, modulo what exists
+  std::uint8_t invalid = 0;  ///< 1 in 16: an operator that must be rejected (see decode)
   bool operator==(const Choice&) const = default;
 };
 
@@ -34,22 +34,31 @@ struct OperatorMix {
   unsigned create_vertex = 2, delete_vertex = 1, insert_edge = 6, delete_edge = 3;
 };
 
+/// Relative weights of the ways the second corner of an INSERTEDGE is drawn: the same gap as
+/// the first, another corner on the first corner's face (a split), or any corner. The
+/// default {1, 1, 2} is the historical draw, so seeds keep their sequences.
+struct CornerMix {
+  unsigned same_gap = 1, same_face = 1, any = 2;
+};
+
 struct CampaignOptions {
   std::uint64_t seed = 1;
   std::vector<std::string> policies = {"implicit", "linear", "balanced", "hybrid"};
   OperatorMix mix;
+  CornerMix corners;
   Index max_vertices = 12;
   Index max_edges = 32;
-  unsigned sequence_length = 200;  ///< statements per sequence
-  std::uint64_t max_operators = 0;   ///< stop after this many operators (0: no limit)
-  double max_seconds = 0;            ///< stop after this long (0: no limit)
+  unsigned sequence_length = 200;   ///< statements per sequence
+  std::uint64_t max_operators = 0;  ///< stop after this many operators (0: no limit)
+  double max_seconds = 0;           ///< stop after this long (0: no limit)
   bool stop_at_first_failure = true;
 };
 
 /// The operator a choice makes on `rs`. When `c.invalid % 16 == 15` it is one that must be
 /// rejected (DELETEVERTEX on a vertex with darts, a vertex corner on a vertex with darts, a
 /// deleted or never-created edge), and `*must_reject` is set.
-Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, bool* must_reject = nullptr);
+Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o,
+          bool* must_reject = nullptr);
 
 /// Runs a choice list under every chosen policy; the first failure as "oracle: message" with
 /// the index of the failing statement, or nullopt.
@@ -64,7 +73,8 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
 std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq);
 /// The random choice list of a sequence; without `allow_invalid` no choice asks for an
 /// operator that must be rejected.
-std::vector<Choice> random_choices(std::uint64_t sequence_seed, unsigned length, bool allow_invalid = true);
+std::vector<Choice> random_choices(std::uint64_t sequence_seed, unsigned length,
+                                   bool allow_invalid = true);
 
 /// The operators a choice list makes (decoded on a plain mesh).
 Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o);

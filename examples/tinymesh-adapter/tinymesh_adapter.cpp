@@ -1,16 +1,18 @@
 // The differential test of tinymesh against topofuzz's reference kernel: an adapter (the
-// whole integration a library needs) and a main() that runs the campaign and writes the
-// findings report. Built against the installed topofuzz package (find_package(topofuzz)).
+// whole integration a library needs) built as a topofuzz adapter plugin,
+// libtinymesh_adapter.so, against the installed topofuzz package (find_package(topofuzz)).
+// topofuzz itself runs the campaign and writes the findings report:
 //
-//   tinymesh_diff [--seconds S] [--seed N] [--out DIR] [--plant-bug]
-// Exit status: 0 no finding, 1 findings (written to DIR), 2 usage error.
-#include <cstdlib>
-#include <cstring>
-#include <iostream>
+//   topofuzz diff --adapter build/libtinymesh_adapter.so[:plant-bug] --seconds S --out DIR
+// Exit status: 0 no finding, 1 findings (written to DIR), 2 usage error or a plugin that does
+// not load. The option "plant-bug" selects tinymesh's planted bug (tinymesh.hpp).
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tinymesh.hpp"
-#include "topofuzz/diff/campaign.hpp"
+#include "topofuzz/diff/plugin.hpp"
 
 namespace {
 
@@ -98,38 +100,14 @@ class TinyMeshAdapter final : public diff::Adapter {
   std::vector<int> verts_;  // per topofuzz vertex id: a tinymesh vertex
 };
 
+std::unique_ptr<diff::Adapter> make_tinymesh(const std::string& options) {
+  if (!options.empty() && options != "plant-bug")
+    throw std::invalid_argument("unknown option '" + options +
+                                "' of the tinymesh adapter (it knows: plant-bug)");
+  return std::make_unique<TinyMeshAdapter>(options == "plant-bug");
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  diff::DiffOptions o;
-  o.max_seconds = 10;
-  std::string out = "tinymesh-findings";
-  bool bug = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--seconds" && i + 1 < argc)
-      o.max_seconds = std::atof(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc)
-      o.seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--out" && i + 1 < argc)
-      out = argv[++i];
-    else if (a == "--plant-bug")
-      bug = true;
-    else {
-      std::cerr << "usage: tinymesh_diff [--seconds S] [--seed N] [--out DIR] [--plant-bug]\n";
-      return 2;
-    }
-  }
-  const diff::AdapterFactory make = [bug] {
-    return std::unique_ptr<diff::Adapter>(new TinyMeshAdapter(bug));
-  };
-  diff::DiffResult r = diff::run_diff_campaign({make}, o);
-  diff::write_findings(out, r, {}, "tinymesh_diff");
-  const auto& s = r.adapters.front();
-  std::cout << "tinymesh: " << s.operators << " operators in " << s.sequences << " sequences, "
-            << r.findings.size() << " finding(s); report in " << out << "/findings.md\n";
-  for (const auto& f : r.findings)
-    std::cout << "  " << f.id << ": " << f.event.kind << " " << f.event.check << " ("
-              << f.statements << " operators) " << out << "/" << f.reproducer << "\n";
-  return r.findings.empty() ? 0 : 1;
-}
+TOPOFUZZ_ADAPTER_PLUGIN("tinymesh", "tinymesh 1.0, a small half-edge mesh (topofuzz example)",
+                        make_tinymesh(options));
