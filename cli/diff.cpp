@@ -272,7 +272,8 @@ void add_diff(CLI::App& app, int& exit_code) {
   cmd->add_option("-t,--seconds", o->options.max_seconds,
                   "time budget in seconds (default 10 when no budget is given)");
   cmd->add_option("-n,--operators", o->options.max_operators, "operator budget per adapter");
-  cmd->add_option("--length", o->options.sequence_length, "statements per sequence")
+  cmd->add_option("--length", o->options.sequence_length,
+                  "operators applied per sequence (declined or undrawn choices do not count)")
       ->capture_default_str();
   cmd->add_option("--max-vertices", o->options.max_vertices, "vertex limit")->capture_default_str();
   cmd->add_option("--max-edges", o->options.max_edges, "edge limit")->capture_default_str();
@@ -313,6 +314,9 @@ void add_diff(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-isolate", o->no_isolate,
                 "run in-process instead of in forked workers (debugging)");
   cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
+  cmd->add_flag("--leak-check", o->options.leak_check,
+                "in a sanitizer build (the debug preset), run LeakSanitizer in every worker "
+                "once its sequence is done: a leak is a finding (about 0.1 s a sequence)");
   cmd->add_flag("--no-validators", o->no_validators,
                 "skip the corrupted-structure survey of the validators");
   cmd->footer(

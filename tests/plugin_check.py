@@ -42,8 +42,8 @@ findings = os.path.join(PROJECT, "reports", "findings")
 # (a) the plugins replay a finding exactly like the compiled-in adapters (the CGAL one must
 # reproduce: exit 1), and avoid it with their "workarounds" option
 for name, plugin, finding, must_reproduce in [
-        ("cgal", CGAL, "cgal/cgal-disagreement-0fbf5bc1.ops", True),
-        ("openmesh", OPENMESH, "openmesh/openmesh-disagreement-4d985b6e.ops", False)]:
+        ("cgal", CGAL, "cgal/cgal-disagreement-997f3b7d.ops", True),
+        ("openmesh", OPENMESH, "openmesh/openmesh-disagreement-903d46cc.ops", True)]:
     repro = os.path.join(findings, finding)
     builtin = diff("--against", name, "--replay", repro, "--no-verdicts")
     loaded = diff("--adapter", plugin, "--replay", repro, "--no-verdicts")
@@ -71,7 +71,7 @@ for name, plugin, finding, must_reproduce in [
           bogus.returncode == 2 and bogus.stderr.startswith("diff: ") and "'bogus'" in bogus.stderr,
           bogus.stderr)
 
-repro = os.path.join(findings, "cgal", "cgal-disagreement-0fbf5bc1.ops")
+repro = os.path.join(findings, "cgal", "cgal-disagreement-997f3b7d.ops")
 # plugins join --against; a name used twice is a usage error
 both = diff("--against", "openmesh", "--adapter", CGAL, "--replay", repro, "--no-verdicts")
 check("--adapter joins --against", both.returncode == 1 and ": cgal: " in both.stdout

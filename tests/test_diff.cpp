@@ -312,9 +312,9 @@ TEST(DiffLockstep, CommittedBugReproducersStillReproduce) {
     const char* kind;
   };
   const Case cases[] = {
-      {"cgal/cgal-disagreement-0fbf5bc1.ops", cgal_factory(false), cgal_factory(true),
+      {"cgal/cgal-disagreement-997f3b7d.ops", cgal_factory(false), cgal_factory(true),
        "disagreement"},
-      {"openmesh/openmesh-disagreement-4d985b6e.ops", openmesh_factory(false),
+      {"openmesh/openmesh-disagreement-903d46cc.ops", openmesh_factory(false),
        openmesh_factory(true), "disagreement"},
   };
   DiffOptions o;

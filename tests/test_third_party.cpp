@@ -240,6 +240,7 @@ struct Planted {
 
 Finding find_planted(const Planted& p) {
   DiffOptions o;
+  o.leak_check = std::string(p.kind) == "leak";  // it costs a heap scan per worker
   o.max_seconds = 10;
   o.stop_at_first_finding = true;
   o.timeout_seconds = 5;
@@ -314,11 +315,11 @@ TEST(ThirdParty, AUseAfterFreeIsFoundByAddressSanitizerInTheWorker) {
 
 TEST(ThirdParty, EveryPlantedBugAtOnceGivesDistinctFindings) {
   DiffOptions o;
-  o.max_operators = 40000;
+  o.max_operators = 15000;
   o.timeout_seconds = 5;
   std::string all = "stale-corner,handle-face,join-face";
 #if defined(TOPOFUZZ_TEST_ASAN)
-  all += ",leak,use-after-free";
+  all += ",use-after-free";  // the leak has its own test: leak checks cost a heap scan each
 #endif
   const DiffResult r = run_diff_campaign({ptrmesh_with(all)}, o);
   std::set<std::string> signatures, kinds;

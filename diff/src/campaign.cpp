@@ -101,8 +101,8 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
         std::all_of(r.adapters.begin(), r.adapters.end(),
                     [&](const AdapterStats& s) { return s.operators >= o.max_operators; }))
       break;
-    const auto choices =
-        gen::random_choices(gen::sequence_seed(o.seed, seq), o.sequence_length, false);
+    const auto choices = gen::random_choices(
+        gen::sequence_seed(o.seed, seq), o.sequence_length * DiffOptions::kDrawsPerOperator, false);
     for (std::size_t a = 0; a < adapters.size(); ++a) {
       AdapterStats& st = r.adapters[a];
       if (o.max_operators && st.operators >= o.max_operators) continue;

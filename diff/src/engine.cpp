@@ -283,6 +283,7 @@ LockstepResult lockstep(Adapter& adapter, const Source& src, const DiffOptions& 
   LinearMesh ref;
   adapter.clear();
   for (std::size_t i = 0; i < src.size(); ++i) {
+    if (src.choices && r.stats.operators >= o.sequence_length) break;
     const std::optional<Op> next = op_at(src, i, ref, g, domain, &r.stats);
     if (!next) {
       status(i, kSkipped);
@@ -465,7 +466,7 @@ LockstepResult isolated(const AdapterFactory& make, const Source& src, const Dif
                                   {"routes", stats.routes}};
         write_all(fd, nlohmann::json{{"stats", j}}.dump() + "\n");
       },
-      o.timeout_seconds);
+      o.timeout_seconds, o.leak_check);
   const std::string& out = w.output;
   const int phase = state->phase;
   const std::size_t reached = state->reached;
@@ -524,7 +525,6 @@ LockstepResult isolated(const AdapterFactory& make, const Source& src, const Dif
   e.route = phase_name(phase);
   e.expected = "the operator and the comparison complete";
   e.actual = e.check + (e.rule.empty() ? "" : " at " + e.rule) + " " + phase_name(phase);
-  if (!r.events.empty() && r.events.back().fatal()) r.events.pop_back();  // superseded
   r.events.push_back(e);
   r.stats.operators = r.script.size();
   return r;

@@ -112,10 +112,12 @@ std::vector<std::string> name_frames(const Trace& t) {
 
 }  // namespace
 
-WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds) {
+WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds,
+                      bool leak_check) {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  std::FILE* err = std::tmpfile();  // the child's stderr
+  // the child's stderr: an anonymous file (no file system involved), read once it is done
+  const int err = ::memfd_create("topofuzz-worker-stderr", MFD_CLOEXEC);
   void* shared =
       ::mmap(nullptr, sizeof(Trace), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (shared == MAP_FAILED) throw std::runtime_error("mmap failed");
@@ -130,7 +132,7 @@ WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     ::close(fds[0]);
-    if (err) ::dup2(::fileno(err), STDERR_FILENO);
+    if (err >= 0) ::dup2(err, STDERR_FILENO);
     g_trace = trace;
     for (std::size_t i = 0; i < sizeof kFatalSignals / sizeof kFatalSignals[0]; ++i) {
       struct sigaction sa {};
@@ -142,7 +144,7 @@ WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_
     work(fds[1]);
     ::close(fds[1]);
     // What the work allocated is gone by now; anything still unreachable leaked.
-    if (__lsan_do_recoverable_leak_check && __lsan_do_recoverable_leak_check() != 0)
+    if (leak_check && __lsan_do_recoverable_leak_check && __lsan_do_recoverable_leak_check() != 0)
       ::_exit(kLeakExit);
     std::fflush(nullptr);
     ::_exit(0);
@@ -157,12 +159,12 @@ WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_
   ::waitpid(pid, &status, 0);
   if (WIFSIGNALED(status)) w.signal = WTERMSIG(status);
   if (WIFEXITED(status)) w.exit_status = WEXITSTATUS(status);
-  if (err) {
-    std::rewind(err);
-    std::size_t k = 0;
-    while (w.log.size() < kMaxLog && (k = std::fread(buf, 1, sizeof buf, err)) > 0)
-      w.log.append(buf, k);
-    std::fclose(err);
+  if (err >= 0) {
+    ssize_t k = 0;
+    for (off_t at = 0; w.log.size() < kMaxLog && (k = ::pread(err, buf, sizeof buf, at)) > 0;
+         at += k)
+      w.log.append(buf, static_cast<std::size_t>(k));
+    ::close(err);
   }
   if (trace->frames > 0) w.frames = name_frames(*trace);
   ::munmap(shared, sizeof(Trace));

@@ -27,8 +27,9 @@ struct WorkerExit {
 inline constexpr int kLeakExit = 23;
 
 /// Forks; the child runs `work(fd)` with an alarm of `timeout_seconds`, then (in a
-/// sanitizer build) a leak check, and exits.
-WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds);
+/// sanitizer build, with `leak_check`) LeakSanitizer, and exits.
+WorkerExit run_worker(const std::function<void(int fd)>& work, unsigned timeout_seconds,
+                      bool leak_check = false);
 
 /// What a sanitizer said in `log`: its report kind ("AddressSanitizer: heap-use-after-free",
 /// "LeakSanitizer: memory leak", "UndefinedBehaviorSanitizer: …") and the place (the first

@@ -58,10 +58,14 @@ struct FindingRule {
 
 struct DiffOptions {
   std::uint64_t seed = 1;
-  unsigned sequence_length = 60;  ///< statements per sequence
-  gen::OperatorMix mix;           ///< relative weights of V, X, E, D
-  gen::CornerMix corners;         ///< how the second corner of an INSERTEDGE is drawn
-  Capabilities domain;            ///< further restricts every adapter's capabilities
+  /// Operators applied per sequence. Choices that are not drawn (an undeclared feature) or
+  /// that the adapter declines do not count: a campaign draws up to kDrawsPerOperator times
+  /// as many, so a declining adapter still gets sequences of this length.
+  unsigned sequence_length = 60;
+  static constexpr unsigned kDrawsPerOperator = 4;
+  gen::OperatorMix mix;    ///< relative weights of V, X, E, D
+  gen::CornerMix corners;  ///< how the second corner of an INSERTEDGE is drawn
+  Capabilities domain;     ///< further restricts every adapter's capabilities
   Index max_vertices = 8;
   Index max_edges = 16;
   std::uint64_t max_operators = 0;     ///< stop after this many operators per adapter (0: none)
@@ -76,6 +80,9 @@ struct DiffOptions {
   /// Classification rules tried before the built-in table (a findings policy file).
   std::vector<FindingRule> policy;
   bool shrink_operators = true;  ///< after shrinking choices, shrink the operator script
+  /// In a sanitizer build, run LeakSanitizer in every worker once its sequence is done (a
+  /// leak becomes a finding). It scans the whole heap: about 0.1 s a sequence.
+  bool leak_check = false;
   /// The generator options these translate to (no rejected operators: libraries do not
   /// validate their arguments, the reference kernel's rejections are tested elsewhere).
   [[nodiscard]] gen::CampaignOptions generator() const;

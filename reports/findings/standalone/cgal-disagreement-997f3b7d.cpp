@@ -1,6 +1,6 @@
 // CGAL::Euler::join_face on a self-loop leaves an invalid Surface_mesh.
-// Found by topofuzz (reports/findings/findings.md, finding cgal-disagreement-0fbf5bc1).
-// Needs only CGAL: g++ -std=c++17 cgal-disagreement-0fbf5bc1.cpp && ./a.out
+// Found by topofuzz (reports/findings/findings.md, finding cgal-disagreement-997f3b7d).
+// Needs only CGAL: g++ -std=c++17 cgal-disagreement-997f3b7d.cpp && ./a.out
 // Exit status 1 while the bug is present, 0 once join_face handles the loop.
 //
 // The mesh: one vertex v with two self-loops, a sphere (V - E + F = 1 - 2 + 3 = 2).

@@ -1,7 +1,7 @@
 // OpenMesh PolyConnectivity::remove_edge on a self-loop leaves references to deleted
 // halfedges although is_simple_link() holds.
-// Found by topofuzz (reports/findings/findings.md, finding openmesh-disagreement-4d985b6e).
-// Needs only OpenMesh: g++ -std=c++17 openmesh-disagreement-4d985b6e.cpp -lOpenMeshCore && ./a.out
+// Found by topofuzz (reports/findings/findings.md, finding openmesh-disagreement-903d46cc).
+// Needs only OpenMesh: g++ -std=c++17 openmesh-disagreement-903d46cc.cpp -lOpenMeshCore && ./a.out
 // Exit status 1 while the bug is present, 0 once remove_edge handles the loop.
 //
 // The mesh: one vertex v with two self-loops, a sphere (V - E + F = 1 - 2 + 3 = 2).
