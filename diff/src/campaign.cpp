@@ -122,15 +122,19 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
         f.seconds_to_find = elapsed();
         f.sequences_to_find = st.sequences;
         const auto t_shrink = Clock::now();
+        // A trial that hangs does not reproduce anything but a hang: unless the finding is
+        // one, trials get a short alarm (a corrupted structure often loops).
+        DiffOptions trial = o;
+        if (e.kind != "hang") trial.timeout_seconds = std::min(o.timeout_seconds, 2u);
         // 1. Choices: the prefix up to the event, then delta debugging over the choice list.
         std::vector<gen::Choice> prefix = choices;
         if (e.statement < res.source.size()) prefix.resize(res.source[e.statement] + 1);
         const auto fails = [&](const std::vector<gen::Choice>& c) {
-          return find_event(run_lockstep_choices_isolated(adapters[a], c, o), st.name, sig) !=
+          return find_event(run_lockstep_choices_isolated(adapters[a], c, trial), st.name, sig) !=
                  nullptr;
         };
         const auto small = fails(prefix) ? gen::shrink(prefix, fails) : prefix;
-        const LockstepResult again = run_lockstep_choices_isolated(adapters[a], small, o);
+        const LockstepResult again = run_lockstep_choices_isolated(adapters[a], small, trial);
         const Event* ev = find_event(again, st.name, sig);
         const Script& source = ev ? again.script : res.script;
         const std::size_t upto = (ev ? ev->statement : e.statement) + 1;
@@ -140,11 +144,12 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
         // 2. Operators: statements, unrelated components, ids and corners.
         if (o.shrink_operators) {
           const auto script_fails = [&](const Script& s) {
-            return find_event(run_lockstep_isolated(adapters[a], s, o), st.name, sig) != nullptr;
+            return find_event(run_lockstep_isolated(adapters[a], s, trial), st.name, sig) !=
+                   nullptr;
           };
           if (script_fails(body)) {
             body = shrink_script(body, script_fails);
-            const LockstepResult last_run = run_lockstep_isolated(adapters[a], body, o);
+            const LockstepResult last_run = run_lockstep_isolated(adapters[a], body, trial);
             if (const Event* x = find_event(last_run, st.name, sig)) {
               event = *x;
               body.resize(std::min(body.size(), x->statement + 1));
