@@ -313,15 +313,14 @@ TEST(ThirdParty, AUseAfterFreeIsFoundByAddressSanitizerInTheWorker) {
 }
 #endif
 
+#if !defined(TOPOFUZZ_TEST_ASAN)
+// Not under sanitizers: there every shrinking trial costs ten times as much, and each planted
+// bug has its own test above in every build.
 TEST(ThirdParty, EveryPlantedBugAtOnceGivesDistinctFindings) {
   DiffOptions o;
   o.max_operators = 15000;
   o.timeout_seconds = 5;
-  std::string all = "stale-corner,handle-face,join-face";
-#if defined(TOPOFUZZ_TEST_ASAN)
-  all += ",use-after-free";  // the leak has its own test: leak checks cost a heap scan each
-#endif
-  const DiffResult r = run_diff_campaign({ptrmesh_with(all)}, o);
+  const DiffResult r = run_diff_campaign({ptrmesh_with("stale-corner,handle-face,join-face")}, o);
   std::set<std::string> signatures, kinds;
   for (const Finding& f : r.findings) {
     EXPECT_TRUE(signatures.insert(f.signature).second) << f.signature;
@@ -330,6 +329,7 @@ TEST(ThirdParty, EveryPlantedBugAtOnceGivesDistinctFindings) {
   EXPECT_GE(r.findings.size(), 3u);
   EXPECT_GE(kinds.size(), 3u);
 }
+#endif
 
 // ---- signatures name the place of a crash -----------------------------------------------------
 
