@@ -506,11 +506,8 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const CornerView& v) {
 CornerView reference_corner_view(const RotationSystem& rs) {
   CornerView v;
   const HalfEdgeView h = reference_view(rs);
-  // library edge i: half-edges 2i, 2i+1 are the reference's (k+, k-), as reference_view numbers
-  // them
-  std::vector<int> dart_of(h.next.size(), -1);
-  for (std::size_t d = 0; d < h.dart_halfedge.size(); ++d)
-    if (h.dart_halfedge[d] >= 0) dart_of[h.dart_halfedge[d]] = static_cast<int>(d);
+  // library edge i: half-edges 2i, 2i+1 are the reference's (k+, k-), as reference_view
+  // numbers them
   v.edges = static_cast<int>(h.next.size() / 2);
   v.vertex_corners.resize(h.vertex_out.size());
   v.dart_corner.assign(rs.dart_id_bound(), CornerView::kNone);
@@ -554,7 +551,6 @@ CornerView reference_corner_view(const RotationSystem& rs) {
     const int x = out_of(v, static_cast<int>(c));
     v.corner_next[c] = x >= 0 ? corner_leaving[h.next[x]] : static_cast<int>(c);
   }
-  (void)dart_of;
   v.reported_vertices = h.reported_vertices;
   v.reported_edges = h.reported_edges;
   v.reported_faces = static_cast<long>(v.face_corner.size());
