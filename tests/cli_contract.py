@@ -107,12 +107,12 @@ check("fuzz rejects a bad --mix (exit 2)", r.returncode == 2, r.returncode)
 r = run("mutants")
 check("mutants needs a mutants build (exit 2)", r.returncode == 2 and "mutants preset" in r.stderr, r.stderr)
 
-examples = os.path.join(PROJECT, "..", "shared", "docs", "examples")
-if os.path.isdir(examples):
-    for name in sorted(os.listdir(examples)):
-        if name.endswith(".ops"):
-            r = run("replay", os.path.join(examples, name))
-            check(f"shared example {name}", r.returncode == 0, r.stderr)
+examples = os.path.join(PROJECT, "docs", "examples")
+names = sorted(n for n in os.listdir(examples) if n.endswith(".ops"))
+check("docs/examples holds the worked examples", len(names) >= 4, names)
+for name in names:
+    r = run("replay", os.path.join(examples, name))
+    check(f"worked example {name}", r.returncode == 0, r.stderr)
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

@@ -86,9 +86,10 @@ TEST(OpsFormat, RoundTrip) {
   }
 }
 
-TEST(OpsFormat, SharedExamplesHoldTheirExpectations) {
-  const std::filesystem::path dir = std::filesystem::path(TOPOFUZZ_SOURCE_DIR) / ".." / "shared" / "docs" / "examples";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared/ beside the project";
+TEST(OpsFormat, WorkedExamplesHoldTheirExpectations) {
+  // docs/examples/: the worked examples of the .ops format, kept in the repository
+  const std::filesystem::path dir = std::filesystem::path(TOPOFUZZ_SOURCE_DIR) / "docs" / "examples";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".ops") continue;

@@ -58,7 +58,7 @@ TYPED_TEST(KernelTest, IdsAreSequentialAndNeverReused) {
 }
 
 TYPED_TEST(KernelTest, SelfLoopExample) {
-  // shared/docs/examples/self-loop.ops: rotation at v0 reads 0+, 0-; two 1-gons
+  // docs/examples/self-loop.ops: rotation at v0 reads 0+, 0-; two 1-gons
   Mesh<TypeParam> m;
   m.create_vertex();
   EXPECT_EQ(m.face_count(), 1u);
@@ -73,7 +73,7 @@ TYPED_TEST(KernelTest, SelfLoopExample) {
 }
 
 TYPED_TEST(KernelTest, SameGapExample) {
-  // shared/docs/examples/same-gap.ops: rotation at v0 reads 0+, 1+, 1-; a 1-gon splits off
+  // docs/examples/same-gap.ops: rotation at v0 reads 0+, 1+, 1-; a 1-gon splits off
   Mesh<TypeParam> m;
   m.create_vertex();
   m.create_vertex();
@@ -90,7 +90,7 @@ TYPED_TEST(KernelTest, SameGapExample) {
 }
 
 TYPED_TEST(KernelTest, TriangleThenHandleExample) {
-  // shared/docs/examples/triangle-then-handle.ops, every `?` line
+  // docs/examples/triangle-then-handle.ops, every `?` line
   CheckedMesh<TypeParam> m;
   auto expect = [&](long long V, long long E, long long F, long long C, long long G) {
     EXPECT_EQ(counts_of(m.mesh().rotations()), (Counts{V, E, F, C, G}));
