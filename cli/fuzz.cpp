@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "validators.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
+#include "topofuzz/kernel/mutation.hpp"
 #include "weights.hpp"
 
 namespace topofuzz::cli {
@@ -23,6 +25,8 @@ struct FuzzOptions {
   std::string out = "build/fuzz-findings";
   std::string stats;
   bool keep_going = false;
+  bool in_process = false;
+  int mutant = 0;  ///< the active mutant (mutation builds only)
 };
 
 int run_fuzz(FuzzOptions& o) {
@@ -35,6 +39,19 @@ int run_fuzz(FuzzOptions& o) {
       std::cerr << "fuzz: unknown policy '" << p << "' (implicit, linear, balanced, hybrid)\n";
       return 2;
     }
+  if (o.mutant != 0) {
+    if (!mutation::kEnabled) {
+      std::cerr << "fuzz: --mutant needs a build with mutation points (cmake --preset mutants)\n";
+      return 2;
+    }
+    if (o.mutant < 1 || o.mutant > static_cast<int>(std::size(mutation::kMutants))) {
+      std::cerr << fmt::format("fuzz: --mutant {}: no such mutant (ids are 1 to {})\n", o.mutant,
+                               std::size(mutation::kMutants));
+      return 2;
+    }
+    mutation::active = o.mutant;
+  }
+  o.campaign.isolate = !o.in_process;
   // outputs are checked before the campaign runs
   try {
     check_output_dir(o.out);
@@ -63,7 +80,9 @@ int run_fuzz(FuzzOptions& o) {
                                                     {"sequences", r.sequences},
                                                     {"seconds", r.seconds},
                                                     {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
-                                                    {"failures", r.failures}}
+                                                    {"failures", r.failures},
+                                                    {"crashes", r.crashes},
+                                                    {"hangs", r.hangs}}
                                              .dump(2) +
                                          "\n");
   } catch (const OutputError& e) {
@@ -85,17 +104,21 @@ int run_fuzz(FuzzOptions& o) {
   }
   for (std::size_t i = 0; i < r.findings.size(); ++i) {
     const auto& f = r.findings[i];
-    const std::string path =
-        (std::filesystem::path(o.out) / fmt::format("seed-{}-{}.ops", o.campaign.seed, i)).string();
+    const std::string base =
+        (std::filesystem::path(o.out) / fmt::format("seed-{}-{}", o.campaign.seed, i)).string();
+    const std::string path = base + ".ops", log = base + ".log";
     try {
       if (folder_ok) write_file_atomically(path, f.ops);
+      // a crashing worker's stderr (a sanitizer's report, an abort's message)
+      if (folder_ok && !f.log.empty()) write_file_atomically(log, f.log);
     } catch (const OutputError& e) {
       std::cerr << "fuzz: " << e.what() << "\n";  // the reproducer is still printed below
     }
     fmt::print(
-        "fuzz: FINDING {} ({} statements): {}: {}\n  reproducer: {}\n  replay: topofuzz replay "
+        "fuzz: FINDING {} ({} statements): {}: {}\n  reproducer: {}\n{}  replay: topofuzz replay "
         "{}\n",
-        i, f.statements, f.failure.oracle, f.failure.message, path, path);
+        i, f.statements, f.failure.oracle, f.failure.message, path,
+        f.log.empty() ? std::string() : fmt::format("  worker's stderr: {}\n", log), path);
     std::cout << f.ops;
   }
   return 1;
@@ -129,7 +152,21 @@ void add_fuzz(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", o->out, "folder for reproducers")->capture_default_str();
   cmd->add_option("--stats", o->stats, "write the campaign's statistics as JSON to this file");
   cmd->add_flag("--keep-going", o->keep_going, "do not stop at the first failure");
+  cmd->add_option("--timeout", o->campaign.timeout_seconds,
+                  "seconds after which a sequence is a hang (at most half the time budget)")
+      ->capture_default_str()
+      ->check(positive());
+  cmd->add_option("--shrink-seconds", o->campaign.max_shrink_seconds,
+                  "time limit for shrinking one finding (within the time budget)")
+      ->capture_default_str()
+      ->check(positive());
+  cmd->add_flag("--in-process", o->in_process,
+                "run everything in this process (no crash or hang isolation; for a debugger)");
+  cmd->add_option("--mutant", o->mutant, "activate this kernel mutant (mutants build only)")
+      ->check(whole_number_in(1, 1000));
   cmd->footer(
+      "Sequences and shrinking trials run in a forked worker: a crash (signal, sanitizer report) "
+      "or a hang (--timeout) of the code under test is a finding with a reproducer.\n"
       "Exit status: 0 no finding, 1 a finding (its reproducer is written and printed), 2 usage "
       "error.");
   cmd->callback([o, &exit_code] { exit_code = run_fuzz(*o); });

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -98,6 +99,7 @@ nlohmann::json run_child(int id, const MutantsOptions& o) {
   int fds[2];
   if (pipe(fds) != 0) return {{"error", "pipe failed"}};
   const auto t = Clock::now();
+  std::fflush(nullptr);  // or the child (and the campaign's worker it forks) repeats our output
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);

@@ -1,7 +1,30 @@
 #include "topofuzz/fuzz/campaign.hpp"
 
+#include <cxxabi.h>
+#include <dlfcn.h>
+#include <execinfo.h>
+#include <link.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <new>
 #include <random>
+#include <stdexcept>
 
 #include "topofuzz/oracles/checked_mesh.hpp"
 
@@ -107,12 +130,19 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
   return Op::insert_edge(c1, corners[c.second % corners.size()]);
 }
 
-Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) {
+namespace {
+
+/// The operators a choice list makes; every statement is decoded, and applied unless it is
+/// the last and `apply_last` is false (the last statement of a crash or a hang is the one that
+/// crashed or hung: the campaign's own process never runs it).
+Script decode_choices(const std::vector<Choice>& choices, const CampaignOptions& o,
+                      bool apply_last) {
   ImplicitMesh m;
   Script s;
-  for (const Choice& c : choices) {
+  for (std::size_t i = 0; i < choices.size(); ++i) {
     bool reject = false;
-    s.push_back(decode(c, m.rotations(), o, &reject));
+    s.push_back(decode(choices[i], m.rotations(), o, &reject));
+    if (i + 1 == choices.size() && !apply_last) break;
     try {
       apply_op(m, s.back());
     } catch (const TopologyError&) {
@@ -120,6 +150,12 @@ Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) 
     }
   }
   return s;
+}
+
+}  // namespace
+
+Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) {
+  return decode_choices(choices, o, true);
 }
 
 namespace {
@@ -137,7 +173,12 @@ bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
 
 }  // namespace
 
-std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o) {
+namespace {
+
+/// run_choices, telling `running` (when given) which statement is about to run: a crashing or
+/// hanging worker leaves it there for the parent to read.
+std::optional<Failure> run_checked(const std::vector<Choice>& choices, const CampaignOptions& o,
+                                   std::atomic<std::uint64_t>* running) {
   auto wants = [&](const char* p) {
     return std::find(o.policies.begin(), o.policies.end(), p) != o.policies.end();
   };
@@ -150,6 +191,7 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
   if (wants("balanced")) c.emplace();
   if (wants("hybrid")) h.emplace();
   for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (running) running->store(i, std::memory_order_relaxed);
     const RotationSystem& rs = a   ? a->mesh().rotations()
                                : b ? b->mesh().rotations()
                                : c ? c->mesh().rotations()
@@ -194,8 +236,21 @@ std::optional<Failure> run_choices(const std::vector<Choice>& choices, const Cam
     if (b && h && !same_face_ids(now, b->mesh().faces(), h->mesh().faces()))
       return Failure{i, "lockstep/same_face_ids",
                      "linear and hybrid name faces differently after " + to_string(op)};
+    if (o.after_operator) {
+      try {
+        o.after_operator(i, op, now);
+      } catch (const OracleFailure& f) {
+        return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
+      }
+    }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o) {
+  return run_checked(choices, o, nullptr);
 }
 
 std::vector<Choice> shrink(std::vector<Choice> c,
@@ -270,45 +325,734 @@ std::vector<Choice> random_choices(std::uint64_t seed, unsigned length, bool all
   return choices;
 }
 
+// ---- isolation: the worker ------------------------------------------------------------
+// The signal handler, frame naming and sanitizer parsing follow diff/src/worker.cpp, which
+// cannot be called from here: topofuzz::diff depends on topofuzz::fuzz, and the OSS-Fuzz
+// build has no diff/. Unlike that worker (one fork per run), this one serves run after run.
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Clock::duration span(double seconds) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+
+/// A run in the worker (a choice list, or a batch of the campaign's sequences): what failed
+/// (or nothing), with a crash's stderr and how the run ended ("died of signal SIGSEGV",
+/// "exited with status 1", "was stopped after 2 s").
+struct Outcome {
+  std::optional<Failure> failure;
+  bool interrupted = false;  ///< the deadline came first: the run was stopped, nothing found
+  std::string log, how;
+  /// A batch: the sequences and operators it completed (a failing sequence included), and
+  /// the sequence that failed.
+  std::uint64_t sequences = 0, operators = 0, sequence = 0;
+};
+
+constexpr int kMaxFrames = 48;
+constexpr std::size_t kMaxLog = 64 * 1024;
+constexpr int kFatalSignals[] = {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT};
+
+/// The page the worker shares with the campaign: what is running since when, what a batch
+/// has done, a crash's stack.
+struct Shared {
+  std::atomic<std::uint64_t> statement;  ///< the statement running
+  std::atomic<std::int64_t> started;     ///< when the run (a batch: the sequence) started
+  std::atomic<std::uint64_t> sequence;   ///< a batch: the sequence running
+  std::atomic<std::uint64_t> sequences, operators;  ///< a batch: completed so far
+  int frames;
+  void* pc[kMaxFrames];
+};
+
+std::int64_t now_ticks() { return Clock::now().time_since_epoch().count(); }
+
+Shared* g_shared = nullptr;  // set in the worker
+struct sigaction g_previous[std::size(kFatalSignals)];
+
+// In the worker: records the stack, puts the earlier handler (a sanitizer's, or the default)
+// back and lets the signal take its course once this handler returns.
+void on_fatal_signal(int sig) {
+  if (g_shared && g_shared->frames == 0) g_shared->frames = ::backtrace(g_shared->pc, kMaxFrames);
+  for (std::size_t i = 0; i < std::size(kFatalSignals); ++i)
+    if (kFatalSignals[i] == sig) ::sigaction(sig, &g_previous[i], nullptr);
+  ::raise(sig);
+}
+
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGSEGV: return "SIGSEGV";
+    case SIGBUS: return "SIGBUS";
+    case SIGILL: return "SIGILL";
+    case SIGFPE: return "SIGFPE";
+    case SIGABRT: return "SIGABRT";
+    case SIGKILL: return "SIGKILL";
+    case SIGTERM: return "SIGTERM";
+    case SIGPIPE: return "SIGPIPE";
+    default: return "signal " + std::to_string(sig);
+  }
+}
+
+std::string demangle(const char* name) {
+  int status = 0;
+  char* d = abi::__cxa_demangle(name, nullptr, nullptr, &status);
+  std::string out = status == 0 && d ? d : name;
+  std::free(d);
+  return out;
+}
+
+/// A demangled symbol without its parameter list and template arguments.
+std::string short_symbol(const std::string& s) {
+  std::string out;
+  int angle = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '<') {
+      if (angle++ == 0) out += "<>";
+    } else if (c == '>') {
+      angle = angle > 0 ? angle - 1 : 0;
+    } else if (angle > 0) {
+      continue;
+    } else if (c == '(' && s.compare(i, 21, "(anonymous namespace)") == 0) {
+      out += "(anonymous namespace)";
+      i += 20;
+    } else if (c == '(' || c == '[') {
+      break;  // the parameter list, or [abi:cxx11]
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  // a template's return type ("auto ", "void ") before its qualified name
+  const std::size_t space = out.find(' '), scope = out.find("::");
+  if (space != std::string::npos && scope != std::string::npos && space < scope)
+    out.erase(0, space + 1);
+  return out;
+}
+
+/// Frames named so far, without repeating one (a lambda is named as its function).
+void add_frame(std::vector<std::string>& out, const std::string& name) {
+  if (out.empty() || out.back() != name) out.push_back(name);
+}
+
+/// Frames of the runtime (libc, the sanitizers, the standard library) or of this handler.
+bool runtime_frame(const std::string& module, const std::string& symbol) {
+  for (const char* m : {"libc.so", "libstdc++", "libgcc_s", "libasan", "libubsan", "liblsan",
+                        "libclang_rt", "ld-linux"})
+    if (module.find(m) != std::string::npos) return true;
+  for (const char* p :
+       {"__sanitizer", "__asan", "__ubsan", "__lsan", "__interceptor", "__cxa_",
+        "std::", "__gnu_cxx::", "abort", "raise", "__assert_fail", "operator new",
+        "operator delete", "malloc", "free", "topofuzz::detail::walk_overrun",
+        "topofuzz::detail::WalkGuard", "topofuzz::gen::(anonymous namespace)::on_fatal_signal"})
+    if (symbol.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+/// The top frames of a crashing worker's stack above the campaign's own, named from the
+/// dynamic symbol table (executables are linked with -rdynamic; a frame in a function that
+/// table does not hold is left out, and named by its module and offset only when nothing else
+/// is named). The worker is a fork, so every module sits at the same address here.
+std::vector<std::string> name_frames(const Shared& t) {
+  std::vector<std::string> out;
+  std::string first_unnamed;
+  for (int i = 1; i < t.frames && out.size() < 3; ++i) {  // frame 0 is the handler
+    Dl_info info{};
+    void* entry = nullptr;
+    char* pc = static_cast<char*>(t.pc[i]) - 1;  // a return address points after the call
+    if (!::dladdr1(pc, &info, &entry, RTLD_DL_SYMENT) || !info.dli_fname) continue;
+    const auto* sym = static_cast<const ElfW(Sym)*>(entry);
+    const char* slash = std::strrchr(info.dli_fname, '/');
+    const std::string module = slash ? slash + 1 : info.dli_fname;
+    const bool inside = info.dli_sname && sym && info.dli_saddr &&
+                        pc < static_cast<char*>(info.dli_saddr) + sym->st_size;
+    const std::string symbol = inside ? short_symbol(demangle(info.dli_sname)) : "";
+    if (runtime_frame(module, symbol)) continue;
+    if (symbol.rfind("topofuzz::gen::", 0) == 0) break;  // the campaign's own frames
+    if (!symbol.empty())
+      add_frame(out, symbol);
+    else if (first_unnamed.empty())
+      first_unnamed = module + "+" + std::to_string(pc - static_cast<char*>(info.dli_fbase));
+  }
+  if (out.empty() && !first_unnamed.empty()) out.push_back(first_unnamed);
+  return out;
+}
+
+/// What a sanitizer reported in `log`, with nothing that changes from run to run: its kind
+/// ("AddressSanitizer: heap-use-after-free", "UndefinedBehaviorSanitizer"), what it says
+/// without addresses ("SEGV on unknown address", "runtime error: signed integer overflow: …")
+/// and the top frames of its stack under test; all empty when no sanitizer reported.
+struct SanitizerReport {
+  std::string kind, says;
+  std::vector<std::string> frames;
+};
+SanitizerReport sanitizer_report(const std::string& log) {
+  SanitizerReport r;
+  std::size_t at = log.find("ERROR: AddressSanitizer: ");
+  if (at != std::string::npos) {
+    const std::size_t from = at + 7, end = log.find_first_of(" \n", from + 18);
+    r.kind = log.substr(from, end - from);
+    const std::string line = log.substr(from + 18, log.find('\n', from) - from - 18);
+    r.says = line.substr(0, std::min(line.find(" 0x"), line.find(" (pc")));
+  } else if ((at = log.find(": runtime error: ")) != std::string::npos) {
+    r.kind = "UndefinedBehaviorSanitizer";
+    const std::size_t begin =
+        log.rfind('\n', at) == std::string::npos ? 0 : log.rfind('\n', at) + 1;
+    const std::string where = log.substr(begin, at - begin);  // path:line:column
+    const std::size_t slash = where.rfind('/');
+    r.says = (slash == std::string::npos ? where : where.substr(slash + 1)) +
+             log.substr(at, log.find('\n', at) - at);
+  } else {
+    return r;
+  }
+  // the report's stack: "    #N 0x… in FUNCTION FILE:LINE"
+  for (std::size_t pos = log.find('\n', at); pos != std::string::npos && r.frames.size() < 3;) {
+    const std::size_t eol = log.find('\n', pos + 1);
+    const std::string line = log.substr(pos + 1, eol == std::string::npos ? eol : eol - pos - 1);
+    pos = eol;
+    const std::size_t hash = line.find('#'), in = line.find(" in ");
+    if (hash == std::string::npos || in == std::string::npos) {
+      if (!r.frames.empty()) break;
+      continue;
+    }
+    std::string fn = line.substr(in + 4);
+    const std::size_t file = fn.rfind(' ');
+    if (file != std::string::npos && fn.find('/', file) != std::string::npos) fn.resize(file);
+    fn = short_symbol(fn);
+    if (fn.rfind("topofuzz::gen::", 0) == 0) break;  // the campaign's own frames
+    if (!runtime_frame("", fn)) add_frame(r.frames, fn);
+  }
+  return r;
+}
+
+/// The last line of `log` that says something.
+std::string last_line(const std::string& log) {
+  std::size_t end = log.find_last_not_of(" \n");
+  if (end == std::string::npos) return "";
+  const std::size_t from = log.rfind('\n', end);
+  const std::size_t begin = from == std::string::npos ? 0 : from + 1;
+  return log.substr(begin, end + 1 - begin);
+}
+
+bool read_exact(int fd, void* data, std::size_t n) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::read(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+bool send_all(int fd, const std::string& s) {
+  std::size_t done = 0;
+  while (done < s.size()) {
+    const ssize_t k = ::send(fd, s.data() + done, s.size() - done, MSG_NOSIGNAL);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    done += static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+template <class T>
+void put(std::string& out, T value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+void put_text(std::string& out, const std::string& text) {
+  put(out, static_cast<std::uint32_t>(text.size()));
+  out += text;
+}
+
+/// A worker's answer: a flag, then the failure (statement, kind, oracle, message).
+std::string encode_answer(const std::optional<Failure>& f) {
+  std::string out;
+  put(out, static_cast<std::uint8_t>(f ? 1 : 0));
+  if (!f) return out;
+  put(out, static_cast<std::uint64_t>(f->statement));
+  put(out, static_cast<std::uint8_t>(f->kind));
+  put_text(out, f->oracle);
+  put_text(out, f->message);
+  return out;
+}
+
+/// Decodes a complete answer from the front of `in`; false while it is incomplete.
+bool decode_answer(const std::string& in, std::optional<Failure>& f) {
+  std::size_t at = 0;
+  auto get = [&](auto& value) {
+    if (in.size() < at + sizeof value) return false;
+    std::memcpy(&value, in.data() + at, sizeof value);
+    at += sizeof value;
+    return true;
+  };
+  auto get_text = [&](std::string& text) {
+    std::uint32_t n = 0;
+    if (!get(n) || in.size() < at + n) return false;
+    text.assign(in, at, n);
+    at += n;
+    return true;
+  };
+  std::uint8_t has = 0, kind = 0;
+  std::uint64_t statement = 0;
+  if (!get(has)) return false;
+  if (!has) {
+    f.reset();
+    return true;
+  }
+  Failure out;
+  if (!get(statement) || !get(kind) || !get_text(out.oracle) || !get_text(out.message))
+    return false;
+  out.statement = statement;
+  out.kind = static_cast<FailureKind>(kind);
+  f = out;
+  return true;
+}
+
+/// A forked process that serves the campaign request after request until it dies: a batch
+/// of sequences, or one choice list (a shrinking trial). A crash ends it (the next request
+/// forks a new one), and a run beyond its limit is killed (a hang). What is running, since
+/// when, sits in shared memory, and so does a crashing stack.
+class Worker {
+ public:
+  explicit Worker(const CampaignOptions& o) : o_(o) {
+    void* page =
+        ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (page == MAP_FAILED) throw std::runtime_error("campaign: mmap failed");
+    shared_ = new (page) Shared{};
+    // the worker's stderr: an anonymous file, read after a crash
+    log_ = ::memfd_create("topofuzz-campaign-stderr", MFD_CLOEXEC);
+  }
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+  ~Worker() {
+    end_worker();
+    ::munmap(shared_, sizeof(Shared));
+    if (log_ >= 0) ::close(log_);
+  }
+
+  /// Runs `choices` in the worker: at most `limit` seconds and never past `deadline`;
+  /// `tick` is called about every 0.2 s while it waits.
+  Outcome run(const std::vector<Choice>& choices, double limit, Clock::time_point deadline,
+              const std::function<void()>& tick) {
+    std::string request;
+    put(request, kTrial);
+    put(request, static_cast<std::uint64_t>(choices.size()));
+    request.append(reinterpret_cast<const char*>(choices.data()), choices.size() * sizeof(Choice));
+    return ask(request, limit, deadline, tick);
+  }
+
+  /// Runs the campaign's sequences from `first` on in the worker, each at most `limit`
+  /// seconds, until one fails, the operator budget is spent (`operators` done before) or the
+  /// deadline comes. No round trip per sequence: the worker runs them back to back.
+  Outcome search(std::uint64_t first, std::uint64_t operators, double limit,
+                 Clock::time_point deadline, const std::function<void()>& tick) {
+    std::string request;
+    put(request, kSearch);
+    put(request, first);
+    put(request, operators);
+    Outcome out = ask(request, limit, deadline, tick);
+    out.sequences = shared_->sequences.load();
+    out.operators = shared_->operators.load();
+    out.sequence = shared_->sequence.load();
+    if (out.failure && out.failure->kind != FailureKind::oracle && !out.interrupted) {
+      ++out.sequences;  // the sequence that crashed or hung
+      out.operators += out.failure->statement + 1;
+    }
+    return out;
+  }
+
+  /// The sequences and operators the batch running has completed.
+  std::pair<std::uint64_t, std::uint64_t> batch_progress() const {
+    return {shared_->sequences.load(), shared_->operators.load()};
+  }
+
+ private:
+  static constexpr std::uint8_t kTrial = 0, kSearch = 1;
+
+  /// Sends a request and waits for its answer, the worker's death or the time limit (from
+  /// the start of the run, or of a batch's sequence, that the worker notes).
+  Outcome ask(const std::string& request, double limit, Clock::time_point deadline,
+              const std::function<void()>& tick) {
+    Outcome out;
+    if (Clock::now() >= deadline) {
+      out.interrupted = true;
+      return out;
+    }
+    if (pid_ < 0) start_worker();
+    shared_->statement.store(0);
+    shared_->sequences.store(0);
+    shared_->operators.store(0);
+    shared_->started.store(now_ticks());
+    shared_->frames = 0;
+    struct stat st {};
+    const off_t log_from = log_ >= 0 && ::fstat(log_, &st) == 0 ? st.st_size : 0;
+    if (!send_all(sock_, request)) return died(log_from);
+    std::string answer;
+    for (;;) {
+      const auto now = Clock::now();
+      const auto limit_at =
+          Clock::time_point(Clock::duration(shared_->started.load())) + span(limit);
+      if (now >= limit_at || now >= deadline) {
+        // out of time: a hang, or the campaign's deadline
+        const std::uint64_t running = shared_->statement.load();
+        end_worker();
+        if (now >= limit_at) {
+          const std::string seconds = seconds_text(limit);
+          out.failure = Failure{running, "hang/timeout", "no end within " + seconds + " s",
+                                FailureKind::hang};
+          out.how = "was stopped after " + seconds + " s";
+        } else {
+          out.interrupted = true;
+        }
+        return out;
+      }
+      const double wait =
+          std::min(std::chrono::duration<double>(std::min(limit_at, deadline) - now).count(), 0.2);
+      pollfd p{sock_, POLLIN, 0};
+      const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(wait * 1000)));
+      if (ready < 0 && errno != EINTR) throw std::runtime_error("campaign: poll failed");
+      if (ready <= 0) {
+        if (tick) tick();
+        continue;
+      }
+      char buf[4096];
+      const ssize_t k = ::recv(sock_, buf, sizeof buf, 0);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) return died(log_from);  // the worker is gone: a crash
+      answer.append(buf, static_cast<std::size_t>(k));
+      if (decode_answer(answer, out.failure)) {
+        if (out.failure && out.failure->kind == FailureKind::crash)
+          out.how = "let an exception escape";
+        return out;
+      }
+    }
+  }
+
+  void start_worker() {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+      throw std::runtime_error("campaign: socketpair failed");
+    {
+      void* warm[2];
+      ::backtrace(warm, 2);  // loads the unwinder before any signal handler needs it
+    }
+    std::fflush(nullptr);
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("campaign: fork failed");
+    if (pid == 0) {
+      ::close(sv[0]);
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a worker never outlives its campaign
+      if (::getppid() != parent) ::_exit(0);
+      if (log_ >= 0) ::dup2(log_, STDERR_FILENO);
+      const rlimit no_core{0, 0};
+      ::setrlimit(RLIMIT_CORE, &no_core);  // a crash is a finding, not a core file
+      g_shared = shared_;
+      for (std::size_t i = 0; i < std::size(kFatalSignals); ++i) {
+        struct sigaction sa {};
+        sa.sa_handler = on_fatal_signal;
+        sigemptyset(&sa.sa_mask);
+        ::sigaction(kFatalSignals[i], &sa, &g_previous[i]);
+      }
+      serve(sv[1]);
+    }
+    ::close(sv[1]);
+    sock_ = sv[0];
+    pid_ = pid;
+  }
+
+  /// A batch in the worker: the campaign's loop over sequences, as run_campaign runs it
+  /// in-process, noting each sequence and its start in shared memory.
+  std::optional<Failure> run_batch(std::uint64_t first, std::uint64_t operators_before) {
+    for (std::uint64_t seq = first;; ++seq) {
+      const std::uint64_t operators = operators_before + shared_->operators.load();
+      if (o_.max_operators && operators >= o_.max_operators) return std::nullopt;
+      shared_->sequence.store(seq);
+      shared_->statement.store(0);
+      shared_->started.store(now_ticks());
+      const auto choices = random_choices(sequence_seed(o_.seed, seq), o_.sequence_length);
+      auto f = run_checked(choices, o_, &shared_->statement);
+      shared_->operators.fetch_add(f ? f->statement + 1 : choices.size());
+      shared_->sequences.fetch_add(1);
+      if (f) return f;
+    }
+  }
+
+  /// The worker's loop: a request (a trial's choices, or a batch), an answer, until the
+  /// campaign closes the socket.
+  [[noreturn]] void serve(int fd) {
+    std::vector<Choice> choices;
+    for (;;) {
+      std::uint8_t type = 0;
+      std::uint64_t n = 0, operators = 0;
+      if (!read_exact(fd, &type, sizeof type) || !read_exact(fd, &n, sizeof n)) ::_exit(0);
+      if (type == kSearch) {
+        if (!read_exact(fd, &operators, sizeof operators)) ::_exit(0);
+      } else {
+        choices.resize(n);
+        if (!read_exact(fd, choices.data(), n * sizeof(Choice))) ::_exit(0);
+      }
+      std::optional<Failure> f;
+      try {
+        f = type == kSearch ? run_batch(n, operators)
+                            : run_checked(choices, o_, &shared_->statement);
+      } catch (const std::exception& e) {
+        f = Failure{shared_->statement.load(), "crash/exception",
+                    std::string("an exception escaped: ") + e.what(), FailureKind::crash};
+      } catch (...) {
+        f = Failure{shared_->statement.load(), "crash/exception", "an exception escaped",
+                    FailureKind::crash};
+      }
+      if (!send_all(fd, encode_answer(f))) ::_exit(0);
+    }
+  }
+
+  /// Kills and reaps the worker, if there is one.
+  void end_worker() {
+    if (pid_ < 0) return;
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    ::close(sock_);
+    pid_ = -1;
+    sock_ = -1;
+  }
+
+  /// The worker died during a run: reaps it and describes the crash.
+  Outcome died(off_t log_from) {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    ::close(sock_);
+    pid_ = -1;
+    sock_ = -1;
+    Outcome out;
+    if (log_ >= 0) {
+      char buf[4096];
+      ssize_t k = 0;
+      for (off_t at = log_from;
+           out.log.size() < kMaxLog && (k = ::pread(log_, buf, sizeof buf, at)) > 0; at += k)
+        out.log.append(buf, static_cast<std::size_t>(k));
+    }
+    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    out.how = sig ? "died of signal " + signal_name(sig)
+                  : "exited with status " + std::to_string(WEXITSTATUS(status));
+    const SanitizerReport report = sanitizer_report(out.log);
+    // the stack the signal handler recorded, else the one the sanitizer printed
+    std::string frames;
+    for (const std::string& f : shared_->frames > 0 ? name_frames(*shared_) : report.frames)
+      frames += (frames.empty() ? "" : " < ") + f;
+    Failure f;
+    f.kind = FailureKind::crash;
+    f.statement = shared_->statement.load();
+    f.oracle = "crash/" + (!report.kind.empty() ? report.kind
+                           : sig                ? signal_name(sig)
+                                                : "exit " + std::to_string(WEXITSTATUS(status)));
+    f.message =
+        sig ? std::string(strsignal(sig)) : "exit status " + std::to_string(WEXITSTATUS(status));
+    if (!frames.empty()) f.message += " at " + frames;
+    const std::string said = !report.kind.empty() ? report.says : last_line(out.log);
+    if (!said.empty()) f.message += ": " + said.substr(0, 300);
+    out.failure = f;
+    return out;
+  }
+
+  const CampaignOptions& o_;
+  Shared* shared_ = nullptr;
+  int log_ = -1;
+  pid_t pid_ = -1;
+  int sock_ = -1;
+};
+
+/// Runs the campaign's sequences and shrinking trials: in the worker, or in this process
+/// (not isolated).
+class Runner {
+ public:
+  explicit Runner(const CampaignOptions& o) : o_(o) {
+    if (o.isolate) worker_.emplace(o);
+  }
+
+  /// One choice list (a shrinking trial).
+  Outcome run(const std::vector<Choice>& c, double limit, Clock::time_point deadline,
+              const std::function<void()>& tick) {
+    if (worker_) return worker_->run(c, limit, deadline, tick);
+    Outcome out;
+    out.failure = run_checked(c, o_, nullptr);
+    return out;
+  }
+
+  /// The sequences from `first` on, until one fails, the operator budget is spent
+  /// (`operators` done before) or the deadline comes: a batch in the worker, or one sequence
+  /// after the other here, the deadline checked between them.
+  Outcome search(std::uint64_t first, std::uint64_t operators, double limit,
+                 Clock::time_point deadline, const std::function<void()>& tick) {
+    if (worker_) return worker_->search(first, operators, limit, deadline, tick);
+    Outcome out;
+    live_ = {0, 0};
+    for (std::uint64_t seq = first;; ++seq) {
+      if (o_.max_operators && operators + out.operators >= o_.max_operators) break;
+      if (Clock::now() >= deadline) break;
+      const auto choices = random_choices(sequence_seed(o_.seed, seq), o_.sequence_length);
+      out.failure = run_checked(choices, o_, nullptr);
+      out.sequence = seq;
+      ++out.sequences;
+      out.operators += out.failure ? out.failure->statement + 1 : choices.size();
+      if (out.failure) break;
+      live_ = {out.sequences, out.operators};
+      if (tick) tick();
+    }
+    live_ = {0, 0};
+    return out;
+  }
+
+  /// The sequences and operators the search running has completed (for progress).
+  std::pair<std::uint64_t, std::uint64_t> live() const {
+    return worker_ ? worker_->batch_progress() : live_;
+  }
+
+ private:
+  const CampaignOptions& o_;
+  std::optional<Worker> worker_;
+  std::pair<std::uint64_t, std::uint64_t> live_{0, 0};
+};
+
+/// A failure and the choice list that made it.
+struct Found {
+  std::vector<Choice> choices;
+  Failure failure;
+  std::string log, how;
+};
+
+/// Shrinks a failure with trials run by `run`, keeping failures of its kind (an oracle
+/// failure: any oracle; a crash: the same signal or sanitizer report; a hang: a hang). Each
+/// trial has its own limit: the sequence limit when shrinking a hang, else the trial limit. A
+/// crash or a hang met while shrinking a failure of another kind (the first) goes to `aside`.
+/// `complete` is false when the deadline or the shrink budget cut it short.
+Found shrink_found(Runner& run, const CampaignOptions& o, Found found, double limit,
+                   Clock::time_point deadline, const std::function<void()>& tick,
+                   std::optional<Found>& aside, bool& complete) {
+  found.choices.resize(std::min(found.choices.size(), found.failure.statement + 1));
+  const FailureKind kind = found.failure.kind;
+  const double trial_limit =
+      kind == FailureKind::hang ? limit : std::min(limit, o.trial_timeout_seconds);
+  Clock::time_point end = deadline;
+  if (o.max_shrink_seconds > 0) end = std::min(end, Clock::now() + span(o.max_shrink_seconds));
+  bool cut = false;
+  Found best = found;
+  const auto fails = [&](const std::vector<Choice>& c) {
+    if (cut) return false;
+    Outcome r = run.run(c, trial_limit, end, tick);
+    if (r.interrupted) cut = true;
+    if (!r.failure) return false;
+    const Failure& f = *r.failure;
+    if (f.kind != kind || (kind == FailureKind::crash && f.oracle != found.failure.oracle)) {
+      if (!aside && f.kind != kind && f.kind != FailureKind::oracle)
+        aside = Found{c, f, r.log, r.how};
+      return false;
+    }
+    best = Found{c, f, std::move(r.log), std::move(r.how)};
+    return true;
+  };
+  shrink(found.choices, fails);  // what it returns is the last list that failed: best
+  complete = !cut;
+  best.choices.resize(std::min(best.choices.size(), best.failure.statement + 1));
+  return best;
+}
+
+/// A finding: its reproducer, with the seed and the failure in comments.
+CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq,
+                                     std::uint64_t seed, const Found& f, bool shrunk,
+                                     const std::string& note) {
+  const bool died = f.failure.kind != FailureKind::oracle;
+  const Script script = decode_choices(f.choices, o, !died);
+  std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) +
+                    " (sequence " + std::to_string(seq) + ", sequence seed " +
+                    std::to_string(seed) + ")\n# " + f.failure.oracle + ": " + f.failure.message +
+                    "\n";
+  if (died && !script.empty())
+    ops += std::string(f.failure.kind == FailureKind::crash ? "# crash: " : "# hang: ") +
+           "the worker " + f.how + " in the last statement (" + to_string(script.back()) +
+           "); topofuzz replay runs it in-process\n";
+  if (!shrunk) ops += "# shrinking stopped at its time limit: this list may not be minimal\n";
+  if (!note.empty()) ops += "# " + note + "\n";
+  for (const Op& op : script) ops += to_string(op) + "\n";
+  CampaignResult::Finding out;
+  out.sequence_seed = seed;
+  out.choices = f.choices;
+  out.failure = f.failure;
+  out.ops = ops;
+  out.statements = script.size();
+  out.shrunk = shrunk;
+  out.log = f.log;
+  return out;
+}
+
+}  // namespace
+
 CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) {
-  using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last = start;
   CampaignResult r;
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  for (std::uint64_t seq = 0;; ++seq) {
+  auto elapsed = [&] { return since(start); };
+  const Clock::time_point deadline =
+      o.max_seconds > 0 ? start + span(o.max_seconds) : Clock::time_point::max();
+  // a sequence's limit: with a time budget, at most half of it, so that a hang is found
+  // and reported within the budget
+  double limit = o.timeout_seconds > 0 ? o.timeout_seconds : 1e9;
+  if (o.max_seconds > 0) limit = std::min(limit, o.max_seconds / 2);
+  Runner runner(o);
+  // progress about every 0.2 s, with what the search running has done so far
+  const auto show = [&](std::pair<std::uint64_t, std::uint64_t> running) {
+    if (!progress || since(last) < 0.2) return;
+    last = Clock::now();
+    r.seconds = elapsed();
+    r.sequences += running.first;
+    r.operators += running.second;
+    progress(r, false);
+    r.sequences -= running.first;
+    r.operators -= running.second;
+  };
+  const std::function<void()> searching = [&] { show(runner.live()); };
+  const std::function<void()> shrinking = [&] { show({0, 0}); };
+  for (std::uint64_t next = 0;;) {
     if (o.max_operators && r.operators >= o.max_operators) break;
-    if (o.max_seconds > 0 && elapsed() >= o.max_seconds) break;
-    const std::uint64_t seed = sequence_seed(o.seed, seq);
-    std::vector<Choice> choices = random_choices(seed, o.sequence_length);
-    const auto failure = run_choices(choices, o);
-    ++r.sequences;
-    r.operators += failure ? failure->statement + 1 : choices.size();
-    if (failure) {
+    if (Clock::now() >= deadline) break;
+    const Outcome out = runner.search(next, r.operators, limit, deadline, searching);
+    r.sequences += out.sequences;
+    r.operators += out.operators;
+    if (!out.failure) break;  // the operator budget is spent, or the time budget
+    const std::uint64_t seq = out.sequence, seed = sequence_seed(o.seed, seq);
+    next = seq + 1;
+    auto record = [&](const Found& f, bool shrunk, const std::string& note) {
       ++r.failures;
-      choices.resize(failure->statement + 1);
-      const auto fails = [&](const std::vector<Choice>& c) {
-        return run_choices(c, o).has_value();
-      };
-      const auto small = shrink(choices, fails);
-      const Failure f = *run_choices(small, o);
-      const Script script = decode_all(
-          std::vector<Choice>(small.begin(),
-                              small.begin() + static_cast<std::ptrdiff_t>(f.statement + 1)),
-          o);
-      std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " +
-                        std::to_string(o.seed) + " (sequence " + std::to_string(seq) +
-                        ", sequence seed " + std::to_string(seed) + ")\n# " + f.oracle + ": " +
-                        f.message + "\n";
-      for (const Op& op : script) ops += to_string(op) + "\n";
-      r.findings.push_back(CampaignResult::Finding{seed, f, ops, script.size()});
-      if (o.stop_at_first_failure) break;
-    }
-    if (progress && std::chrono::duration<double>(Clock::now() - last).count() >= 0.2) {
-      last = Clock::now();
-      r.seconds = elapsed();
-      progress(r, false);
-    }
+      r.crashes += f.failure.kind == FailureKind::crash;
+      r.hangs += f.failure.kind == FailureKind::hang;
+      r.findings.push_back(make_finding(o, seq, seed, f, shrunk, note));
+    };
+    std::optional<Found> aside;
+    bool complete = true;
+    const Found small = shrink_found(
+        runner, o, Found{random_choices(seed, o.sequence_length), *out.failure, out.log, out.how},
+        limit, deadline, shrinking, aside, complete);
+    record(small, complete, "");
+    if (aside)
+      record(
+          *aside, false,
+          "met while shrinking the finding before it (" + small.failure.oracle + "); not shrunk");
+    if (o.stop_at_first_failure) break;
+    show({0, 0});
   }
   r.seconds = elapsed();
   if (progress) progress(r, true);

@@ -1,6 +1,7 @@
 #include "topofuzz/kernel/linear_faces.hpp"
 
 #include "topofuzz/kernel/detail/reserve.hpp"
+#include "walk_guard.hpp"
 
 namespace topofuzz {
 
@@ -48,9 +49,9 @@ void LinearFaces::make_polygon(FaceId f, Dart rep, Index degree) noexcept {
 
 void LinearFaces::relabel_run(const RotationSystem& rs, Dart first, Dart stop,
                               FaceId f) noexcept {
-  // a valid face reaches `stop`; the bound only stops a corrupted one
-  Index guard = 0;
-  for (Dart d = first; d != stop && d.valid() && guard++ < rs.dart_id_bound(); d = rs.phi(d)) {
+  // a valid face reaches `stop`; the guard only stops a corrupted one
+  detail::WalkGuard guard("LinearFaces::relabel_run", rs.dart_id_bound());
+  for (Dart d = first; d != stop && d.valid() && guard.step(); d = rs.phi(d)) {
     dart_face_[d.value] = f.value;
     ++counters_.darts_visited;
     ++counters_.darts_relabelled;
@@ -70,6 +71,7 @@ bool LinearFaces::split(const RotationSystem& rs, FaceId old, Dart a, VertexId v
     Dart x = a, y = b;
     for (;;) {
       if (small > rs.dart_id_bound()) {  // only a corrupted rotation gets here
+        detail::walk_overrun("LinearFaces::split (both orbits)", rs.dart_id_bound());
         a_smaller = true;
         break;
       }

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "topofuzz/kernel/detail/reserve.hpp"
+#include "walk_guard.hpp"
 
 namespace topofuzz {
 
@@ -137,8 +138,8 @@ Index TreeFaces<T>::join(Index a, Index b) noexcept {
 
 template <Index T>
 Index TreeFaces<T>::root_of(Index x) const noexcept {
-  Index guard = static_cast<Index>(nodes_.size());
-  while (nodes_[x].parent != kNil && guard-- > 0) {
+  detail::WalkGuard guard("TreeFaces::root_of", nodes_.size());
+  while (nodes_[x].parent != kNil && guard.step()) {
     x = nodes_[x].parent;
     ++counters_.tree_nodes_visited;
   }
@@ -148,8 +149,8 @@ Index TreeFaces<T>::root_of(Index x) const noexcept {
 template <Index T>
 Index TreeFaces<T>::position(Index x) const noexcept {
   Index pos = sz(nodes_[x].left);
-  Index guard = static_cast<Index>(nodes_.size());
-  while (nodes_[x].parent != kNil && guard-- > 0) {
+  detail::WalkGuard guard("TreeFaces::position", nodes_.size());
+  while (nodes_[x].parent != kNil && guard.step()) {
     const Index p = nodes_[x].parent;
     if (nodes_[p].right == x) pos += sz(nodes_[p].left) + (TOPOFUZZ_MUTANT(31) ? 0 : 1);
     x = p;
@@ -170,14 +171,14 @@ Index TreeFaces<T>::rotate_to_front(Index root, Index x) noexcept {
 template <Index T>
 Index TreeFaces<T>::tree_of_run(const RotationSystem& rs, Dart first, Dart stop) noexcept {
   Index root = kNil;
-  Index guard = rs.dart_id_bound();
+  detail::WalkGuard guard("TreeFaces::tree_of_run", rs.dart_id_bound());
   Dart d = first;
   do {
     make_node(d.value);
     root = join(root, d.value);
     d = rs.phi(d);
     ++counters_.darts_visited;
-  } while (d != stop && d.valid() && guard-- > 0);
+  } while (d != stop && d.valid() && guard.step());
   return root;
 }
 
@@ -199,18 +200,20 @@ std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) con
     rs.for_each_dart_of_face(Dart{faces_[f.value].rep}, [&](Dart d) { out.push_back(d); });
     return out;
   }
-  // in-order walk with an explicit stack
+  // in-order walk with an explicit stack: one step per push and per pop
   std::vector<Index> stack;
   Index x = faces_[f.value].rep;
-  while ((x != kNil || !stack.empty()) && out.size() <= nodes_.size()) {
-    while (x != kNil) {
+  detail::WalkGuard guard("TreeFaces::boundary (in-order)", 2 * nodes_.size());
+  while ((x != kNil || !stack.empty()) && guard.step()) {
+    if (x != kNil) {
       stack.push_back(x);
       x = nodes_[x].left;
+    } else {
+      x = stack.back();
+      stack.pop_back();
+      out.push_back(Dart{x});
+      x = nodes_[x].right;
     }
-    x = stack.back();
-    stack.pop_back();
-    out.push_back(Dart{x});
-    x = nodes_[x].right;
   }
   return out;
 }
@@ -219,8 +222,8 @@ std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) con
 
 template <Index T>
 void TreeFaces<T>::relabel_run(const RotationSystem& rs, Dart first, Dart stop, FaceId f) noexcept {
-  Index guard = 0;
-  for (Dart d = first; d != stop && d.valid() && guard++ < rs.dart_id_bound(); d = rs.phi(d)) {
+  detail::WalkGuard guard("TreeFaces::relabel_run", rs.dart_id_bound());
+  for (Dart d = first; d != stop && d.valid() && guard.step(); d = rs.phi(d)) {
     dart_face_[d.value] = f.value;
     ++counters_.darts_visited;
     ++counters_.darts_relabelled;
@@ -239,7 +242,8 @@ bool TreeFaces<T>::list_split(const RotationSystem& rs, FaceId old, Dart a, Vert
   } else {
     Dart x = a, y = b;
     for (;;) {
-      if (small > rs.dart_id_bound()) {
+      if (small > rs.dart_id_bound()) {  // only a corrupted rotation gets here
+        detail::walk_overrun("TreeFaces::list_split (both orbits)", rs.dart_id_bound());
         a_smaller = true;
         break;
       }
@@ -280,12 +284,12 @@ bool TreeFaces<T>::list_split(const RotationSystem& rs, FaceId old, Dart a, Vert
 template <Index T>
 Index TreeFaces<T>::tree_from_list(const RotationSystem& rs, FaceId f, Dart start) noexcept {
   const Index root = tree_of_run(rs, start, start);
-  Index guard = rs.dart_id_bound();
+  detail::WalkGuard guard("TreeFaces::tree_from_list", rs.dart_id_bound());
   Dart d = start;
   do {
     dart_face_[d.value] = kInTree;
     d = rs.phi(d);
-  } while (d != start && d.valid() && guard-- > 0);
+  } while (d != start && d.valid() && guard.step());
   make_tree(f, root);
   return root;
 }
@@ -452,10 +456,15 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
       if (is_point_sphere(f)) return kNil;
       if (faces_[f.value].tree) return tree_starting_at(f, first);
       const Index r = tree_of_run(rs, first, stop);
-      for (Dart d = first; d != stop; d = rs.phi(d)) dart_face_[d.value] = kInTree;
+      const Dart until = TOPOFUZZ_MUTANT(36) && d1 + d2 + 2 >= 9 ? first.rev() : stop;
+      detail::WalkGuard guard("TreeFaces::after_insert (merge: run into the tree)",
+                              rs.dart_id_bound());
+      for (Dart d = first; d != until && d.valid() && guard.step(); d = rs.phi(d))
+        dart_face_[d.value] = kInTree;
       return r;
     };
     const Index t1 = part(f1, plan.n1, plus), t2 = part(f2, plan.n2, minus);
+    if (TOPOFUZZ_MUTANT(35) && is_point_sphere(f2) && d1 >= 12) nodes_[t2].root_face = kNoIndex;
     dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
     for (FaceId f : {f1, f2})
       if (faces_[f.value].tree) nodes_[faces_[f.value].rep].root_face = kNoIndex;

@@ -6,6 +6,12 @@
 // current mesh (operator kind, then indices taken modulo what exists), so every list of
 // records is a valid operator sequence: shrinking can drop any statement (delta debugging
 // over statements) and lower any choice (towards simpler corners) and stay valid.
+//
+// Isolation: the campaign runs every sequence, and every shrinking trial, in a forked worker
+// process (one worker serves batches of sequences and single trials until it dies: no fork
+// per sequence), so that a crash (a fatal signal, a sanitizer report, an escaped exception)
+// or a hang (a run beyond its time limit) of the code under test is a finding with a
+// reproducer, not the end of the campaign.
 #pragma once
 
 #include <cstdint>
@@ -50,8 +56,28 @@ struct CampaignOptions {
   Index max_edges = 32;
   unsigned sequence_length = 200;   ///< statements per sequence
   std::uint64_t max_operators = 0;  ///< stop after this many operators (0: no limit)
-  double max_seconds = 0;           ///< stop after this long (0: no limit)
+  /// The campaign's time budget (0: none): nothing runs past it, shrinking included; a
+  /// finding whose shrinking it cuts short keeps the smallest failing list found so far.
+  double max_seconds = 0;
   bool stop_at_first_failure = true;
+
+  /// Run sequences and shrinking trials in a forked worker (crash and hang isolation). Off,
+  /// everything runs in this process, as a debugger wants it, and a crash or a hang of the
+  /// code under test is the campaign's.
+  bool isolate = true;
+  /// A sequence that runs longer is a hang (seconds; with a time budget, at most half of it,
+  /// so that a hang is found and reported within the budget).
+  double timeout_seconds = 10;
+  /// The limit of each shrinking trial (seconds; at most the sequence limit). Shrinking a hang
+  /// gives each trial the sequence limit instead.
+  double trial_timeout_seconds = 2;
+  /// Shrinking one finding stops after this long (seconds, 0: no limit), keeping the smallest
+  /// failing list found so far.
+  double max_shrink_seconds = 60;
+  /// Test hook (planted faults): called after every statement of every run, in the worker
+  /// when isolated, with the statement's index, its operator and the mesh after it. An
+  /// OracleFailure it throws is a failure of that statement, as an oracle's would be.
+  std::function<void(std::size_t statement, const Op& op, const RotationSystem& rs)> after_operator;
 };
 
 /// The operator a choice makes on `rs`. When `c.invalid % 16 == 15` it is one that must be
@@ -60,12 +86,18 @@ struct CampaignOptions {
 Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o,
           bool* must_reject = nullptr);
 
-/// Runs a choice list under every chosen policy; the first failure as "oracle: message" with
-/// the index of the failing statement, or nullopt.
+/// What failed: an oracle or lockstep check, or (isolated runs only) a crash or a hang of the
+/// code under test.
+enum class FailureKind { oracle, crash, hang };
+
+/// Runs a choice list under every chosen policy, in this process; the first failure as
+/// "oracle: message" with the index of the failing statement, or nullopt.
 struct Failure {
-  std::size_t statement = 0;
-  std::string oracle;  ///< e.g. "postcondition/counts", "lockstep/same_policies"
+  std::size_t statement = 0;  ///< the failing statement (a crash's or a hang's: the one running)
+  /// e.g. "postcondition/counts", "lockstep/same_policies", "crash/SIGSEGV", "hang/timeout"
+  std::string oracle;
   std::string message;
+  FailureKind kind = FailureKind::oracle;
 };
 std::optional<Failure> run_choices(const std::vector<Choice>& choices, const CampaignOptions& o);
 
@@ -85,13 +117,17 @@ std::vector<Choice> shrink(std::vector<Choice> choices,
 
 struct CampaignResult {
   std::uint64_t operators = 0, sequences = 0, failures = 0;
+  std::uint64_t crashes = 0, hangs = 0;  ///< of the failures (findings while shrinking included)
   double seconds = 0;
   /// For each failure: the shrunk reproducer (.ops text with comments) and what failed.
   struct Finding {
     std::uint64_t sequence_seed = 0;
+    std::vector<Choice> choices;  ///< the reproducer's choice list (run_choices replays it)
     Failure failure;
     std::string ops;
     std::size_t statements = 0;  ///< statements in the shrunk reproducer
+    bool shrunk = true;          ///< false when a time limit cut shrinking short
+    std::string log;  ///< a crashing worker's stderr (a sanitizer's report): at most 64 KiB
   };
   std::vector<Finding> findings;
 };
@@ -99,7 +135,8 @@ struct CampaignResult {
 /// Progress callback: called about every 0.2 s and at the end.
 using Progress = std::function<void(const CampaignResult&, bool final)>;
 
-/// The whole campaign. Deterministic for a given seed and options (time limits aside).
+/// The whole campaign. Deterministic for a given seed and options (time limits aside: a
+/// hang is a time-out, and a time budget can cut shrinking short).
 CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress = {});
 
 }  // namespace topofuzz::gen

@@ -49,6 +49,9 @@ inline constexpr Mutant kMutants[] = {
     {32, "tree_fresh_id_to_larger", "tree split: the larger piece gets the fresh id"},
     {33, "tree_size_not_pulled", "tree join: the new root's size is not recomputed"},
     {34, "hybrid_flatten_unlabelled", "hybrid: a tree face flattened to a cycle keeps its darts marked as in a tree"},
+    // planted faults for the campaign's crash and hang isolation (fuzz/README.md)
+    {35, "tree_join_nil_write", "tree join: a point-sphere joining a face of 12+ darts writes to its empty part's root (nil): an out-of-range write"},
+    {36, "tree_run_walk_no_end", "tree merge: a plain cycle's run (merged face of 9+ darts) is walked to the reverse of its first dart, often on another face: the walk never ends"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.
