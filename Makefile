@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-cfl fuzz-afl mutants-quick diff-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -40,14 +40,15 @@ findings: build-release
 report: build-release
 	./build/release/cli/topofuzz report --in reports --out reports
 
+# ctest through scripts/ctest-no-skips.sh: a test that is skipped or does not run fails.
 test-release: build-release
-	ctest --preset release -j $(JOBS)
+	scripts/ctest-no-skips.sh release -j $(JOBS)
 
 test-debug: build-debug
-	ctest --preset debug -j $(JOBS)
+	scripts/ctest-no-skips.sh debug -j $(JOBS)
 
 test-clang: build-clang
-	ctest --preset clang -j $(JOBS)
+	scripts/ctest-no-skips.sh clang -j $(JOBS)
 
 # The libFuzzer targets, built by the OSS-Fuzz build script with OSS-Fuzz's own variables
 # (ASan + UBSan, -fsanitize=fuzzer-no-link; $LIB_FUZZING_ENGINE = -fsanitize=fuzzer).
@@ -80,9 +81,25 @@ mutants-quick: build-mutants
 	@# an id that does not exist is a usage error, not "0 of 0 killed"
 	@./build/mutants/cli/topofuzz mutants --only 99 --out build/mutants-report; test $$? -eq 2
 
+# Source-level mutants (topofuzz mutants --source): the committed report under
+# reports/source-mutants/, resumable (results.jsonl). MUTANTS_SAMPLE=0 runs all of them (days
+# on 2 cores); the committed run is MUTANTS_SAMPLE=200.
+MUTANTS_SAMPLE ?= 0
+MUTANTS_JOBS ?= 1
+mutants-source: build-release
+	./build/release/cli/topofuzz mutants --source --sample $(MUTANTS_SAMPLE) --seed 1 \
+	  --jobs $(MUTANTS_JOBS) --equivalent reports/source-mutants/equivalent.json --out reports
+
+# CI's sample: a few source mutants of kernel/, oracles/ and formats/ (no adapters, so the
+# scratch build is short), chosen by seed; any survivor fails.
+mutants-source-sample: build-release
+	./build/release/cli/topofuzz mutants --source --folders kernel,oracles,formats --sample 4 \
+	  --seed 1 --min-score 1 --work build/source-mutants-ci --out build/reports
+
 # The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),
-# every libFuzzer target for a bounded time, a bounded campaign and the mutants' quick mode.
-test: test-release test-debug test-clang fuzz-smoke fuzz-cfl mutants-quick diff-quick
+# every libFuzzer target for a bounded time, a bounded campaign, the mutants' quick mode and
+# a sample of source-level mutants.
+test: test-release test-debug test-clang fuzz-smoke fuzz-cfl mutants-quick mutants-source-sample diff-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

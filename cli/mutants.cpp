@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "source_mutants.hpp"
 #include "validators.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
@@ -255,8 +256,66 @@ void add_mutants(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", o->out, "folder for mutants.md and mutants.json")->capture_default_str();
   cmd->add_option("--only", o->only, "only these mutant ids");
   cmd->add_flag("--quick", o->quick, "1 s campaigns (CI)");
-  cmd->footer("Exit status: 0 every mutant killed, 1 a mutant survived, 2 not a mutants build.");
-  cmd->callback([o, &exit_code] { exit_code = run_mutants(*o); });
+  // source-level mutants (source_mutants.hpp): any build, the tree's own code mutated
+  auto s = std::make_shared<SourceRunOptions>();
+  auto source = std::make_shared<bool>(false);
+  const char* group = "Source-level mutants (--source)";
+  cmd->add_flag("--source", *source,
+                "mutate the source of --folders instead: build each mutant in a scratch copy and run "
+                "the tests and a campaign on it")
+      ->group(group);
+  cmd->add_option("--root", s->root, "the tree to mutate")->capture_default_str()->group(group);
+  cmd->add_option("--folders", s->folders, "folders of the tree whose code is mutated")
+      ->capture_default_str()
+      ->delimiter(',')
+      ->group(group);
+  cmd->add_flag("--headers", s->headers, "mutate .hpp files too (each rebuilds most of the tree)")->group(group);
+  cmd->add_option("--sample", s->sample, "run this many mutants, chosen by --seed (0: all)")
+      ->capture_default_str()
+      ->check(whole_number())
+      ->group(group);
+  cmd->add_option("--seed", s->seed, "the sample's seed")->capture_default_str()->group(group);
+  cmd->add_option("-j,--jobs", s->jobs, "scratch copies built and run side by side")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 64))
+      ->group(group);
+  cmd->add_option("--work", s->work, "folder of the scratch copies and their builds")
+      ->capture_default_str()
+      ->group(group);
+  cmd->add_option("--tests-filter", s->tests_filter, "gtest filter of the suite run on each mutant")
+      ->capture_default_str()
+      ->group(group);
+  cmd->add_option("--test-timeout", s->test_timeout,
+                  "seconds the suite may take on a mutant (0: four times the unmutated time, at least 60)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber)
+      ->group(group);
+  cmd->add_option("--campaign-seconds", s->campaign_seconds, "campaign budget on a mutant the tests miss")
+      ->capture_default_str()
+      ->check(positive())
+      ->group(group);
+  cmd->add_option("--equivalent", s->equivalent, "JSON object: mutant id -> why it is equivalent (set aside)")
+      ->check(CLI::ExistingFile)
+      ->group(group);
+  cmd->add_option("--min-score", s->min_score, "exit 1 when fewer than this share of mutants are killed")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0))
+      ->group(group);
+  cmd->add_option("--id", s->only, "only these mutant ids (see --list)")->group(group);
+  cmd->add_flag("--list", s->list, "print the mutants and run nothing")->group(group);
+  cmd->add_flag("--fresh", s->fresh, "forget the results of earlier runs instead of resuming")->group(group);
+  cmd->footer(
+      "Exit status: 0 every mutant killed (--source: the score reached --min-score), 1 a mutant "
+      "survived (below it), 2 not a mutants build (--source: a setup error).");
+  cmd->callback([o, s, source, cmd, &exit_code] {
+    if (*source) {
+      s->out = o->out;
+      s->campaign_seconds = cmd->count("--seconds") ? o->seconds : s->campaign_seconds;
+      exit_code = run_source_mutants(*s);
+    } else {
+      exit_code = run_mutants(*o);
+    }
+  });
 }
 
 }  // namespace topofuzz::cli

@@ -67,7 +67,7 @@ if(TOPOFUZZ_BUILD_CLI)
                    $<TARGET_FILE:topofuzz> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_robustness PROPERTIES TIMEOUT 600)
   # the commands in-process: check's linear cost on .ops, counted
-  target_sources(topofuzz_tests PRIVATE test_cli.cpp)
+  target_sources(topofuzz_tests PRIVATE test_cli.cpp test_source_mutants.cpp)
   target_link_libraries(topofuzz_tests PRIVATE topofuzz_cli)
 endif()
 

@@ -40,7 +40,5 @@ struct SanitizerReport {
 };
 SanitizerReport sanitizer_report(const std::string& log);
 
-/// A demangled symbol without its parameter list and template arguments, for signatures.
-std::string short_symbol(const std::string& demangled);
 
 }  // namespace topofuzz::diff

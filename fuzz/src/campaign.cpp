@@ -1,9 +1,5 @@
 #include "topofuzz/fuzz/campaign.hpp"
 
-#include <cxxabi.h>
-#include <dlfcn.h>
-#include <execinfo.h>
-#include <link.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -26,6 +22,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "topofuzz/fuzz/crash_names.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 
 namespace topofuzz::gen {
@@ -326,9 +323,8 @@ std::vector<Choice> random_choices(std::uint64_t seed, unsigned length, bool all
 }
 
 // ---- isolation: the worker ------------------------------------------------------------
-// The signal handler, frame naming and sanitizer parsing follow diff/src/worker.cpp, which
-// cannot be called from here: topofuzz::diff depends on topofuzz::fuzz, and the OSS-Fuzz
-// build has no diff/. Unlike that worker (one fork per run), this one serves run after run.
+// The crash naming (crash_names.hpp) is shared with diff/src/worker.cpp. Unlike that
+// worker (one fork per run), this one serves run after run.
 
 namespace {
 
@@ -359,9 +355,7 @@ struct Outcome {
   std::uint64_t sequences = 0, operators = 0, sequence = 0;
 };
 
-constexpr int kMaxFrames = 48;
 constexpr std::size_t kMaxLog = 64 * 1024;
-constexpr int kFatalSignals[] = {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT};
 
 /// The page the worker shares with the campaign: what is running since when, what a batch
 /// has done, a crash's stack.
@@ -370,169 +364,13 @@ struct Shared {
   std::atomic<std::int64_t> started;     ///< when the run (a batch: the sequence) started
   std::atomic<std::uint64_t> sequence;   ///< a batch: the sequence running
   std::atomic<std::uint64_t> sequences, operators;  ///< a batch: completed so far
-  int frames;
-  void* pc[kMaxFrames];
+  crash::Trace trace;
 };
 
 std::int64_t now_ticks() { return Clock::now().time_since_epoch().count(); }
 
-Shared* g_shared = nullptr;  // set in the worker
-struct sigaction g_previous[std::size(kFatalSignals)];
-
-// In the worker: records the stack, puts the earlier handler (a sanitizer's, or the default)
-// back and lets the signal take its course once this handler returns.
-void on_fatal_signal(int sig) {
-  if (g_shared && g_shared->frames == 0) g_shared->frames = ::backtrace(g_shared->pc, kMaxFrames);
-  for (std::size_t i = 0; i < std::size(kFatalSignals); ++i)
-    if (kFatalSignals[i] == sig) ::sigaction(sig, &g_previous[i], nullptr);
-  ::raise(sig);
-}
-
-std::string signal_name(int sig) {
-  switch (sig) {
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGILL: return "SIGILL";
-    case SIGFPE: return "SIGFPE";
-    case SIGABRT: return "SIGABRT";
-    case SIGKILL: return "SIGKILL";
-    case SIGTERM: return "SIGTERM";
-    case SIGPIPE: return "SIGPIPE";
-    default: return "signal " + std::to_string(sig);
-  }
-}
-
-std::string demangle(const char* name) {
-  int status = 0;
-  char* d = abi::__cxa_demangle(name, nullptr, nullptr, &status);
-  std::string out = status == 0 && d ? d : name;
-  std::free(d);
-  return out;
-}
-
-/// A demangled symbol without its parameter list and template arguments.
-std::string short_symbol(const std::string& s) {
-  std::string out;
-  int angle = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '<') {
-      if (angle++ == 0) out += "<>";
-    } else if (c == '>') {
-      angle = angle > 0 ? angle - 1 : 0;
-    } else if (angle > 0) {
-      continue;
-    } else if (c == '(' && s.compare(i, 21, "(anonymous namespace)") == 0) {
-      out += "(anonymous namespace)";
-      i += 20;
-    } else if (c == '(' || c == '[') {
-      break;  // the parameter list, or [abi:cxx11]
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  // a template's return type ("auto ", "void ") before its qualified name
-  const std::size_t space = out.find(' '), scope = out.find("::");
-  if (space != std::string::npos && scope != std::string::npos && space < scope)
-    out.erase(0, space + 1);
-  return out;
-}
-
-/// Frames named so far, without repeating one (a lambda is named as its function).
-void add_frame(std::vector<std::string>& out, const std::string& name) {
-  if (out.empty() || out.back() != name) out.push_back(name);
-}
-
-/// Frames of the runtime (libc, the sanitizers, the standard library) or of this handler.
-bool runtime_frame(const std::string& module, const std::string& symbol) {
-  for (const char* m : {"libc.so", "libstdc++", "libgcc_s", "libasan", "libubsan", "liblsan",
-                        "libclang_rt", "ld-linux"})
-    if (module.find(m) != std::string::npos) return true;
-  for (const char* p :
-       {"__sanitizer", "__asan", "__ubsan", "__lsan", "__interceptor", "__cxa_",
-        "std::", "__gnu_cxx::", "abort", "raise", "__assert_fail", "operator new",
-        "operator delete", "malloc", "free", "topofuzz::detail::walk_overrun",
-        "topofuzz::detail::WalkGuard", "topofuzz::gen::(anonymous namespace)::on_fatal_signal"})
-    if (symbol.rfind(p, 0) == 0) return true;
-  return false;
-}
-
-/// The top frames of a crashing worker's stack above the campaign's own, named from the
-/// dynamic symbol table (executables are linked with -rdynamic; a frame in a function that
-/// table does not hold is left out, and named by its module and offset only when nothing else
-/// is named). The worker is a fork, so every module sits at the same address here.
-std::vector<std::string> name_frames(const Shared& t) {
-  std::vector<std::string> out;
-  std::string first_unnamed;
-  for (int i = 1; i < t.frames && out.size() < 3; ++i) {  // frame 0 is the handler
-    Dl_info info{};
-    void* entry = nullptr;
-    char* pc = static_cast<char*>(t.pc[i]) - 1;  // a return address points after the call
-    if (!::dladdr1(pc, &info, &entry, RTLD_DL_SYMENT) || !info.dli_fname) continue;
-    const auto* sym = static_cast<const ElfW(Sym)*>(entry);
-    const char* slash = std::strrchr(info.dli_fname, '/');
-    const std::string module = slash ? slash + 1 : info.dli_fname;
-    const bool inside = info.dli_sname && sym && info.dli_saddr &&
-                        pc < static_cast<char*>(info.dli_saddr) + sym->st_size;
-    const std::string symbol = inside ? short_symbol(demangle(info.dli_sname)) : "";
-    if (runtime_frame(module, symbol)) continue;
-    if (symbol.rfind("topofuzz::gen::", 0) == 0) break;  // the campaign's own frames
-    if (!symbol.empty())
-      add_frame(out, symbol);
-    else if (first_unnamed.empty())
-      first_unnamed = module + "+" + std::to_string(pc - static_cast<char*>(info.dli_fbase));
-  }
-  if (out.empty() && !first_unnamed.empty()) out.push_back(first_unnamed);
-  return out;
-}
-
-/// What a sanitizer reported in `log`, with nothing that changes from run to run: its kind
-/// ("AddressSanitizer: heap-use-after-free", "UndefinedBehaviorSanitizer"), what it says
-/// without addresses ("SEGV on unknown address", "runtime error: signed integer overflow: …")
-/// and the top frames of its stack under test; all empty when no sanitizer reported.
-struct SanitizerReport {
-  std::string kind, says;
-  std::vector<std::string> frames;
-};
-SanitizerReport sanitizer_report(const std::string& log) {
-  SanitizerReport r;
-  std::size_t at = log.find("ERROR: AddressSanitizer: ");
-  if (at != std::string::npos) {
-    const std::size_t from = at + 7, end = log.find_first_of(" \n", from + 18);
-    r.kind = log.substr(from, end - from);
-    const std::string line = log.substr(from + 18, log.find('\n', from) - from - 18);
-    r.says = line.substr(0, std::min(line.find(" 0x"), line.find(" (pc")));
-  } else if ((at = log.find(": runtime error: ")) != std::string::npos) {
-    r.kind = "UndefinedBehaviorSanitizer";
-    const std::size_t begin =
-        log.rfind('\n', at) == std::string::npos ? 0 : log.rfind('\n', at) + 1;
-    const std::string where = log.substr(begin, at - begin);  // path:line:column
-    const std::size_t slash = where.rfind('/');
-    r.says = (slash == std::string::npos ? where : where.substr(slash + 1)) +
-             log.substr(at, log.find('\n', at) - at);
-  } else {
-    return r;
-  }
-  // the report's stack: "    #N 0x… in FUNCTION FILE:LINE"
-  for (std::size_t pos = log.find('\n', at); pos != std::string::npos && r.frames.size() < 3;) {
-    const std::size_t eol = log.find('\n', pos + 1);
-    const std::string line = log.substr(pos + 1, eol == std::string::npos ? eol : eol - pos - 1);
-    pos = eol;
-    const std::size_t hash = line.find('#'), in = line.find(" in ");
-    if (hash == std::string::npos || in == std::string::npos) {
-      if (!r.frames.empty()) break;
-      continue;
-    }
-    std::string fn = line.substr(in + 4);
-    const std::size_t file = fn.rfind(' ');
-    if (file != std::string::npos && fn.find('/', file) != std::string::npos) fn.resize(file);
-    fn = short_symbol(fn);
-    if (fn.rfind("topofuzz::gen::", 0) == 0) break;  // the campaign's own frames
-    if (!runtime_frame("", fn)) add_frame(r.frames, fn);
-  }
-  return r;
-}
+/// The campaign's own frames: a crash is named by the frames above them.
+bool campaign_frame(const std::string& symbol) { return symbol.rfind("topofuzz::gen::", 0) == 0; }
 
 /// The last line of `log` that says something.
 std::string last_line(const std::string& log) {
@@ -694,7 +532,7 @@ class Worker {
     shared_->sequences.store(0);
     shared_->operators.store(0);
     shared_->started.store(now_ticks());
-    shared_->frames = 0;
+    shared_->trace.frames = 0;
     struct stat st {};
     const off_t log_from = log_ >= 0 && ::fstat(log_, &st) == 0 ? st.st_size : 0;
     if (!send_all(sock_, request)) return died(log_from);
@@ -743,10 +581,6 @@ class Worker {
     int sv[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
       throw std::runtime_error("campaign: socketpair failed");
-    {
-      void* warm[2];
-      ::backtrace(warm, 2);  // loads the unwinder before any signal handler needs it
-    }
     std::fflush(nullptr);
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
@@ -758,13 +592,7 @@ class Worker {
       if (log_ >= 0) ::dup2(log_, STDERR_FILENO);
       const rlimit no_core{0, 0};
       ::setrlimit(RLIMIT_CORE, &no_core);  // a crash is a finding, not a core file
-      g_shared = shared_;
-      for (std::size_t i = 0; i < std::size(kFatalSignals); ++i) {
-        struct sigaction sa {};
-        sa.sa_handler = on_fatal_signal;
-        sigemptyset(&sa.sa_mask);
-        ::sigaction(kFatalSignals[i], &sa, &g_previous[i]);
-      }
+      crash::record_fatal_signals(&shared_->trace);
       serve(sv[1]);
     }
     ::close(sv[1]);
@@ -847,18 +675,19 @@ class Worker {
         out.log.append(buf, static_cast<std::size_t>(k));
     }
     const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-    out.how = sig ? "died of signal " + signal_name(sig)
+    out.how = sig ? "died of signal " + crash::signal_name(sig)
                   : "exited with status " + std::to_string(WEXITSTATUS(status));
-    const SanitizerReport report = sanitizer_report(out.log);
+    const crash::SanitizerReport report = crash::sanitizer_report(out.log, campaign_frame);
     // the stack the signal handler recorded, else the one the sanitizer printed
     std::string frames;
-    for (const std::string& f : shared_->frames > 0 ? name_frames(*shared_) : report.frames)
+    for (const std::string& f : shared_->trace.frames > 0 ? crash::name_frames(shared_->trace, campaign_frame)
+                                                      : report.frames)
       frames += (frames.empty() ? "" : " < ") + f;
     Failure f;
     f.kind = FailureKind::crash;
     f.statement = shared_->statement.load();
     f.oracle = "crash/" + (!report.kind.empty() ? report.kind
-                           : sig                ? signal_name(sig)
+                           : sig                ? crash::signal_name(sig)
                                                 : "exit " + std::to_string(WEXITSTATUS(status)));
     f.message =
         sig ? std::string(strsignal(sig)) : "exit status " + std::to_string(WEXITSTATUS(status));

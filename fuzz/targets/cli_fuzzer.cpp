@@ -132,6 +132,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       words.push_back(a);
     }
   }
+  // the campaign's forked worker would fork libFuzzer's process: run it in-process here
+  if (c.args[0] == "fuzz") words.push_back("--in-process");
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);

@@ -1,7 +1,7 @@
 #include "topofuzz/kernel/linear_faces.hpp"
 
 #include "topofuzz/kernel/detail/reserve.hpp"
-#include "walk_guard.hpp"
+#include "topofuzz/kernel/walk_guard.hpp"
 
 namespace topofuzz {
 

@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "topofuzz/kernel/detail/reserve.hpp"
-#include "walk_guard.hpp"
+#include "topofuzz/kernel/walk_guard.hpp"
 
 namespace topofuzz {
 

@@ -14,6 +14,7 @@
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/handles.hpp"
 #include "topofuzz/kernel/mutation.hpp"
+#include "topofuzz/kernel/walk_guard.hpp"
 
 namespace topofuzz {
 
@@ -102,22 +103,22 @@ class RotationSystem {
     const Dart start = first_dart(v);
     if (!start.valid()) return;
     Dart d = start;
-    std::size_t guard = 0;  // a valid rotation closes; the bound only stops a corrupted one
+    detail::WalkGuard guard("for_each_dart_at", next_.size());  // a valid rotation closes
     do {
       f(d);
       d = next(d);
-    } while (d != start && d.valid() && ++guard < next_.size());
+    } while (d != start && d.valid() && guard.step());
   }
   /// Visits the boundary of the face containing `d`, starting at `d`, following phi.
   template <class F>
   void for_each_dart_of_face(Dart start, F&& f) const {
     if (!has_dart(start)) return;
     Dart d = start;
-    std::size_t guard = 0;  // a valid face closes; the bound only stops a corrupted one
+    detail::WalkGuard guard("for_each_dart_of_face", next_.size());  // a valid face closes
     do {
       f(d);
       d = phi(d);
-    } while (d != start && d.valid() && ++guard < next_.size());
+    } while (d != start && d.valid() && guard.step());
   }
   /// The number of darts on the boundary of the face containing `d`, by tracing.
   /// 0 for a dead dart.
