@@ -47,6 +47,14 @@ add_test(NAME unpack_cgal_data
 file(MAKE_DIRECTORY ${cgal_dir})
 set_tests_properties(unpack_cgal_data PROPERTIES FIXTURES_SETUP cgal_data)
 
+# Rule mutants: each oracle rule of docs/oracle-rules.md disabled alone must fail its own
+# negative tests (and they pass with nothing disabled).
+add_test(NAME rule_mutants
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/rule_mutants.py
+                 $<TARGET_FILE:topofuzz_tests> ${PROJECT_SOURCE_DIR}/docs/oracle-rules.md
+                 --report ${CMAKE_CURRENT_BINARY_DIR}/rule-mutants.md)
+set_tests_properties(rule_mutants PROPERTIES TIMEOUT 900)
+
 gtest_discover_tests(topofuzz_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED cgal_data
              ENVIRONMENT "TOPOFUZZ_CGAL_MESHES=${cgal_dir}/data/meshes")

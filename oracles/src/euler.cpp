@@ -70,15 +70,15 @@ Verdict check_euler(const EulerSummary& s) {
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     if (c.chi > 2 || (2 - c.chi) % 2 != 0)
-      return Violation{"euler", "genus_is_natural",
-                       "component " + std::to_string(i) + " has V=" + std::to_string(c.vertices) +
-                           " E=" + std::to_string(c.edges) + " F=" + std::to_string(c.faces) +
-                           ", chi=" + std::to_string(c.chi) +
-                           ": (2 - chi)/2 is not a non-negative integer"};
+      return violated("euler", "genus_is_natural",
+                      "component " + std::to_string(i) + " has V=" + std::to_string(c.vertices) +
+                          " E=" + std::to_string(c.edges) + " F=" + std::to_string(c.faces) +
+                          ", chi=" + std::to_string(c.chi) +
+                          ": (2 - chi)/2 is not a non-negative integer");
   }
   const Counts& t = s.totals;
   if (t.chi() != 2 * t.C - 2 * t.G)
-    return Violation{"euler", "totals", to_string(t) + ": V - E + F != 2C - 2G"};
+    return violated("euler", "totals", to_string(t) + ": V - E + F != 2C - 2G");
   return std::nullopt;
 }
 

@@ -73,7 +73,7 @@ Verdict compare_faces(const FaceSet& expected, const FaceSet& actual, const std:
                     actual_name + " " + std::to_string(actual.size());
   if (!missing.empty()) msg += "; only in " + expected_name + ": " + to_string(missing.front());
   if (!extra.empty()) msg += "; only in " + actual_name + ": " + to_string(extra.front());
-  return Violation{oracle, "same_faces", msg};
+  return violated(oracle, "same_faces", msg);
 }
 
 }  // namespace topofuzz

@@ -46,8 +46,8 @@ bool connected_without(const RotationSystem& rs, VertexId from, VertexId to, Edg
   return false;
 }
 
-Violation fail(const char* rule, std::string msg) {
-  return Violation{"postcondition", rule, std::move(msg)};
+Verdict fail(const char* rule, std::string msg) {
+  return violated("postcondition", rule, std::move(msg));
 }
 
 std::string n(std::size_t x) { return std::to_string(x); }

@@ -66,10 +66,10 @@ Verdict compare_rotations(const RotationSnapshot& expected, const RotationSnapsh
     const auto a = v < expected.rotations.size() ? expected.rotations[v] : std::nullopt;
     const auto b = v < actual.rotations.size() ? actual.rotations[v] : std::nullopt;
     if (a != b)
-      return Violation{oracle, "same_rotations",
-                       "rotation at v" + std::to_string(v) + ": " + expected_name + " has " +
-                           describe_rotation(a) + ", " + actual_name + " has " +
-                           describe_rotation(b)};
+      return violated(oracle, "same_rotations",
+                      "rotation at v" + std::to_string(v) + ": " + expected_name + " has " +
+                          describe_rotation(a) + ", " + actual_name + " has " +
+                          describe_rotation(b));
   }
   return std::nullopt;
 }

@@ -69,7 +69,7 @@ bool rotation_system_holds(const RotationSystem& rs) {
 Verdict check_rotation_system(const RotationSystem& rs) {
   if (rotation_system_holds(rs)) return std::nullopt;
   auto fail = [](const char* rule, std::string msg) {
-    return Violation{"rotation_system", rule, std::move(msg)};
+    return violated("rotation_system", rule, std::move(msg));
   };
   std::vector<std::size_t> darts_at(rs.vertex_id_bound(), 0);
   std::size_t live_darts = 0;
@@ -135,7 +135,7 @@ Verdict check_rotation_system(const RotationSystem& rs) {
 
 Verdict validate_adjacency(const model::AdjacencyLists& a) {
   auto fail = [](const char* rule, std::string msg) {
-    return Violation{"adjacency", rule, std::move(msg)};
+    return violated("adjacency", rule, std::move(msg));
   };
   auto name = [](model::End d) { return num(d.edge) + (d.plus ? "+" : "-"); };
   std::vector<std::array<int, 2>> seen(a.ends.size(), {0, 0});
@@ -177,7 +177,7 @@ Verdict validate_adjacency(const model::AdjacencyLists& a) {
 
 Verdict e_validity(const WingedEdgeTable& t) {
   auto fail = [](const char* rule, std::string msg) {
-    return Violation{"e_validity", rule, std::move(msg)};
+    return violated("e_validity", rule, std::move(msg));
   };
   const std::size_t m = t.edges.size(), n = t.vertices.size();
   auto name = [](WingedRef r) { return "e" + num(r.edge) + (r.at_start ? "+" : "-"); };
@@ -293,7 +293,7 @@ Verdict e_validity(const WingedEdgeTable& t) {
 
 Verdict f_validity(const DlflStructure& D) {
   auto fail = [](const char* rule, std::string msg) {
-    return Violation{"f_validity", rule, std::move(msg)};
+    return violated("f_validity", rule, std::move(msg));
   };
   const std::size_t nf = D.faces.size(), ne = D.edges.size(), nv = D.vertices.size();
   auto item_at = [&](DlflPointer p) -> const DlflItem& {
@@ -406,7 +406,7 @@ Verdict f_validity(const DlflStructure& D) {
 
 Verdict validate_half_edge(const HalfEdgeStructure& H) {
   auto fail = [](const char* rule, std::string msg) {
-    return Violation{"half_edge", rule, std::move(msg)};
+    return violated("half_edge", rule, std::move(msg));
   };
   const std::size_t nh = H.next.size(), nv = H.vertex_halfedge.size(), nf = H.face_halfedge.size();
   auto he = [](std::size_t h) { return "halfedge " + num(static_cast<long long>(h)); };

@@ -59,8 +59,9 @@ class CheckedMesh {
   template <class Kernel, class Model>
   auto lockstep(const char* what, Kernel&& kernel, Model&& model);
   void after_operator() const;
-  [[noreturn]] static void fail(const char* rule, std::string msg) {
-    throw OracleFailure(Violation{"lockstep", rule, std::move(msg)});
+  /// Throws the lockstep violation (unless a rule mutant disables the rule: then goes on).
+  static void fail(const char* rule, std::string msg) {
+    if (!rule_disabled("lockstep", rule)) throw OracleFailure(Violation{"lockstep", rule, std::move(msg)});
   }
 
   CheckOptions options_;

@@ -33,14 +33,14 @@ Verdict check_everything(const Mesh<P>& mesh, const model::AdjacencyModel& model
       sz(model.component_count()) != t.C || sz(mesh.vertex_count()) != t.V ||
       sz(model.vertex_count()) != t.V || sz(mesh.edge_count()) != t.E ||
       sz(model.edge_count()) != t.E)
-    return Violation{"counts", "queries_agree",
+    return violated("counts", "queries_agree",
                      "Euler counts " + to_string(t) + " but the kernel reports V=" +
                          std::to_string(mesh.vertex_count()) + " E=" +
                          std::to_string(mesh.edge_count()) + " F=" +
                          std::to_string(mesh.face_count()) + " C=" +
                          std::to_string(mesh.component_count()) + " and the model F=" +
                          std::to_string(model.face_count()) + " C=" +
-                         std::to_string(model.component_count())};
+                         std::to_string(model.component_count()));
   return std::nullopt;
 }
 
@@ -171,7 +171,8 @@ DeleteResult CheckedMesh<P>::delete_edge(EdgeId e) {
       if (!reversed_loop || !(flipped == old_state)) {
         auto v = compare_rotations(old_state, same, "inverse", "before " + what,
                                    "after it and INSERTEDGE at its corners");
-        throw OracleFailure(v.value_or(Violation{"inverse", "same_rotations", what}));
+        if (!rule_disabled("inverse", "same_rotations"))
+          throw OracleFailure(v.value_or(Violation{"inverse", "same_rotations", what}));
       }
     }
   }

@@ -9,7 +9,7 @@ template <StoredFaces P>
 Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
   const std::string oracle = "stored_faces";
   auto fail = [&](const char* rule, std::string msg) {
-    return Violation{oracle, rule, std::move(msg)};
+    return violated(oracle, rule, std::move(msg));
   };
   // Each live dart is labelled with a live face; count labels per face.
   std::vector<std::size_t> labelled(faces.face_id_bound(), 0);
