@@ -304,6 +304,9 @@ void add_mutants(CLI::App& app, int& exit_code) {
   cmd->add_option("--id", s->only, "only these mutant ids (see --list)")->group(group);
   cmd->add_flag("--list", s->list, "print the mutants and run nothing")->group(group);
   cmd->add_flag("--fresh", s->fresh, "forget the results of earlier runs instead of resuming")->group(group);
+  cmd->add_flag("--rerun-survivors", s->rerun_survivors,
+                "run the mutants that survived earlier runs again (after adding tests)")
+      ->group(group);
   cmd->footer(
       "Exit status: 0 every mutant killed (--source: the score reached --min-score), 1 a mutant "
       "survived (below it), 2 not a mutants build (--source: a setup error).");

@@ -433,7 +433,11 @@ int run_source_mutants(const SourceRunOptions& o) {
     for (std::string line; std::getline(in, line);) {
       try {
         const nlohmann::json j = nlohmann::json::parse(line);
-        results[j.at("id")] = {j.at("status"), j.value("by", ""), j.value("seconds", 0.0)};
+        Result r{j.at("status"), j.value("by", ""), j.value("seconds", 0.0)};
+        if (o.rerun_survivors && r.status == "survived")
+          results.erase(j.at("id").get<std::string>());  // a later line may settle it again
+        else
+          results[j.at("id")] = r;
       } catch (const std::exception&) {
         // a line cut short by a run that was stopped: that mutant runs again
       }

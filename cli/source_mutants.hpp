@@ -66,6 +66,7 @@ struct SourceRunOptions {
   std::vector<std::string> only;  ///< only these mutant ids
   bool list = false;             ///< print the mutants, run nothing
   bool fresh = false;            ///< forget earlier results instead of resuming
+  bool rerun_survivors = false;  ///< run again the mutants that survived earlier (after new tests)
 };
 
 /// Runs the source-level mutants; returns the exit status (0 score reached, 1 below it,

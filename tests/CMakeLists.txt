@@ -7,6 +7,7 @@ include(GoogleTest)
 add_executable(topofuzz_tests
   test_campaign.cpp
   test_campaign_isolation.cpp
+  test_diff_report.cpp
   test_complexity.cpp
   test_errors.cpp
   test_formats.cpp
