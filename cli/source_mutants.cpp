@@ -153,15 +153,18 @@ class Scratch {
     ninja_jobs_ = ninja_jobs;
     fs::create_directories(src_);
     sync_tree(fs::absolute(o_.root), src_);
-    if (!fs::exists(build_ / "build.ninja")) {
-      const std::string configure = fmt::format(
-          "cmake -S {} -B {} -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 "
-          "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DTOPOFUZZ_WERROR=ON -DTOPOFUZZ_BUILD_ADAPTERS={} "
-          "> {} 2>&1",
-          quote(src_.string()), quote(build_.string()), adapters_ ? "ON" : "OFF",
-          quote((dir_ / "configure.log").string()));
-      if (shell(configure) != 0)
+    // -D_GLIBCXX_ASSERTIONS: an index one past the end aborts instead of reading on, so a
+    // mutant that only reads out of bounds is seen without a sanitizer build
+    const std::string configure = fmt::format(
+        "cmake -S {} -B {} -G Ninja -DCMAKE_BUILD_TYPE=Release "
+        "'-DCMAKE_CXX_FLAGS_RELEASE=-O1 -D_GLIBCXX_ASSERTIONS' -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "
+        "-DTOPOFUZZ_WERROR=ON -DTOPOFUZZ_BUILD_ADAPTERS={}",
+        quote(src_.string()), quote(build_.string()), adapters_ ? "ON" : "OFF");
+    const fs::path stamp = dir_ / "configure.cmd";
+    if (!fs::exists(build_ / "build.ninja") || !fs::exists(stamp) || read_text(stamp) != configure) {
+      if (shell(configure + " > " + quote((dir_ / "configure.log").string()) + " 2>&1") != 0)
         return "configuring the scratch copy failed: see " + (dir_ / "configure.log").string();
+      write_text(stamp, configure);
     }
     if (build() != 0)
       return "the unmutated scratch copy does not build: see " + (dir_ / "build.log").string();
@@ -325,7 +328,7 @@ std::string report_md(const SourceRunOptions& o, const std::vector<SourceMutant>
   md << "# Source-level mutation testing\n\n"
      << fmt::format(
             "Mutants generated from the real code of {} ({} in all{}), {} run ({}), each built in a "
-            "scratch copy (Release at -O1, asserts on) and run against `topofuzz_tests "
+            "scratch copy (Release at -O1, asserts and _GLIBCXX_ASSERTIONS on) and run against `topofuzz_tests "
             "--gtest_fail_fast` (filter `{}`) and, when the tests miss it, a {} s campaign "
             "(`topofuzz fuzz --seed 1`).\n\n",
             fmt::join(o.folders, ", "), generated, o.headers ? ", headers included" : ", .cpp files",

@@ -8,6 +8,7 @@ add_executable(topofuzz_tests
   test_campaign.cpp
   test_campaign_isolation.cpp
   test_diff_report.cpp
+  test_diff_compare.cpp
   test_complexity.cpp
   test_errors.cpp
   test_formats.cpp

@@ -194,10 +194,11 @@ TEST(DiffConvert, KnownMeshesRoundTripThroughOpenMesh) {
 }
 
 TEST(DiffConvert, RealMeshesRoundTripThroughBothLibraries) {
+  if (!std::getenv("TOPOFUZZ_CGAL_MESHES"))
+    GTEST_SKIP() << "TOPOFUZZ_CGAL_MESHES is not set (ctest sets it to the unpacked data/meshes of "
+                    "libcgal-demo; make test fails on any skip)";
   const auto meshes = real_meshes();
-  if (std::getenv("TOPOFUZZ_CGAL_MESHES")) {
-    EXPECT_GE(meshes.size(), 100u);
-  }
+  EXPECT_GE(meshes.size(), 100u);
   round_trip_through(cgal_factory(false), meshes);
   round_trip_through(openmesh_factory(false), meshes);
 }
@@ -242,6 +243,9 @@ TEST(DiffConvert, LibrariesReadRealMeshesAsTopofuzzDoes) {
   // CGAL's and OpenMesh's own readers against topofuzz's: the same rotation at every vertex
   // (border loops of the libraries are topofuzz's hole faces). CGAL agrees on every file;
   // OpenMesh's OFF reader misreads files with comments or face colours, and only those.
+  if (!std::getenv("TOPOFUZZ_CGAL_MESHES"))
+    GTEST_SKIP() << "TOPOFUZZ_CGAL_MESHES is not set (ctest sets it to the unpacked data/meshes of "
+                    "libcgal-demo; make test fails on any skip)";
   std::vector<std::string> paths;
   const auto meshes = real_meshes(&paths);
   std::size_t compared = 0, openmesh_misread = 0;
@@ -263,12 +267,9 @@ TEST(DiffConvert, LibrariesReadRealMeshesAsTopofuzzDoes) {
     }
     ++compared;
   }
-  if (std::getenv("TOPOFUZZ_CGAL_MESHES")) {
-    EXPECT_GE(compared, 100u);
-    EXPECT_LT(openmesh_misread, compared / 2);
-    std::cout << "OpenMesh's reader misread " << openmesh_misread << " of " << compared
-              << " files\n";
-  }
+  EXPECT_GE(compared, 100u);
+  EXPECT_LT(openmesh_misread, compared / 2);
+  std::cout << "OpenMesh's reader misread " << openmesh_misread << " of " << compared << " files\n";
 }
 
 // ---- lockstep on the whole supported domain ------------------------------------------------
