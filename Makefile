@@ -94,7 +94,7 @@ mutants-source: build-release
 # scratch build is short), chosen by seed; any survivor fails.
 mutants-source-sample: build-release
 	./build/release/cli/topofuzz mutants --source --folders kernel,oracles,formats --sample 4 \
-	  --seed 1 --min-score 1 --equivalent reports/source-mutants/equivalent.json \
+	  --seed 1 --min-score 1 --ctest '' --equivalent reports/source-mutants/equivalent.json \
 	  --work build/source-mutants-ci --out build/reports
 
 # The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),

@@ -294,6 +294,11 @@ void add_mutants(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(positive())
       ->group(group);
+  cmd->add_option("--ctest", s->ctest_regex,
+                  "ctest regex of the checks outside topofuzz_tests run last on a mutant the suite "
+                  "and the campaign miss (empty: none)")
+      ->capture_default_str()
+      ->group(group);
   cmd->add_option("--equivalent", s->equivalent, "JSON object: mutant id -> why it is equivalent (set aside)")
       ->check(CLI::ExistingFile)
       ->group(group);

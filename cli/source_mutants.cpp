@@ -86,6 +86,22 @@ std::string first_line_with(const std::string& log, const std::string& what) {
   return line.substr(0, 200);
 }
 
+/// The tests ctest lists after "The following tests FAILED:" ("\t289 - cli_contract (Failed)").
+std::string failed_ctests(const std::string& log) {
+  std::string out;
+  std::size_t from = log.find("The following tests FAILED:");
+  if (from == std::string::npos) return out;
+  std::istringstream lines(log.substr(from));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    const std::size_t dash = line.find(" - "), paren = line.rfind(" (");
+    if (dash == std::string::npos || paren == std::string::npos || paren < dash) break;
+    out += (out.empty() ? "" : ", ") + line.substr(dash + 3, paren - dash - 3);
+  }
+  return out;
+}
+
 /// Files of the tree worth copying: everything but build folders, .git and caches.
 bool copied(const fs::path& rel) {
   for (const auto& part : rel) {
@@ -176,6 +192,13 @@ class Scratch {
     if (tests != 0)
       return "the unmutated tree fails its tests in the scratch copy (exit " + std::to_string(tests) +
              "): see " + (dir_ / "tests.log").string();
+    if (!o_.ctest_regex.empty()) {
+      if (build_all() != 0)
+        return "the unmutated scratch copy does not build all its targets: see " + (dir_ / "build.log").string();
+      if (const int c = run_ctest(); c != 0)
+        return "the unmutated tree fails its ctest checks in the scratch copy (exit " + std::to_string(c) +
+               "): see " + (dir_ / "ctest.log").string();
+    }
     return "";
   }
 
@@ -252,6 +275,13 @@ class Scratch {
       r.by = campaign == 124 ? "hang in the campaign"
                              : "campaign (exit " + std::to_string(campaign) + ")" +
                                    (oracle.empty() ? "" : ": " + oracle.substr(0, 120));
+    } else if (!o_.ctest_regex.empty() && build_all() != 0) {
+      r.status = "stillborn";
+      r.by = "a target outside the suite does not build: " + first_line_with(read_text(dir_ / "build.log"), "error: ");
+    } else if (const int c = o_.ctest_regex.empty() ? 0 : run_ctest(); c != 0) {
+      r.status = "killed";
+      const std::string failed = failed_ctests(read_text(dir_ / "ctest.log"));
+      r.by = "ctest " + (failed.empty() ? "(exit " + std::to_string(c) + ")" : failed);
     } else {
       r.status = "survived";
     }
@@ -266,6 +296,16 @@ class Scratch {
   int build() {
     return shell(fmt::format("timeout -k 5 1800 cmake --build {} --target topofuzz_tests topofuzz -- -j{} > {} 2>&1",
                              quote(build_.string()), ninja_jobs_, quote((dir_ / "build.log").string())));
+  }
+
+  int build_all() {
+    return shell(fmt::format("timeout -k 5 1800 cmake --build {} -- -j{} > {} 2>&1", quote(build_.string()),
+                             ninja_jobs_, quote((dir_ / "build.log").string())));
+  }
+
+  int run_ctest() {
+    return shell(fmt::format("cd {} && ctest -R {} --timeout 600 > {} 2>&1", quote(build_.string()),
+                             quote(o_.ctest_regex), quote((dir_ / "ctest.log").string())));
   }
 
   int run_tests(double timeout) {
@@ -330,10 +370,10 @@ std::string report_md(const SourceRunOptions& o, const std::vector<SourceMutant>
             "Mutants generated from the real code of {} ({} in all{}), {} run ({}), each built in a "
             "scratch copy (Release at -O1, asserts and _GLIBCXX_ASSERTIONS on) and run against `topofuzz_tests "
             "--gtest_fail_fast` (filter `{}`) and, when the tests miss it, a {} s campaign "
-            "(`topofuzz fuzz --seed 1`).\n\n",
+            "(`topofuzz fuzz --seed 1`), then the ctest checks outside it (`{}`).\n\n",
             fmt::join(o.folders, ", "), generated, o.headers ? ", headers included" : ", .cpp files",
             ms.size(), o.sample ? fmt::format("a sample chosen by seed {}", o.seed) : "all of them",
-            o.tests_filter, o.campaign_seconds)
+            o.tests_filter, o.campaign_seconds, o.ctest_regex.empty() ? "none" : o.ctest_regex)
      << fmt::format("**Score: {} killed of {} ({:.1f}%)**, after setting aside {} that do not compile, "
                     "{} with identical object code and {} argued equivalent below.{}\n\n",
                     killed, killed + survived, 100 * score, count["stillborn"], count["equivalent"],

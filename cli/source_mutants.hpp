@@ -61,6 +61,11 @@ struct SourceRunOptions {
       "RandomSequences.*100kOperators";
   double test_timeout = 0;                    ///< 0: four times the unmutated suite's time, at least 60 s
   double campaign_seconds = 3;                ///< the campaign's budget on a mutant the tests miss
+  /// ctest regex of the checks outside topofuzz_tests (command line, plugins, corpus
+  /// replays), run last on a mutant the tests and the campaign miss; empty: none
+  std::string ctest_regex =
+      "^(rule_mutants|real_data_cgal_check_json|cli_contract|cli_robustness|adapter_plugins|"
+      ".*_replay_corpus|.*_still_reproduces)$";
   std::string equivalent;        ///< JSON: id -> why the mutant is equivalent (set aside)
   double min_score = 0.95;       ///< exit 1 below this kill rate
   std::vector<std::string> only;  ///< only these mutant ids
