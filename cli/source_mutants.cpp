@@ -74,6 +74,13 @@ std::uint64_t file_hash(const fs::path& p) {
   return h ^ s.size();
 }
 
+/// At most `n` bytes of `s`, never cutting a UTF-8 sequence (compiler messages quote with ‘’).
+std::string clip(const std::string& s, std::size_t n) {
+  if (s.size() <= n) return s;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  return s.substr(0, n);
+}
+
 /// The first line of `log` containing `what`, trimmed and clipped.
 std::string first_line_with(const std::string& log, const std::string& what) {
   const std::size_t at = log.find(what);
@@ -83,7 +90,7 @@ std::string first_line_with(const std::string& log, const std::string& what) {
   std::string line = log.substr(begin, log.find('\n', at) - begin);
   const std::size_t slash = line.rfind('/', line.find(": ") == std::string::npos ? line.size() : line.find(": "));
   if (slash != std::string::npos && slash < line.find(": ")) line.erase(0, slash + 1);
-  return line.substr(0, 200);
+  return clip(line, 200);
 }
 
 /// The tests ctest lists after "The following tests FAILED:" ("\t289 - cli_contract (Failed)").
@@ -274,7 +281,7 @@ class Scratch {
       std::string oracle = first_line_with(log, "oracle");
       r.by = campaign == 124 ? "hang in the campaign"
                              : "campaign (exit " + std::to_string(campaign) + ")" +
-                                   (oracle.empty() ? "" : ": " + oracle.substr(0, 120));
+                                   (oracle.empty() ? "" : ": " + clip(oracle, 120));
     } else if (!o_.ctest_regex.empty() && build_all() != 0) {
       r.status = "stillborn";
       r.by = "a target outside the suite does not build: " + first_line_with(read_text(dir_ / "build.log"), "error: ");
@@ -537,7 +544,8 @@ int run_source_mutants(const SourceRunOptions& o) {
         }
         std::lock_guard<std::mutex> g(lock);
         results[m->id] = r;
-        journal_out << to_json(*m, r).dump() << "\n" << std::flush;
+        journal_out << to_json(*m, r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n"
+                    << std::flush;
         fmt::print("[{}/{}] {} {}:{} {:<10} {}{} ({:.1f} s)\n", ++done, todo.size(), m->id, m->file, m->line,
                    m->op, r.status == "survived" ? "SURVIVED" : r.status, r.by.empty() ? "" : ": " + r.by,
                    r.seconds);
@@ -566,7 +574,7 @@ int run_source_mutants(const SourceRunOptions& o) {
   }
   const double score = killed + survived > 0 ? double(killed) / (killed + survived) : 1;
   try {
-    write_file_atomically((out_dir / "source-mutants.json").string(), all_json.dump(1) + "\n");
+    write_file_atomically((out_dir / "source-mutants.json").string(), all_json.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     write_file_atomically((out_dir / "source-mutants.md").string(), report_md(o, ms, results, all.size()));
   } catch (const OutputError& e) {
     std::cerr << "mutants --source: " << e.what() << "\n";

@@ -54,10 +54,10 @@ struct SourceRunOptions {
   std::string work = "build/source-mutants";  ///< the scratch copies and their builds
   std::string out = "build/reports";          ///< source-mutants.md and .json go here
   /// gtest filter of the suite run on each mutant: all but the slowest tests of the engines'
-  /// own machinery (worker isolation, every planted bug at once, 100k-operator runs), which
-  /// take 60 of the suite's 105 s and test the harness rather than the folders mutated.
+  /// own machinery (the campaign's worker isolation, every planted bug at once, 100k-operator
+  /// runs), which take 55 of the suite's 105 s and test fuzz/ rather than the folders mutated.
   std::string tests_filter =
-      "-CampaignIsolation.*:DiffIsolation.*:ThirdParty.EveryPlantedBugAtOnceGivesDistinctFindings:"
+      "-CampaignIsolation.*:ThirdParty.EveryPlantedBugAtOnceGivesDistinctFindings:"
       "RandomSequences.*100kOperators";
   double test_timeout = 0;                    ///< 0: four times the unmutated suite's time, at least 60 s
   double campaign_seconds = 3;                ///< the campaign's budget on a mutant the tests miss

@@ -4,7 +4,12 @@
 // source mutant of diff/ that the rest of the suite missed (reports/source-mutants/).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -20,7 +25,10 @@
 
 // Outside any anonymous namespace, so that the worker names it from the dynamic symbol table.
 namespace crashing_checks {
-[[gnu::noinline]] void abort_in_verdicts() { std::abort(); }
+[[gnu::noinline]] void abort_in_verdicts() {
+  std::fputs("crashchecks: about to abort\n", stderr);
+  std::abort();
+}
 }  // namespace crashing_checks
 
 namespace topofuzz::diff {
@@ -189,6 +197,93 @@ TEST(DiffPhases, ACrashInTheLibrarysCheckersIsReportedThere) {
   EXPECT_NE(r.events[0].actual.find("in the library's own checkers"), std::string::npos)
       << r.events[0].actual;
   EXPECT_EQ(r.events[0].route, "in the library's own checkers");
+  EXPECT_EQ(r.events[0].check, std::string(strsignal(SIGABRT)));  // no sanitizer report here
+  EXPECT_NE(r.events[0].log.find("crashchecks: about to abort"), std::string::npos) << r.events[0].log;
+}
+
+/// A library that prints one byte on stderr and dies in its checkers.
+class OneByte : public CrashingChecks {
+ public:
+  std::vector<LibraryVerdict> verdicts() const override {
+    std::fputc('!', stderr);
+    std::fflush(stderr);
+    std::abort();
+  }
+};
+
+TEST(DiffPhases, AOneByteLogIsKept) {
+  DiffOptions o;
+  const AdapterFactory make = [] { return std::unique_ptr<Adapter>(new OneByte); };
+  const LockstepResult r = run_lockstep_isolated(make, parse_ops("topofuzz-ops 1\nV\n", "t").script(), o);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].log.substr(0, 1), "!") << r.events[0].log;
+}
+
+TEST(DiffPhases, TheWorkersStderrIsKeptWhenStdinIsClosed) {
+  // the worker's stderr goes to a new descriptor, which is 0 when stdin is closed
+  DiffOptions o;
+  const AdapterFactory make = [] { return std::unique_ptr<Adapter>(new CrashingChecks); };
+  const Script s = parse_ops("topofuzz-ops 1\nV\n", "t").script();
+  const int saved = ::dup(0);
+  ASSERT_GE(saved, 0);
+  ::close(0);
+  const LockstepResult r = run_lockstep_isolated(make, s, o);
+  ::dup2(saved, 0);
+  ::close(saved);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NE(r.events[0].log.find("crashchecks: about to abort"), std::string::npos) << r.events[0].log;
+}
+
+/// A library that says every state is invalid, or cannot show its structure.
+class Grumpy : public CrashingChecks {
+ public:
+  explicit Grumpy(bool throws) : throws_(throws) {}
+  std::string name() const override { return "grumpy"; }
+  HalfEdgeView view() const override {
+    if (throws_) throw std::runtime_error("grumpy: no view today");
+    return CrashingChecks::view();
+  }
+  std::vector<LibraryVerdict> verdicts() const override { return {{"grumpy::is_valid", false, "never"}}; }
+
+ private:
+  bool throws_;
+};
+
+TEST(DiffLockstepEvents, TheSameEventIsReportedOnce) {
+  DiffOptions o;
+  Grumpy lib(false);
+  const Script s = parse_ops("topofuzz-ops 1\nV\nV\nE v0 v1\nD 0\n", "t").script();
+  std::size_t told = 0;
+  const LockstepResult r = run_lockstep(lib, s, o, [&](std::size_t) { ++told; });
+  ASSERT_EQ(r.events.size(), 1u);  // every state is judged invalid alike: one event
+  EXPECT_EQ(r.events[0].kind, "validator_rejects_valid");
+  EXPECT_EQ(told, s.size());  // at_statement hears of every operator
+}
+
+TEST(DiffLockstepEvents, AViewThatThrowsIsAnException) {
+  DiffOptions o;
+  Grumpy lib(true);
+  const Script s = parse_ops("topofuzz-ops 1\nV\n", "t").script();
+  const LockstepResult r = run_lockstep(lib, s, o, {});
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].kind, "exception");
+  EXPECT_EQ(r.events[0].check, "view");
+  EXPECT_EQ(r.events[0].expected, "the library's structure can be read");
+  EXPECT_EQ(r.events[0].actual, "grumpy: no view today");
+}
+
+TEST(DiffShrink, CornersAreLoweredToTheFirstDart) {
+  // the failure needs two edge insertions, whichever corners: the shrunk second one uses the
+  // lowest corner there is (after dart 0+), at both ends
+  const Script s = parse_ops("topofuzz-ops 1\nV\nE v0 v0\nE 0- 0-\n", "t").script();
+  const auto fails = [](const Script& x) {
+    return std::count_if(x.begin(), x.end(), [](const Op& op) { return op.kind == OpKind::insert_edge; }) >= 2;
+  };
+  const Script shrunk = shrink_script(s, fails);
+  ASSERT_EQ(shrunk.size(), 3u);
+  const Corner first = Corner::after(Dart::plus(EdgeId{0}));
+  EXPECT_EQ(shrunk[2].c1, first) << to_string(shrunk[2]);
+  EXPECT_EQ(shrunk[2].c2, first) << to_string(shrunk[2]);
 }
 
 TEST(DiffReport, TheValidatorTableHasAColumnPerLibrary) {

@@ -596,5 +596,18 @@ TEST(Export, RefusesWhatPolygonsCannotSay) {
   EXPECT_THROW(write_obj(digon.rotations(), {}), std::invalid_argument);
 }
 
+// export_polygons skips the ids of deleted edges (a dead edge has no origin; taken for a live
+// one it would read as a self-loop and the export would refuse the mesh)
+TEST(Export, DeletedEdgesAreSkipped) {
+  ImplicitMesh m;
+  apply_script(m, script_from_rotations(rotations_from_polygons(8, platonic_faces("cube"))));
+  m.delete_edge(EdgeId{0});
+  const auto polygons = export_polygons(m.rotations(), {});
+  EXPECT_EQ(polygons.size(), 5u);  // two squares became one hexagon
+  std::size_t corners = 0;
+  for (const auto& p : polygons) corners += p.size();
+  EXPECT_EQ(corners, 2u * 11u);
+}
+
 }  // namespace
 }  // namespace topofuzz
