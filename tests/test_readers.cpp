@@ -27,6 +27,7 @@
 #include <string>
 #include <thread>
 
+#include "topofuzz/formats/file_source.hpp"
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/soup.hpp"
@@ -731,7 +732,11 @@ TEST(ManifoldMessages, HugeFacesGiveShortDeduplicatedMessages) {
   const auto many = problem_messages(soup_of(1002, fan));
   ASSERT_EQ(many.size(), 1u);
   EXPECT_LT(many[0].size(), 120u) << many[0];
-  EXPECT_TRUE(contains(many[0], "and 997 more")) << many[0];
+  EXPECT_TRUE(contains(many[0], "(faces 0, 1, 2 and 997 more)")) << many[0];
+  // all of a short list: the last one after "and"
+  const auto three = problem_messages(soup_of(5, {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}}));
+  ASSERT_EQ(three.size(), 1u);
+  EXPECT_TRUE(contains(three[0], "(faces 0, 1 and 2)")) << three[0];
   // the same face twice on a directed edge says so once
   const auto twice = problem_messages(soup_of(4, {{0, 1, 2, 0, 1, 3}}));
   ASSERT_EQ(twice.size(), 1u);
@@ -768,6 +773,26 @@ TEST(ManifoldMessages, MisorientedMeshKeepsEveryProblemEachShort) {
     EXPECT_EQ(p.kind, "inconsistent_orientation");
     EXPECT_LT(p.message.size(), 100u) << p.message;
   }
+}
+
+// A mapped file is unmapped when its source goes: no mapping of it is left in the process.
+TEST(ReaderMemory, AMappedFileIsUnmappedAfterReading) {
+  ScratchDir dir;
+  const std::string path = dir.file("big-enough-to-map.off");
+  write_file(path, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" + std::string(4 << 20, '\n'));
+  auto mapped = [&] {
+    std::ifstream maps("/proc/self/maps");
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(maps, line)) n += line.find("big-enough-to-map.off") != std::string::npos;
+    return n;
+  };
+  {
+    FileSource source(path);
+    EXPECT_EQ(source.bytes().size(), fs::file_size(path));
+    EXPECT_GE(mapped(), 1u);  // 4 MiB: mapped, not read (formats/README.md)
+  }
+  EXPECT_EQ(mapped(), 0u);
 }
 
 }  // namespace
