@@ -609,5 +609,46 @@ TEST(Export, DeletedEdgesAreSkipped) {
   EXPECT_EQ(corners, 2u * 11u);
 }
 
+// Source mutants of formats/ that survived the suite (reports/source-mutants/):
+
+// OFF's header keyword is optional: a file may start with the counts
+TEST(OffHeader, CountsWithoutTheKeyword) {
+  const Soup s = read_off("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "bare.off");
+  EXPECT_EQ(s.positions.size(), 3u);
+  ASSERT_EQ(s.faces.size(), 1u);
+}
+
+// a valid soup is repaired without forcing anything
+TEST(RepairCounts, NothingIsForcedOnAValidSoup) {
+  const Soup cube = read_off(kCubeOff, "cube.off");
+  const RepairResult r = repair_soup(cube);
+  EXPECT_EQ(r.inserted, 12u);
+  EXPECT_EQ(r.forced, 0u);
+  EXPECT_EQ(r.loops, 0u);
+}
+
+// version 2 knows the key holes=, and no other key beyond version 1's
+TEST(OpsVersions, AnUnknownKeyIsRejectedInVersion2) {
+  try {
+    (void)parse_ops("topofuzz-ops 2\nV\n? V=1 bogus=2\n", "k.ops");
+    FAIL() << "an unknown key was accepted";
+  } catch (const FormatError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("unknown key 'bogus'"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)parse_ops("topofuzz-ops 2\nV\n? V=1 holes=0\n", "k.ops"));
+}
+
+// a number is read within its own text: the bytes after the text handed to parse_ops are
+// not part of its last number
+TEST(OpsNumbers, TheLastNumberEndsWithTheText) {
+  const std::string buffer = "topofuzz-ops 1\nV\nE v0 v0\nD 01";
+  const std::string_view text(buffer.data(), buffer.size() - 1);  // ends "D 0"
+  const OpsProgram p = parse_ops(text, "cut.ops");
+  ASSERT_EQ(p.script().size(), 3u);
+  EXPECT_EQ(p.script()[2].kind, OpKind::delete_edge);
+  EXPECT_EQ(p.script()[2].edge, EdgeId{0});
+}
+
 }  // namespace
 }  // namespace topofuzz
