@@ -309,6 +309,9 @@ void add_mutants(CLI::App& app, int& exit_code) {
   cmd->add_option("--id", s->only, "only these mutant ids (see --list)")->group(group);
   cmd->add_flag("--list", s->list, "print the mutants and run nothing")->group(group);
   cmd->add_flag("--fresh", s->fresh, "forget the results of earlier runs instead of resuming")->group(group);
+  cmd->add_flag("--report-only", s->report_only,
+                "write the report from the results of earlier runs (the journal), run nothing")
+      ->group(group);
   cmd->add_flag("--rerun-survivors", s->rerun_survivors,
                 "run the mutants that survived earlier runs again (after adding tests)")
       ->group(group);

@@ -495,7 +495,7 @@ int run_source_mutants(const SourceRunOptions& o) {
   }
   std::vector<const SourceMutant*> todo;
   for (const SourceMutant& m : ms)
-    if (!results.count(m.id) && !argued.count(m.id)) todo.push_back(&m);
+    if (!o.report_only && !results.count(m.id) && !argued.count(m.id)) todo.push_back(&m);
   fmt::print("mutants --source: {} mutants of {} generated; {} already done, {} to run, {} job(s)\n", ms.size(),
              all.size(), ms.size() - todo.size(), todo.size(), o.jobs);
   // the files, each run by one job, in order

@@ -72,6 +72,7 @@ struct SourceRunOptions {
   bool list = false;             ///< print the mutants, run nothing
   bool fresh = false;            ///< forget earlier results instead of resuming
   bool rerun_survivors = false;  ///< run again the mutants that survived earlier (after new tests)
+  bool report_only = false;      ///< write the report from the journal, run nothing
 };
 
 /// Runs the source-level mutants; returns the exit status (0 score reached, 1 below it,
