@@ -650,5 +650,25 @@ TEST(OpsNumbers, TheLastNumberEndsWithTheText) {
   EXPECT_EQ(p.script()[2].edge, EdgeId{0});
 }
 
+// PLY names a vertex's coordinates by property name, in any order
+TEST(PlyProperties, CoordinatesInAnyOrder) {
+  const Soup s = read_ply(
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float x\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 1 0\n1 0 0\n3 0 1 2\n",
+      "yxz.ply");
+  ASSERT_EQ(s.positions.size(), 3u);
+  EXPECT_EQ(s.positions[1][0], 1.0);  // x of the second vertex, given second on its line
+  EXPECT_EQ(s.positions[2][1], 1.0);  // y of the third, given first
+}
+
+// an ASCII STL ends at endsolid: what follows is not read
+TEST(StlText, ReadingStopsAtEndsolid) {
+  const Soup s = read_stl(
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
+      "endfacet\nendsolid t\nthese words are not STL\n",
+      "t.stl");
+  EXPECT_EQ(s.faces.size(), 1u);
+}
+
 }  // namespace
 }  // namespace topofuzz

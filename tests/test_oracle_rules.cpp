@@ -1502,4 +1502,21 @@ TEST(FaceIdentity, DeleteMergeKeepsTheLargerFaceAndOnATieTheFaceOfKPlus) {
 }
 
 }  // namespace
+// A point-sphere face has no boundary darts in a policy that keeps boundaries (a source
+// mutant of tree_faces.cpp that survived the suite walked one)
+TEST(PolicyRebuild, APointSphereHasAnEmptyBoundary) {
+  BalancedMesh m;
+  const VertexId a = m.create_vertex(), b = m.create_vertex();
+  m.create_vertex();
+  m.insert_edge(Corner::at_vertex(a), Corner::at_vertex(b));
+  const FaceId ps = m.faces().point_sphere_face(VertexId{2});
+  ASSERT_TRUE(ps.valid());
+  EXPECT_TRUE(m.faces().boundary(m.rotations(), ps).empty());
+  const FaceId edge_face = m.faces().face_of(Dart::plus(EdgeId{0}));
+  EXPECT_EQ(m.faces().boundary(m.rotations(), edge_face).size(), 2u);
+  // ids that name no face: nothing, never a read past the records
+  EXPECT_TRUE(m.faces().boundary(m.rotations(), FaceId{}).empty());
+  EXPECT_TRUE(m.faces().boundary(m.rotations(), FaceId{m.faces().face_id_bound()}).empty());
+}
+
 }  // namespace topofuzz
