@@ -323,6 +323,18 @@ TEST(RotationSystemRules, Valence) {
   EXPECT_VIOLATION(check_rotation_system(rs), "rotation_system", "valence", "v0");
 }
 
+// every vertex's valence wrong (the only vertex): the fast pass must see it too, not only
+// when some other vertex is right (a source mutant of validity.cpp inverted its check)
+TEST(RotationSystemRules, ValenceOfTheOnlyVertex) {
+  ImplicitMesh m;
+  const VertexId v = m.create_vertex();
+  m.insert_edge(Corner::at_vertex(v), Corner::at_vertex(v));
+  RotationSystem rs = m.rotations();
+  EXPECT_HOLDS(check_rotation_system(rs));
+  ++raw(rs).valence[0];
+  EXPECT_VIOLATION(check_rotation_system(rs), "rotation_system", "valence", "v0");
+}
+
 TEST(RotationSystemRules, IsolatedHasNoDarts) {
   RotationSystem rs = cube_rotations();
   EXPECT_HOLDS(check_rotation_system(rs));
