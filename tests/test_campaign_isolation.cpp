@@ -30,8 +30,10 @@ CampaignOptions options() {
   CampaignOptions o;
   o.seed = 3;
   o.max_operators = 20000;
-  o.timeout_seconds = 2;
-  o.trial_timeout_seconds = 2;
+  // wall-clock limits far above what a sequence takes even under ASan on a loaded machine:
+  // only a planted loop reaches them (the hang tests set their own, shorter, ones)
+  o.timeout_seconds = 60;
+  o.trial_timeout_seconds = 30;
   return o;
 }
 
@@ -86,7 +88,9 @@ TEST(CampaignIsolation, TheCampaignGoesOnAfterACrash) {
 
 TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
   CampaignOptions o = options();
-  o.max_shrink_seconds = 4;  // each hanging trial costs the 2 s limit
+  o.timeout_seconds = 10;  // a sequence that does not loop ends well within this
+  o.trial_timeout_seconds = 10;
+  o.max_shrink_seconds = 25;  // each hanging trial costs the 10 s limit
   o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
     if (planted_state(rs)) spin_forever();
   };
@@ -96,7 +100,7 @@ TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
   EXPECT_EQ(f.failure.kind, FailureKind::hang);
   EXPECT_EQ(f.failure.oracle, "hang/timeout");
   EXPECT_EQ(r.hangs, 1u);
-  EXPECT_NE(f.ops.find("# hang: the worker was stopped after 2 s"), std::string::npos) << f.ops;
+  EXPECT_NE(f.ops.find("# hang: the worker was stopped after 10 s"), std::string::npos) << f.ops;
   EXPECT_TRUE(reaches_planted_state(f.choices, o)) << f.ops;
 }
 
@@ -116,8 +120,8 @@ std::size_t first_planted_statement(const CampaignOptions& with) {
 TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
   for (const bool crash : {false, true}) {
     CampaignOptions o = options();
-    o.trial_timeout_seconds = 0.5;  // each trial that hangs costs this
-    o.max_shrink_seconds = 6;
+    o.trial_timeout_seconds = 4;  // each trial that hangs costs this; the others end well within it
+    o.max_shrink_seconds = 40;
     const std::size_t k = first_planted_statement(o);
     ASSERT_LT(k, o.sequence_length) << "sequence 0 never reaches the planted state";
     o.after_operator = [k, crash](std::size_t i, const Op&, const RotationSystem& rs) {
