@@ -34,6 +34,8 @@ CampaignOptions options() {
   // only a planted loop reaches them (the hang tests set their own, shorter, ones)
   o.timeout_seconds = 60;
   o.trial_timeout_seconds = 30;
+  // shrinking runs to its end: what it gives is then the same on every machine and load
+  o.max_shrink_seconds = 600;
   return o;
 }
 
@@ -121,7 +123,7 @@ TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
   for (const bool crash : {false, true}) {
     CampaignOptions o = options();
     o.trial_timeout_seconds = 4;  // each trial that hangs costs this; the others end well within it
-    o.max_shrink_seconds = 40;
+    o.max_shrink_seconds = 300;
     const std::size_t k = first_planted_statement(o);
     ASSERT_LT(k, o.sequence_length) << "sequence 0 never reaches the planted state";
     o.after_operator = [k, crash](std::size_t i, const Op&, const RotationSystem& rs) {
