@@ -33,7 +33,9 @@ diff-quick: build-release
 # The committed findings report (reports/findings/): a longer campaign. Only this target
 # (and `make report`) writes into the tracked reports/; every default output is under build/.
 findings: build-release
-	./build/release/cli/topofuzz diff --against all --seed 1 --seconds 120 --out reports/findings
+	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
+	./build/release/cli/topofuzz diff --against all --seed 1 --seconds 120 --out reports/findings \
+	  || test $$? -eq 1
 
 # The committed report (reports/index.html, summary.md, plots/) from the committed data:
 # run `./build/release/cli/topofuzz bench --full --out reports/bench` first to refresh it.
