@@ -53,10 +53,9 @@ std::vector<std::pair<std::string, diff::AdapterFactory>> registry(bool workarou
 /// The line of the `index`-th statement of an .ops file (for FILE:LINE messages).
 std::size_t line_of(const std::string& file, std::size_t index) {
   try {
-    const auto program = read_ops_file(file);
-    std::size_t n = 0;
-    for (const auto& st : program.statements)
-      if (st.is_op() && n++ == index) return static_cast<std::size_t>(st.line);
+    std::vector<int> lines;  // a composite statement's operators all name its line
+    (void)read_ops_file(file).script(&lines);
+    if (index < lines.size()) return static_cast<std::size_t>(lines[index]);
   } catch (const std::exception&) {
   }
   return 0;

@@ -37,11 +37,15 @@ SoupProblem locate_violation(const OpsProgram& program, std::size_t failed_at, c
   CheckedMesh<LinearFaces> checked;
   for (std::size_t i = 0; i <= failed_at && i < program.statements.size(); ++i) {
     const OpsStatement& st = program.statements[i];
-    if (!st.is_op()) continue;
+    if (!st.is_op() && !st.is_composite) continue;
+    const std::string what = st.is_composite ? to_string(st.composite) : to_string(st.op);
     try {
-      apply_op(checked, st.op);
+      if (st.is_composite)
+        apply_composite(checked, st.composite);
+      else
+        apply_op(checked, st.op);
     } catch (const OracleFailure& e) {
-      return SoupProblem{"oracle_violation", st.line, to_string(st.op) + ": " + e.what()};
+      return SoupProblem{"oracle_violation", st.line, what + ": " + e.what()};
     } catch (const TopologyError&) {
       break;
     }
@@ -101,11 +105,21 @@ void load_ops(Loaded& l) {
       continue;
     }
     try {
-      holes.apply(mesh, st.op);
+      if (st.is_composite) {
+        // the program on the kernel, and the composite's postcondition after it
+        apply_composite(mesh, st.composite, [&](const Op& o) { holes.apply(mesh, o); });
+      } else {
+        holes.apply(mesh, st.op);
+      }
     } catch (const TopologyError& e) {
       l.input_error = true;
-      l.problems.push_back(
-          SoupProblem{"invalid_statement", st.line, to_string(st.op) + ": " + e.what()});
+      l.problems.push_back(SoupProblem{
+          "invalid_statement", st.line,
+          (st.is_composite ? to_string(st.composite) : to_string(st.op)) + ": " + e.what()});
+      break;
+    } catch (const OracleFailure& e) {
+      l.problems.push_back(SoupProblem{"oracle_violation", st.line,
+                                       to_string(st.composite) + ": " + e.what()});
       break;
     }
     last_op = i;

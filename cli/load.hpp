@@ -11,6 +11,7 @@
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
 
 namespace topofuzz::cli {
 

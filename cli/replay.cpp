@@ -3,6 +3,7 @@
 // with every oracle after it; names the first failing statement, policy and oracle.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "commands.hpp"
@@ -16,7 +17,53 @@ namespace {
 struct ReplayOptions {
   std::string file;
   bool quiet = false;
+  bool expand = false;
 };
+
+/// The program with every composite statement replaced by its expansion, each preceded by
+/// the composite as a comment: a version 1 file unless hole statements remain.
+int print_expansion(const OpsProgram& program, const std::string& file) {
+  ImplicitMesh scratch;
+  OpsProgram out;
+  out.version = 1;
+  std::string text;
+  auto flush = [&] {
+    std::string body = write_ops(out);
+    text += body.substr(body.find('\n') + 1);  // the header is written once, below
+    out.statements.clear();
+  };
+  bool v2 = false;
+  for (const OpsStatement& st : program.statements) {
+    try {
+      if (st.is_composite) {
+        const Script s = expand(scratch.rotations(), st.composite);
+        flush();
+        text += "# " + to_string(st.composite) + "\n";
+        for (const Op& op : s) {
+          apply_op(scratch, op);
+          OpsStatement m;
+          m.op = op;
+          m.line = st.line;
+          out.statements.push_back(m);
+        }
+        flush();
+        continue;
+      }
+      if (st.is_op()) apply_op(scratch, st.op);
+    } catch (const TopologyError& e) {
+      std::cerr << FormatError::render(file, st.line,
+                                       (st.is_composite ? to_string(st.composite) : to_string(st.op)) +
+                                           ": " + e.what())
+                << "\n";
+      return 2;
+    }
+    v2 = v2 || st.hole != HoleStatement::none || st.expect.holes.has_value();
+    out.statements.push_back(st);
+  }
+  flush();
+  std::cout << (v2 ? "topofuzz-ops 2\n" : "topofuzz-ops 1\n") << text;
+  return 0;
+}
 
 template <class P>
 int replay_with(const OpsProgram& program, const std::string& file, std::size_t& expectations) {
@@ -46,13 +93,17 @@ int replay_with(const OpsProgram& program, const std::string& file, std::size_t&
       ++expectations;
       continue;
     }
+    const std::string what = st.is_composite ? to_string(st.composite) : to_string(st.op);
     try {
-      holes.apply(checked, st.op);
+      if (st.is_composite)
+        apply_composite(checked, st.composite, [&](const Op& o) { holes.apply(checked, o); });
+      else
+        holes.apply(checked, st.op);
     } catch (const TopologyError& e) {
-      std::cerr << FormatError::render(file, st.line, to_string(st.op) + ": " + e.what()) << "\n";
+      std::cerr << FormatError::render(file, st.line, what + ": " + e.what()) << "\n";
       return 2;
     } catch (const OracleFailure& e) {
-      std::cerr << FormatError::render(file, st.line, to_string(st.op) + ": oracle " +
+      std::cerr << FormatError::render(file, st.line, what + ": oracle " +
                                                           e.violation().oracle + " (" + std::string(P::name) +
                                                           " policy): " + e.violation().rule + ": " +
                                                           e.violation().message) << "\n";
@@ -70,17 +121,26 @@ int run_replay(const ReplayOptions& o) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  if (o.expand) return print_expansion(program, o.file);
   std::size_t expectations = 0;
   if (int rc = replay_with<ImplicitFaces>(program, o.file, expectations)) return rc;
   if (int rc = replay_with<LinearFaces>(program, o.file, expectations)) return rc;
   if (int rc = replay_with<BalancedFaces>(program, o.file, expectations)) return rc;
   if (int rc = replay_with<HybridFaces4>(program, o.file, expectations)) return rc;
   LinearMesh mesh;
-  apply_script(mesh, program.script());
+  const Script script = program.script();
+  apply_script(mesh, script);
   const Counts c = topofuzz::counts_of(mesh.rotations());
+  const auto composites = std::count_if(program.statements.begin(), program.statements.end(),
+                                        [](const OpsStatement& st) { return st.is_composite; });
   if (!o.quiet)
-    fmt::print("{}: {} operators under 4 policies, every oracle held after each; {} expectations held; "
-               "final {}\n", o.file, program.script().size(), expectations, to_string(c));
+    fmt::print("{}: {} operators{} under 4 policies, every oracle held after each; {} expectations "
+               "held; final {}\n",
+               o.file, script.size(),
+               composites ? fmt::format(" ({} composite statements, each with its postcondition)",
+                                        composites)
+                          : std::string(),
+               expectations, to_string(c));
   return 0;
 }
 
@@ -92,6 +152,9 @@ void add_replay(CLI::App& app, int& exit_code) {
       "replay", "Run an .ops sequence under all four face policies with every oracle after every statement");
   cmd->add_option("file", o->file, ".ops file")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("--expand", o->expand,
+                "print the program with every composite statement replaced by its minimal "
+                "operators (run nothing else)");
   cmd->footer("Exit status: 0 all held, 1 an oracle or expectation failed, 2 a malformed or invalid statement.");
   cmd->callback([o, &exit_code] { exit_code = run_replay(*o); });
 }

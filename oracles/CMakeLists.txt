@@ -1,6 +1,7 @@
-# Oracles: depend on the kernel only.
+# Oracles: depend on the kernel (and composite/, whose postcondition lives here).
 add_library(topofuzz_oracles STATIC
   src/adjacency_model.cpp
+  src/composite_check.cpp
   src/euler.cpp
   src/exports.cpp
   src/facing.cpp
@@ -11,4 +12,4 @@ add_library(topofuzz_oracles STATIC
 add_library(topofuzz::oracles ALIAS topofuzz_oracles)
 target_include_directories(topofuzz_oracles PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(topofuzz_oracles PUBLIC topofuzz::kernel PRIVATE topofuzz_warnings)
+target_link_libraries(topofuzz_oracles PUBLIC topofuzz::kernel topofuzz::composite PRIVATE topofuzz_warnings)

@@ -10,6 +10,7 @@ add_executable(topofuzz_tests
   test_diff_report.cpp
   test_diff_compare.cpp
   test_complexity.cpp
+  test_composite.cpp
   test_errors.cpp
   test_formats.cpp
   test_kernel.cpp

@@ -90,9 +90,9 @@ TEST(CampaignIsolation, TheCampaignGoesOnAfterACrash) {
 
 TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
   CampaignOptions o = options();
-  o.timeout_seconds = 10;  // a sequence that does not loop ends well within this
-  o.trial_timeout_seconds = 10;
-  o.max_shrink_seconds = 25;  // each hanging trial costs the 10 s limit
+  o.timeout_seconds = 5;  // a sequence that does not loop ends well within this
+  o.trial_timeout_seconds = 5;
+  o.max_shrink_seconds = 10;  // each hanging trial costs the 5 s limit
   o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
     if (planted_state(rs)) spin_forever();
   };
@@ -102,7 +102,7 @@ TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
   EXPECT_EQ(f.failure.kind, FailureKind::hang);
   EXPECT_EQ(f.failure.oracle, "hang/timeout");
   EXPECT_EQ(r.hangs, 1u);
-  EXPECT_NE(f.ops.find("# hang: the worker was stopped after 10 s"), std::string::npos) << f.ops;
+  EXPECT_NE(f.ops.find("# hang: the worker was stopped after 5 s"), std::string::npos) << f.ops;
   EXPECT_TRUE(reaches_planted_state(f.choices, o)) << f.ops;
 }
 

@@ -101,6 +101,7 @@ TEST(Errors, ErrorCodesHaveStableNames) {
   EXPECT_EQ(error_code_name(ErrorCode::vertex_not_isolated), "vertex_not_isolated");
   EXPECT_EQ(error_code_name(ErrorCode::corner_not_isolated), "corner_not_isolated");
   EXPECT_EQ(error_code_name(ErrorCode::id_space_exhausted), "id_space_exhausted");
+  EXPECT_EQ(error_code_name(ErrorCode::precondition_failed), "precondition_failed");
 }
 
 TEST(Errors, AMeshStaysUsableAfterRejections) {

@@ -16,6 +16,7 @@
 #include "topofuzz/formats/repair.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
 
 namespace topofuzz {
@@ -105,12 +106,14 @@ TEST(OpsFormat, WorkedExamplesHoldTheirExpectations) {
       } else if (st.hole != HoleStatement::none) {
         ASSERT_TRUE(m.mesh().rotations().has_edge(st.hole_dart.edge())) << entry.path() << ":" << st.line;
         holes.set_face(m.mesh().rotations(), st.hole_dart, st.hole == HoleStatement::mark);
+      } else if (st.is_composite) {
+        apply_composite(m, st.composite, [&](const Op& o) { holes.apply(m, o); });
       } else {
         holes.apply(m, st.op);
       }
     }
   }
-  EXPECT_GE(files, 5);
+  EXPECT_GE(files, 6);
 }
 
 RotationSnapshot rebuilt_snapshot(const RotationSystem& rs, std::vector<Index>& vmap,

@@ -585,6 +585,9 @@ struct FakeFaces {
   std::vector<Index> dart_face, vertex_face;
   std::vector<Record> records;
   std::size_t count = 0;
+  std::string internal;  // what internal_problem reports (a tree policy's own bookkeeping)
+
+  [[nodiscard]] std::string internal_problem(const RotationSystem&) const { return internal; }
 
   [[nodiscard]] std::size_t face_count() const { return count; }
   [[nodiscard]] Index face_id_bound() const { return static_cast<Index>(records.size()); }
@@ -762,6 +765,33 @@ TEST(StoredFacesRules, FaceCount) {
   EXPECT_HOLDS(s.check());
   ++s.faces.count;
   EXPECT_VIOLATION(s.check(), "stored_faces", "face_count", "policy counts 8 faces");
+}
+
+TEST(StoredFacesRules, PolicyInternals) {
+  StoredFixture s;
+  EXPECT_HOLDS(s.check());
+  s.faces.internal = "tree node 3+ records size 2, its subtrees hold 0 + 1";
+  EXPECT_VIOLATION(s.check(), "stored_faces", "policy_internals", "tree node 3+ records size 2");
+}
+
+// The real DLFL trees check their own bookkeeping: a copy of the faces of a mesh, held against
+// the mesh after one of its edges was deleted, still labels the edge's dead darts.
+template <class P>
+void stale_faces_are_reported() {
+  Mesh<P> m = cube_and_point<P>();
+  const P before = m.faces();
+  EXPECT_EQ(before.internal_problem(m.rotations()), "");
+  EXPECT_HOLDS(check_stored_faces(m.rotations(), before));
+  m.delete_edge(EdgeId{0});
+  EXPECT_EQ(m.faces().internal_problem(m.rotations()), "");
+  EXPECT_VIOLATION(check_stored_faces(m.rotations(), before), "stored_faces", "policy_internals",
+                   "dead dart 0+ keeps a face label or tree links");
+}
+
+TEST(StoredFacesRules, PolicyInternalsOfTheRealTrees) {
+  stale_faces_are_reported<BalancedFaces>();
+  stale_faces_are_reported<HybridFaces4>();
+  stale_faces_are_reported<HybridFaces>();
 }
 
 // Every earlier rule holds and the face sets still differ: v8's point-sphere face is gone and

@@ -144,7 +144,14 @@ TEST(HalfEdgeCorruptions, EachIsCaughtByItsRule) {
     h.next[static_cast<std::size_t>(b)] = na;
     h.prev[static_cast<std::size_t>(nb)] = a;
     h.prev[static_cast<std::size_t>(na)] = b;
-    rule_of(validate_half_edge(h), "head_to_tail");
+    const auto v = rule_of(validate_half_edge(h), "head_to_tail");
+    // the message names the successor that went wrong, not some other neighbour
+    if (v) {
+      EXPECT_NE(h.prev[0], nb);
+      EXPECT_NE(v->message.find("but next(0) = " + std::to_string(nb) + " leaves vertex"),
+                std::string::npos)
+          << v->message;
+    }
   }
   {
     auto h = cube_half_edges();  // a stale face pointer
@@ -213,6 +220,18 @@ TEST(WingedEdgeCorruptions, EachIsCaughtByItsRule) {
     auto t = cube();
     t.edges[0].pcw = t.edges[0].nccw;
     rule_of(e_validity(t), "prev_inverts_next");
+  }
+  {
+    // only the successor of e0+ has a wrong prev: the rule fires at e0+ and at no other
+    // directed edge (edge 0 is checked like every other), naming what prev really holds
+    auto t = cube();
+    const WingedRef x = t.edges[0].nccw;  // next(e0+)
+    auto& node = t.edges[static_cast<std::size_t>(x.edge)];
+    (x.at_start ? node.pcw : node.pccw) = WingedRef{0, false};
+    const auto v = rule_of(e_validity(t), "prev_inverts_next");
+    if (v) {
+      EXPECT_EQ(v->message, "prev(next(e0+)) is e0-");
+    }
   }
   {
     auto t = cube();

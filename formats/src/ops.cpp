@@ -108,6 +108,21 @@ struct LineParser {
   }
 };
 
+/// The operands of a composite for a usage message: `<k>`, `<k>+|<k>-`, `<corner>`, `v<i>`.
+std::string operand_usage(const CompositeSpec& spec) {
+  std::string out;
+  for (std::size_t i = 0; i < spec.arity(); ++i) {
+    if (i) out += ' ';
+    switch (spec.operand(i)) {
+      case OperandKind::edge: out += "<k>"; break;
+      case OperandKind::dart: out += "<k>+|<k>-"; break;
+      case OperandKind::corner: out += "<corner>"; break;
+      case OperandKind::vertex: out += "v<i>"; break;
+    }
+  }
+  return out;
+}
+
 /// `k+` or `k-`.
 std::string dart_word(Dart d) { return std::to_string(d.edge().value) + (d.is_plus() ? "+" : "-"); }
 
@@ -128,10 +143,48 @@ void append_expectation(std::string& out, const Expectation& x) {
 
 }  // namespace
 
-Script OpsProgram::script() const {
+bool OpsProgram::has_composites() const {
+  return std::any_of(statements.begin(), statements.end(),
+                     [](const OpsStatement& st) { return st.is_composite; });
+}
+
+Script OpsProgram::script(std::vector<int>* lines) const {
   Script s;
-  for (const auto& st : statements)
-    if (st.is_op()) s.push_back(st.op);
+  if (lines) lines->clear();
+  if (!has_composites()) {
+    for (const auto& st : statements)
+      if (st.is_op()) {
+        s.push_back(st.op);
+        if (lines) lines->push_back(st.line);
+      }
+    return s;
+  }
+  ImplicitMesh scratch;
+  bool rejected = false;
+  for (const auto& st : statements) {
+    if (st.is_op()) {
+      s.push_back(st.op);
+      if (lines) lines->push_back(st.line);
+      if (!rejected) {
+        try {
+          apply_op(scratch, st.op);
+        } catch (const TopologyError&) {
+          rejected = true;
+        }
+      }
+    } else if (st.is_composite) {
+      if (rejected) break;
+      Script program;
+      try {
+        program = expand(scratch.rotations(), st.composite);
+      } catch (const TopologyError& e) {
+        throw TopologyError(e.code(), "line " + std::to_string(st.line) + ": " + e.what());
+      }
+      apply_script(scratch, program);
+      s.insert(s.end(), program.begin(), program.end());
+      if (lines) lines->insert(lines->end(), program.size(), st.line);
+    }
+  }
   return s;
 }
 
@@ -192,9 +245,34 @@ OpsProgram parse_ops(std::string_view text, const std::string& file) {
       if (c.is_vertex()) p.fail("'" + p.quoted(words[1]) + "' is not a dart (<k>+ or <k>-): a point-sphere cannot be a hole");
       st.hole = w == "H" ? HoleStatement::mark : HoleStatement::unmark;
       st.hole_dart = c.dart();
+    } else if (const CompositeSpec* spec = find_composite(w)) {
+      if (program.version < 2)
+        p.fail("'" + std::string(w) +
+               "' is a composite statement of version 2; the header says 'topofuzz-ops 1'");
+      p.arity(words, 1 + spec->arity(),
+              (std::string(spec->name) + " " + operand_usage(*spec)).c_str());
+      st.is_composite = true;
+      st.composite.kind = spec->kind;
+      for (std::size_t i = 0; i < spec->arity(); ++i) {
+        const std::string_view a = words[1 + i];
+        switch (spec->operand(i)) {
+          case OperandKind::edge: st.composite.args[i] = Operand::edge(p.edge(a)); break;
+          case OperandKind::vertex: st.composite.args[i] = Operand::vertex(p.vertex(a)); break;
+          case OperandKind::corner: st.composite.args[i] = Operand::corner(p.corner(a)); break;
+          case OperandKind::dart: {
+            const Corner c = p.corner(a);
+            if (c.is_vertex())
+              p.fail("'" + p.quoted(a) + "' is not a dart (<k>+ or <k>-), as operand " +
+                     std::to_string(i + 1) + " of " + std::string(spec->name) + " must be");
+            st.composite.args[i] = Operand::dart(c.dart());
+            break;
+          }
+        }
+      }
     } else {
       p.fail("unknown statement '" + p.quoted(w) + "' (statements are V X E D ?" +
-             (program.version >= 2 ? " H U)" : "; H U in version 2)"));
+             (program.version >= 2 ? " H U and the composites of docs/composites.md)"
+                                   : "; H U and composites in version 2)"));
     }
     program.statements.push_back(st);
     if (end == text.size()) break;
@@ -231,7 +309,8 @@ std::string write_ops(const OpsProgram& program) {
   const bool v2 = program.version >= 2 ||
                   std::any_of(program.statements.begin(), program.statements.end(),
                               [](const OpsStatement& st) {
-                                return st.hole != HoleStatement::none || st.expect.holes.has_value();
+                                return st.hole != HoleStatement::none || st.is_composite ||
+                                       st.expect.holes.has_value();
                               });
   std::string out = v2 ? "topofuzz-ops 2\n" : "topofuzz-ops 1\n";
   for (const auto& st : program.statements) {
@@ -239,6 +318,8 @@ std::string write_ops(const OpsProgram& program) {
       append_expectation(out, st.expect);
     else if (st.hole != HoleStatement::none)
       out += std::string(st.hole == HoleStatement::mark ? "H " : "U ") + dart_word(st.hole_dart) + "\n";
+    else if (st.is_composite)
+      out += to_string(st.composite) + "\n";
     else
       out += to_string(st.op) + "\n";
   }

@@ -778,11 +778,27 @@ Found shrink_found(Runner& run, const CampaignOptions& o, Found found, double li
       kind == FailureKind::hang ? limit : std::min(limit, o.trial_timeout_seconds);
   Clock::time_point end = deadline;
   if (o.max_shrink_seconds > 0) end = std::min(end, Clock::now() + span(o.max_shrink_seconds));
+  // A candidate is never longer than the failing list, so it needs no more time than that
+  // list does: each trial gets 20 times what one run of the failing list takes here (at least
+  // a tenth of a second, at most the trial limit). A trial that runs out of it is rejected;
+  // one that would be reported as a hang is run again with the whole trial limit first.
+  double quick_limit = trial_limit;
+  if (kind != FailureKind::hang) {
+    const auto t0 = Clock::now();
+    const Outcome again = run.run(found.choices, trial_limit, end, tick);
+    if (again.failure && again.failure->kind == kind)
+      quick_limit = std::min(trial_limit, std::max(0.1, 20 * since(t0)));
+  }
   bool cut = false;
   Found best = found;
   const auto fails = [&](const std::vector<Choice>& c) {
     if (cut) return false;
-    Outcome r = run.run(c, trial_limit, end, tick);
+    Outcome r = run.run(c, quick_limit, end, tick);
+    if (!r.interrupted && r.failure && r.failure->kind == FailureKind::hang &&
+        quick_limit < trial_limit) {
+      if (aside) return false;  // too slow to be the failure shrunk, and a hang is set aside
+      r = run.run(c, trial_limit, end, tick);
+    }
     if (r.interrupted) cut = true;
     if (!r.failure) return false;
     const Failure& f = *r.failure;

@@ -13,6 +13,7 @@
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/repair.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
 
 #ifndef TOPOFUZZ_FORMAT
 #error "define TOPOFUZZ_FORMAT"
@@ -53,7 +54,10 @@ void fuzz_ops(std::string_view bytes) {
       continue;
     }
     try {
-      holes.apply(m, st.op);
+      if (st.is_composite)  // the program under every oracle, then the postcondition
+        apply_composite(m, st.composite, [&](const Op& o) { holes.apply(m, o); });
+      else
+        holes.apply(m, st.op);
     } catch (const TopologyError&) {
       // an invalid statement: rejected, mesh unchanged (CheckedMesh verifies that)
     } catch (const OracleFailure& e) {

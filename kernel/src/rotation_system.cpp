@@ -36,6 +36,7 @@ std::string_view error_code_name(ErrorCode code) {
     case ErrorCode::vertex_not_isolated: return "vertex_not_isolated";
     case ErrorCode::corner_not_isolated: return "corner_not_isolated";
     case ErrorCode::id_space_exhausted: return "id_space_exhausted";
+    case ErrorCode::precondition_failed: return "precondition_failed";
   }
   return "unknown_error";
 }

@@ -85,9 +85,14 @@ void TreeFaces<T>::make_node(Index d) noexcept {
 
 template <Index T>
 void TreeFaces<T>::pull(Index x) noexcept {
+  // a node that becomes a child stops naming a face: only a root holds root_face, so no
+  // split, join or rotation can leave a stale face id inside a tree
   nodes_[x].size = 1 + sz(nodes_[x].left) + sz(nodes_[x].right);
-  if (nodes_[x].left != kNil) nodes_[nodes_[x].left].parent = x;
-  if (nodes_[x].right != kNil) nodes_[nodes_[x].right].parent = x;
+  for (Index c : {nodes_[x].left, nodes_[x].right})
+    if (c != kNil) {
+      nodes_[c].parent = x;
+      nodes_[c].root_face = kNoIndex;
+    }
 }
 
 template <Index T>
@@ -312,7 +317,6 @@ void TreeFaces<T>::normalise(const RotationSystem& rs, FaceId f) noexcept {
     FaceRecord& r = faces_[f.value];
     if (r.tree && r.degree <= T / 2) {  // flatten: label every dart, drop the tree
       const std::vector<Dart> darts = boundary(rs, f);
-      nodes_[r.rep].root_face = kNoIndex;
       for (Dart d : darts) {
         make_node(d.value);
         dart_face_[d.value] = TOPOFUZZ_MUTANT(34) ? kInTree : f.value;
@@ -466,8 +470,6 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
     const Index t1 = part(f1, plan.n1, plus), t2 = part(f2, plan.n2, minus);
     if (TOPOFUZZ_MUTANT(35) && is_point_sphere(f2) && d1 >= 12) nodes_[t2].root_face = kNoIndex;
     dart_face_[plus.value] = dart_face_[minus.value] = kInTree;
-    for (FaceId f : {f1, f2})
-      if (faces_[f.value].tree) nodes_[faces_[f.value].rep].root_face = kNoIndex;
     const Index root = TOPOFUZZ_MUTANT(30) ? join(join(join(t2, plus.value), t1), minus.value)
                                            : join(join(join(t1, plus.value), t2), minus.value);
     free_face(gone);
@@ -509,7 +511,6 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
     auto rest = [&](FaceId f, Dart first) -> Index {
       Index r;
       if (faces_[f.value].tree) {
-        nodes_[faces_[f.value].rep].root_face = kNoIndex;
         r = rotate_to_front(faces_[f.value].rep, first.value);
       } else {
         r = tree_of_run(rs, first, first);
@@ -532,7 +533,6 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
   }
   if (!faces_[fp.value].tree) return;  // a plain cycle splits after the change
   // [k+][A][k-][B]: cut into A and B now; which is which is decided after the change
-  nodes_[faces_[fp.value].rep].root_face = kNoIndex;
   const Index root = rotate_to_front(faces_[fp.value].rep, plus.value);
   Index head, rest, a, rest2, head2, b;
   split(root, 1, head, rest);
@@ -587,6 +587,73 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     dart_face_[d.value] = kNoIndex;
   }
   return kind;
+}
+
+template <Index T>
+std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
+  const Index n = static_cast<Index>(nodes_.size());
+  const auto dart = [](Index d) { return to_string(Dart{d}); };
+  const auto face = [](Index f) { return to_string(FaceId{f}); };
+  if (dart_face_.size() != n || n < rs.dart_id_bound())
+    return "the per-dart arrays hold " + std::to_string(dart_face_.size()) + " labels and " +
+           std::to_string(n) + " nodes for " + std::to_string(rs.dart_id_bound()) + " dart ids";
+  for (Index d = 0; d < n; ++d) {
+    const Node& x = nodes_[d];
+    const bool live = rs.has_dart(Dart{d});
+    if (!live) {
+      if (dart_face_[d] != kNoIndex || x.left != kNil || x.right != kNil || x.parent != kNil ||
+          x.size != 1 || x.root_face != kNoIndex)
+        return "dead dart " + dart(d) + " keeps a face label or tree links";
+      continue;
+    }
+    if (x.prio != priority_of(d)) return "dart " + dart(d) + " has a changed tree priority";
+    for (Index c : {x.left, x.right}) {
+      if (c == kNil) continue;
+      if (c >= n || nodes_[c].parent != d)
+        return "tree node " + dart(d) + " has a child whose parent link is not " + dart(d);
+      if (nodes_[c].prio > x.prio)
+        return "tree node " + dart(d) + " has a child of higher priority (heap order broken)";
+    }
+    if (x.size != 1 + sz(x.left) + sz(x.right))
+      return "tree node " + dart(d) + " records size " + std::to_string(x.size) +
+             ", its subtrees hold " + std::to_string(sz(x.left) + sz(x.right)) + " + 1";
+    if (x.parent != kNil && (x.parent >= n || (nodes_[x.parent].left != d &&
+                                               nodes_[x.parent].right != d)))
+      return "tree node " + dart(d) + " names a parent that does not hold it";
+    if (x.root_face != kNoIndex) {
+      const Index f = x.root_face;
+      if (x.parent != kNil) return "tree node " + dart(d) + " is not a root but names " + face(f);
+      if (f >= faces_.size() || !faces_[f].alive || !faces_[f].tree || faces_[f].rep != d)
+        return "tree root " + dart(d) + " names " + face(f) + ", which does not hold it";
+    }
+    const Index label = dart_face_[d];
+    if (label == kInTree) {
+      const Index r = root_of(d);
+      if (nodes_[r].root_face == kNoIndex)
+        return "dart " + dart(d) + " is in a tree whose root " + dart(r) + " names no face";
+    } else {
+      if (label >= faces_.size() || !faces_[label].alive || faces_[label].tree)
+        return "dart " + dart(d) + " is labelled " + face(label) + ", not a live plain cycle";
+      if (x.left != kNil || x.right != kNil || x.parent != kNil || x.root_face != kNoIndex)
+        return "dart " + dart(d) + " is on plain cycle " + face(label) + " but keeps tree links";
+    }
+  }
+  for (Index f = 0; f < faces_.size(); ++f) {
+    const FaceRecord& r = faces_[f];
+    if (!r.alive || r.point_sphere) continue;
+    // the hybrid's promise: a plain cycle up to T darts, a tree above, a tree shrunk to T / 2
+    // or fewer a plain cycle again (the balanced policy, T = 0: always a tree)
+    if (T == 0 ? !r.tree : (r.degree > T && !r.tree) || (r.degree <= T / 2 && r.tree))
+      return face(f) + " of " + std::to_string(r.degree) + " darts is held as a " +
+             (r.tree ? "tree" : "plain cycle") + " (threshold " + std::to_string(T) + ")";
+    if (!r.tree) continue;
+    if (r.rep >= n || nodes_[r.rep].parent != kNil || nodes_[r.rep].root_face != f)
+      return "tree face " + face(f) + " names root " + dart(r.rep) + ", which does not name it";
+    if (nodes_[r.rep].size != r.degree)
+      return "tree face " + face(f) + " records degree " + std::to_string(r.degree) +
+             ", its tree holds " + std::to_string(nodes_[r.rep].size) + " darts";
+  }
+  return {};
 }
 
 template <Index T>

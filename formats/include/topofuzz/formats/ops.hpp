@@ -1,5 +1,6 @@
 // The .ops text format, versions 1 and 2 (docs/ops-format.md). Version 2 adds the hole
-// statements `H <dart>` and `U <dart>` (formats/holes.hpp).
+// statements `H <dart>` and `U <dart>` (formats/holes.hpp) and the composite statements of
+// composite/composite.hpp (`split_edge 3`).
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "topofuzz/composite/composite.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/kernel/kernel.hpp"
 
@@ -25,7 +27,8 @@ struct Expectation {
 /// A hole statement of version 2: `H d` marks the face of dart d as a hole, `U d` unmarks it.
 enum class HoleStatement : std::uint8_t { none, mark, unmark };
 
-/// One statement with the line it came from: an operator, a `?` expectation or a hole mark.
+/// One statement with the line it came from: an operator, a `?` expectation, a hole mark or
+/// (version 2) a composite operator.
 struct OpsStatement {
   bool is_expectation = false;
   Op op;
@@ -33,16 +36,29 @@ struct OpsStatement {
   int line = 0;
   HoleStatement hole = HoleStatement::none;
   Dart hole_dart;  ///< the dart of `H` / `U`
-  /// An operator statement (not `?`, `H` or `U`).
-  [[nodiscard]] bool is_op() const { return !is_expectation && hole == HoleStatement::none; }
+  bool is_composite = false;
+  CompositeOp composite;  ///< a composite statement (`split_edge 3`)
+  /// A minimal operator statement (not `?`, `H`, `U` or a composite).
+  [[nodiscard]] bool is_op() const {
+    return !is_expectation && hole == HoleStatement::none && !is_composite;
+  }
   bool operator==(const OpsStatement&) const = default;
 };
 
 struct OpsProgram {
-  int version = 1;  ///< the header's version: 1, or 2 when hole statements may appear
+  int version = 1;  ///< the header's version: 1, or 2 when hole or composite statements may appear
   std::vector<OpsStatement> statements;
-  /// Only the operators, in order.
-  [[nodiscard]] Script script() const;
+  /// The minimal operators in order, each composite replaced by its expansion. A program
+  /// with composites is run from the empty mesh on a scratch copy to expand them (O(length ×
+  /// mesh size)); a composite whose precondition fails there throws TopologyError naming its
+  /// line. After a minimal operator that the kernel rejects, the minimal operators that
+  /// follow are kept as written and the first composite after it ends the script: a run
+  /// stops at the rejected operator anyway.
+  [[nodiscard]] Script script() const { return script(nullptr); }
+  /// The same, and per operator of the script the line of the statement it comes from.
+  [[nodiscard]] Script script(std::vector<int>* lines) const;
+  /// True when some statement is a composite.
+  [[nodiscard]] bool has_composites() const;
 };
 
 /// Parses .ops text. Syntax errors (no header, unknown word, missing or extra fields, a

@@ -17,6 +17,7 @@ enum class ErrorCode {
   vertex_not_isolated,  ///< DELETEVERTEX on a vertex that still has darts
   corner_not_isolated,  ///< a corner `v<i>` names a vertex that has darts
   id_space_exhausted,   ///< no more ids fit in 32 bits
+  precondition_failed,  ///< a composite operator's precondition does not hold (composite/)
 };
 
 /// A short stable name of the code, e.g. "vertex_not_isolated".

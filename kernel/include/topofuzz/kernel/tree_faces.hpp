@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -74,6 +75,14 @@ class TreeFaces {
   [[nodiscard]] bool is_tree(FaceId f) const { return has_face(f) && faces_[f.value].tree; }
   /// The darts of `f` in boundary order, read from its tree or its cycle (for oracles).
   [[nodiscard]] std::vector<Dart> boundary(const RotationSystem& rs, FaceId f) const;
+  /// The policy's own bookkeeping, checked in O(darts) for the oracles: every treap is
+  /// well formed (sizes, parent links, heap order of the fixed priorities), only a tree root
+  /// names a face and that face names it back, every live dart is labelled as its face is held
+  /// (a face id on a plain cycle, "in a tree" in a tree), every face is held as the
+  /// threshold promises (a tree above Threshold darts, a plain cycle at Threshold / 2 or
+  /// fewer), and every dead dart's record is cleared. Returns the first problem found, naming the dart or face; empty when there is
+  /// none. Stale state in dead slots is harmless only as long as slots are never reused.
+  [[nodiscard]] std::string internal_problem(const RotationSystem& rs) const;
   [[nodiscard]] const CostCounters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
 

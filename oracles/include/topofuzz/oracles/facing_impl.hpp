@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 
 namespace topofuzz {
 
@@ -11,6 +12,12 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
   auto fail = [&](const char* rule, std::string msg) {
     return violated(oracle, rule, std::move(msg));
   };
+  // A policy that can check its own bookkeeping (the DLFL trees) does so first: a broken
+  // tree or a stale record in a dead slot is found where it is, before any query reads it.
+  if constexpr (requires { faces.internal_problem(rs); }) {
+    if (std::string problem = faces.internal_problem(rs); !problem.empty())
+      return fail("policy_internals", std::move(problem));
+  }
   // Each live dart is labelled with a live face; count labels per face.
   std::vector<std::size_t> labelled(faces.face_id_bound(), 0);
   for (Index i = 0; i < rs.dart_id_bound(); ++i) {

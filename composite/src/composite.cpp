@@ -1,0 +1,548 @@
+#include "topofuzz/composite/composite.hpp"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "topofuzz/kernel/error.hpp"
+#include "topofuzz/kernel/implicit_faces.hpp"
+#include "topofuzz/kernel/mesh.hpp"
+#include "topofuzz/kernel/queries.hpp"
+
+namespace topofuzz {
+
+namespace {
+
+constexpr CompositeSpec kCatalog[] = {
+    {CompositeKind::split_face, "split_face", "c c",
+     "§5.2 (INSERTEDGE between two corners of one face)",
+     "an edge between two corners of one face, which it splits in two", false},
+    {CompositeKind::join_face, "join_face", "e", "§5.2 (DELETEEDGE between two faces)",
+     "removes an edge with a different face on each side, merging the two", false},
+    {CompositeKind::split_edge, "split_edge", "e",
+     "§11.5.1 (SUBDIV: an edge subdivided by a vertex of valence 2)",
+     "a new vertex of valence 2 in the middle of the edge", true},
+    {CompositeKind::collapse_edge, "collapse_edge", "d",
+     "§18.1 (EDGE COLLAPSE of progressive meshes; not written as a program there)",
+     "contracts the edge of d: origin(d) stays and takes target(d)'s edges, target(d) goes", false},
+    {CompositeKind::flip_edge, "flip_edge", "e",
+     "not in the book (CGAL::Euler::flip_edge, OpenMesh flip on triangles)",
+     "turns the edge one step forward along both of its faces", false},
+    {CompositeKind::add_center_vertex, "add_center_vertex", "d",
+     "§12.5.1 step 2 (a point-sphere in a face joined to its corners)",
+     "a new vertex joined to every corner of the face of d: s triangles", true},
+    {CompositeKind::remove_center_vertex, "remove_center_vertex", "v",
+     "§5.2 (DELETEEDGE repeated, then DELETEVERTEX)",
+     "removes v and its edges; the faces around v become one", false},
+    {CompositeKind::triangulate_face, "triangulate_face", "d",
+     "§5.2 (INSERTEDGE inside a face, repeated)",
+     "a fan of chords from origin(d): the face of d becomes s - 2 triangles", true},
+    {CompositeKind::create_pipe, "create_pipe", "d d",
+     "§7.1, Fig. 7.1 (CREATEPIPE as a sequence of INSERTEDGE)",
+     "a tube of quadrilaterals between two faces of one degree: a handle or a join", false},
+};
+static_assert(std::size(kCatalog) == kCompositeKinds);
+
+/// A failed precondition; the caller names the statement (as for the kernel's errors).
+[[noreturn]] void fail(const CompositeOp& op, const std::string& why) {
+  throw TopologyError(
+      ErrorCode::precondition_failed,
+      "the precondition of " + std::string(spec_of(op.kind).name) + " fails: " + why);
+}
+
+/// The darts of the face of d, from d on.
+std::vector<Dart> face_darts(const RotationSystem& rs, Dart d) {
+  std::vector<Dart> out;
+  rs.for_each_dart_of_face(d, [&](Dart x) { out.push_back(x); });
+  return out;
+}
+
+/// The smallest dart id on the face of d: a face's name that needs no face policy.
+Index face_key(const RotationSystem& rs, Dart d) {
+  Index best = d.value;
+  rs.for_each_dart_of_face(d, [&](Dart x) { best = std::min(best, x.value); });
+  return best;
+}
+
+/// The face a corner lies on: the face of the dart after it, or the point-sphere (its vertex
+/// id, offset past every dart id).
+Index corner_face_key(const RotationSystem& rs, Corner c) {
+  return c.is_vertex() ? rs.dart_id_bound() + c.vertex().value : face_key(rs, rs.next(c.dart()));
+}
+
+/// The corner on the face of d just before d: between rev(phi^-1(d)) and d.
+Corner corner_before(const RotationSystem& rs, Dart d) { return Corner::after(rs.prev(d)); }
+
+/// Applies minimal operators to a scratch copy and records them: the program is written
+/// against the state it will meet.
+class Recorder {
+ public:
+  explicit Recorder(const RotationSystem& rs) : mesh_(rs) {}
+  [[nodiscard]] const RotationSystem& rs() const { return mesh_.rotations(); }
+  VertexId create_vertex() {
+    script_.push_back(Op::create_vertex());
+    return mesh_.create_vertex();
+  }
+  EdgeId insert_edge(Corner c1, Corner c2) {
+    script_.push_back(Op::insert_edge(c1, c2));
+    return mesh_.insert_edge(c1, c2).edge;
+  }
+  void delete_edge(EdgeId e) {
+    script_.push_back(Op::delete_edge(e));
+    mesh_.delete_edge(e);
+  }
+  void delete_vertex(VertexId v) {
+    script_.push_back(Op::delete_vertex(v));
+    mesh_.delete_vertex(v);
+  }
+  Script take() { return std::move(script_); }
+
+ private:
+  Mesh<ImplicitFaces> mesh_;
+  Script script_;
+};
+
+void require_operands(const RotationSystem& rs, const CompositeOp& op) {
+  const CompositeSpec& s = spec_of(op.kind);
+  for (std::size_t i = 0; i < s.arity(); ++i) {
+    const Operand& a = op.args[i];
+    if (a.kind != s.operand(i))
+      fail(op, "operand " + std::to_string(i + 1) + " has the wrong kind (the catalog asks for " +
+                   std::string(s.operands) + ")");
+    switch (a.kind) {
+      case OperandKind::edge: rs.require_edge(a.as_edge()); break;
+      case OperandKind::dart: rs.require_dart(a.as_dart()); break;
+      case OperandKind::corner: rs.require_corner(a.as_corner()); break;
+      case OperandKind::vertex: rs.require_vertex(a.as_vertex()); break;
+    }
+  }
+}
+
+// ---- the programs ---------------------------------------------------------------------
+
+Script expand_split_edge(const RotationSystem& rs, EdgeId e) {
+  // x = V; a = E(after e+, x); b = E(after a-, before e-); D e: e+ becomes a+ b+, e- b- a-
+  Recorder r(rs);
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  const VertexId x = r.create_vertex();
+  const EdgeId a = r.insert_edge(Corner::after(plus), Corner::at_vertex(x));
+  r.insert_edge(Corner::after(Dart::minus(a)), corner_before(r.rs(), minus));
+  r.delete_edge(e);
+  return r.take();
+}
+
+Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+  if (rs.origin(d) == rs.target(d)) fail(op, "the edge is a self-loop (it has one vertex)");
+  // Every dart at t = target(d) but rev(d), in rotation order from next(rev(d)), is moved to
+  // s = origin(d) in d's place: its edge is inserted anew from s, next to its other end, and
+  // the old edge deleted. Then d's edge and the now isolated t go.
+  Recorder r(rs);
+  const VertexId t = rs.target(d);
+  std::vector<Dart> at_t;
+  for (Dart x = rs.next(d.rev()); x != d.rev(); x = rs.next(x)) at_t.push_back(x);
+  std::map<Index, Dart> moved;  // a loop at t: its second dart, after the first end moved
+  Dart anchor = d;
+  for (Dart x0 : at_t) {
+    const auto m = moved.find(x0.value);
+    const Dart x = m == moved.end() ? x0 : m->second;
+    const Dart back = x.rev();  // the other end, at y
+    const Corner at_y = Corner::after(r.rs().prev(back));
+    const EdgeId n = r.insert_edge(Corner::after(anchor), at_y);
+    if (r.rs().origin(back) == t) moved[back.value] = Dart::minus(n);
+    r.delete_edge(x.edge());
+    anchor = Dart::plus(n);
+  }
+  r.delete_edge(d.edge());
+  r.delete_vertex(t);
+  return r.take();
+}
+
+Script expand_flip_edge(const RotationSystem& rs, const CompositeOp& op, EdgeId e) {
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  if (face_key(rs, plus) == face_key(rs, minus))
+    fail(op, "the edge has the same face on both sides");
+  if (rs.phi(plus) == plus || rs.phi(minus) == minus)
+    fail(op, "a side of the edge is a 1-gon (a self-loop cannot turn inside it)");
+  const Dart n1 = rs.phi(plus), n2 = rs.phi(minus);
+  Recorder r(rs);
+  r.delete_edge(e);
+  r.insert_edge(Corner::after(n1.rev()), Corner::after(n2.rev()));
+  return r.take();
+}
+
+Script expand_add_center_vertex(const RotationSystem& rs, Dart d) {
+  const std::vector<Dart> f = face_darts(rs, d);
+  const std::size_t s = f.size();
+  Recorder r(rs);
+  const VertexId x = r.create_vertex();
+  const EdgeId a0 = r.insert_edge(Corner::after(f[s - 1].rev()), Corner::at_vertex(x));
+  for (std::size_t i = 1; i < s; ++i)
+    r.insert_edge(Corner::after(f[i - 1].rev()), Corner::after(Dart::minus(a0)));
+  return r.take();
+}
+
+Script expand_remove_center_vertex(const RotationSystem& rs, const CompositeOp& op, VertexId v) {
+  std::vector<Dart> star;
+  if (!rs.is_isolated(v)) {
+    const Dart first = rs.first_dart(v);
+    Dart x = first;
+    do {
+      star.push_back(x);
+      x = rs.next(x);
+    } while (x != first);
+  }
+  std::vector<Index> faces;
+  for (Dart x : star) {
+    if (rs.target(x) == v)
+      fail(op, "edge " + std::to_string(x.edge().value) + " is a self-loop at " + to_string(v));
+    faces.push_back(face_key(rs, rs.next(x)));
+  }
+  std::sort(faces.begin(), faces.end());
+  if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
+    fail(op, "a face meets " + to_string(v) + " at more than one corner (its star is not a disk)");
+  Recorder r(rs);
+  for (Dart x : star) r.delete_edge(x.edge());
+  r.delete_vertex(v);
+  return r.take();
+}
+
+Script expand_triangulate_face(const RotationSystem& rs, Dart d) {
+  const std::vector<Dart> f = face_darts(rs, d);
+  const std::size_t s = f.size();
+  Recorder r(rs);
+  // chord i from origin(f[i]) to origin(f[0]); the corner at origin(f[0]) on the rest of the
+  // face is always the one after rev(f[s-1])
+  for (std::size_t i = 2; i + 1 < s; ++i)
+    r.insert_edge(Corner::after(f[i - 1].rev()), Corner::after(f[s - 1].rev()));
+  return r.take();
+}
+
+Script expand_create_pipe(const RotationSystem& rs, const CompositeOp& op, Dart d1, Dart d2) {
+  if (face_key(rs, d1) == face_key(rs, d2)) fail(op, "both darts are on one face");
+  const std::vector<Dart> a = face_darts(rs, d1), b = face_darts(rs, d2);
+  const std::size_t n = a.size();
+  if (b.size() != n)
+    fail(op, "the faces have degrees " + std::to_string(n) + " and " + std::to_string(b.size()) +
+                 " (a pipe needs one degree)");
+  Recorder r(rs);
+  // p0 joins origin(a0) to origin(b0) (merging the faces); p_i joins origin(a_i) to
+  // origin(b_{n-i}), each splitting off the quadrilateral a_{i-1}, p_i+, b_{n-i}, p_{i-1}-
+  r.insert_edge(Corner::after(a[n - 1].rev()), Corner::after(b[n - 1].rev()));
+  for (std::size_t i = 1; i < n; ++i)
+    r.insert_edge(Corner::after(a[i - 1].rev()), Corner::after(b[n - 1 - i].rev()));
+  return r.take();
+}
+
+// ---- predictions ------------------------------------------------------------------------
+
+std::vector<Index> origins(const RotationSystem& rs, const std::vector<Dart>& darts) {
+  std::vector<Index> out;
+  out.reserve(darts.size());
+  for (Dart d : darts) out.push_back(rs.origin(d).value);
+  return out;
+}
+
+Index component_of(const std::vector<Index>& labels, VertexId v) { return labels[v.value]; }
+
+}  // namespace
+
+OperandKind CompositeSpec::operand(std::size_t i) const {
+  switch (operands[2 * i]) {
+    case 'e': return OperandKind::edge;
+    case 'd': return OperandKind::dart;
+    case 'c': return OperandKind::corner;
+    default: return OperandKind::vertex;
+  }
+}
+
+std::span<const CompositeSpec> composite_catalog() { return kCatalog; }
+
+const CompositeSpec& spec_of(CompositeKind kind) {
+  return kCatalog[static_cast<std::size_t>(kind)];
+}
+
+const CompositeSpec* find_composite(std::string_view word) {
+  for (const CompositeSpec& s : kCatalog)
+    if (s.name == word) return &s;
+  return nullptr;
+}
+
+std::string to_string(const CompositeOp& op) {
+  const CompositeSpec& s = spec_of(op.kind);
+  std::string out(s.name);
+  for (std::size_t i = 0; i < s.arity(); ++i) {
+    const Operand& a = op.args[i];
+    out += ' ';
+    switch (a.kind) {
+      case OperandKind::edge: out += std::to_string(a.value); break;
+      case OperandKind::dart: out += to_string(a.as_dart()); break;
+      case OperandKind::corner: out += to_string(a.as_corner()); break;
+      case OperandKind::vertex: out += to_string(a.as_vertex()); break;
+    }
+  }
+  return out;
+}
+
+Script expand(const RotationSystem& rs, const CompositeOp& op) {
+  require_operands(rs, op);
+  const Operand& a = op.args[0];
+  const Operand& b = op.args[1];
+  switch (op.kind) {
+    case CompositeKind::split_face:
+      if (corner_face_key(rs, a.as_corner()) != corner_face_key(rs, b.as_corner()))
+        fail(op, "the corners are on different faces (that INSERTEDGE merges them)");
+      return {Op::insert_edge(a.as_corner(), b.as_corner())};
+    case CompositeKind::join_face:
+      if (face_key(rs, Dart::plus(a.as_edge())) == face_key(rs, Dart::minus(a.as_edge())))
+        fail(op, "the edge has the same face on both sides (that DELETEEDGE splits it)");
+      return {Op::delete_edge(a.as_edge())};
+    case CompositeKind::split_edge: return expand_split_edge(rs, a.as_edge());
+    case CompositeKind::collapse_edge: return expand_collapse_edge(rs, op, a.as_dart());
+    case CompositeKind::flip_edge: return expand_flip_edge(rs, op, a.as_edge());
+    case CompositeKind::add_center_vertex: return expand_add_center_vertex(rs, a.as_dart());
+    case CompositeKind::remove_center_vertex:
+      return expand_remove_center_vertex(rs, op, a.as_vertex());
+    case CompositeKind::triangulate_face: return expand_triangulate_face(rs, a.as_dart());
+    case CompositeKind::create_pipe: return expand_create_pipe(rs, op, a.as_dart(), b.as_dart());
+  }
+  fail(op, "unknown composite");
+}
+
+VertexCycle vertex_cycle(std::vector<Index> vertices, bool point_sphere) {
+  VertexCycle best{vertices, point_sphere};
+  for (std::size_t k = 1; k < vertices.size(); ++k) {
+    std::rotate(vertices.begin(), vertices.begin() + 1, vertices.end());
+    if (vertices < best.vertices) best.vertices = vertices;
+  }
+  return best;
+}
+
+std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs) {
+  std::vector<VertexCycle> out;
+  std::vector<char> seen(rs.dart_id_bound(), 0);
+  for (Index i = 0; i < rs.dart_id_bound(); ++i) {
+    if (!rs.has_dart(Dart{i}) || seen[i]) continue;
+    std::vector<Index> cycle;
+    rs.for_each_dart_of_face(Dart{i}, [&](Dart d) {
+      seen[d.value] = 1;
+      cycle.push_back(rs.origin(d).value);
+    });
+    out.push_back(vertex_cycle(std::move(cycle)));
+  }
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.is_isolated(VertexId{v})) out.push_back(VertexCycle{{v}, true});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
+  CompositePrediction p;
+  const Operand& a = op.args[0];
+  const Operand& b = op.args[1];
+  const Index x = rs.vertex_id_bound();  // the first new vertex
+  switch (op.kind) {
+    case CompositeKind::split_face: {
+      // The face of the corners, cut at the two corners into two cycles, the new edge's
+      // ends at c1's and c2's vertices on both.
+      const Corner c1 = a.as_corner(), c2 = b.as_corner();
+      p.de = 1;
+      p.df = 1;
+      p.new_edges = 1;
+      if (c1.is_vertex()) {  // a point-sphere: a self-loop and two 1-gons
+        p.replaced_point_spheres.push_back(c1.vertex());
+        p.made_faces = {vertex_cycle({c1.vertex().value}), vertex_cycle({c1.vertex().value})};
+        break;
+      }
+      const Dart s1 = rs.next(c1.dart()), s2 = rs.next(c2.dart());
+      const std::vector<Dart> f = face_darts(rs, s1);
+      p.replaced_faces.push_back(s1);
+      const std::size_t j = static_cast<std::size_t>(std::find(f.begin(), f.end(), s2) - f.begin());
+      // from s1 up to s2 (exclusive) then the new edge from origin(s2) back to origin(s1)
+      std::vector<Index> one, two;
+      for (std::size_t k = 0; k < j; ++k) one.push_back(rs.origin(f[k]).value);
+      one.push_back(rs.origin(s2).value);
+      for (std::size_t k = j; k < f.size(); ++k) two.push_back(rs.origin(f[k]).value);
+      two.push_back(rs.origin(s1).value);
+      if (s1 == s2) {  // the same gap: a 1-gon split off, and the face with the loop in it
+        one = {rs.origin(s1).value};
+        two = origins(rs, f);
+        two.push_back(rs.origin(s1).value);
+      }
+      p.made_faces = {vertex_cycle(one), vertex_cycle(two)};
+      break;
+    }
+    case CompositeKind::join_face: {
+      const EdgeId e = a.as_edge();
+      const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+      p.de = -1;
+      p.df = -1;
+      p.removed_edges = {e};
+      p.replaced_faces = {plus, minus};
+      // the face of e+ from phi(e+) round to before e+, then the face of e- likewise
+      std::vector<Index> merged;
+      for (Dart d = rs.phi(plus); d != plus; d = rs.phi(d)) merged.push_back(rs.origin(d).value);
+      for (Dart d = rs.phi(minus); d != minus; d = rs.phi(d)) merged.push_back(rs.origin(d).value);
+      // a self-loop between two 1-gons (alone at its vertex): a point-sphere is left
+      p.made_faces = {merged.empty() ? VertexCycle{{rs.origin(plus).value}, true}
+                                     : vertex_cycle(merged)};
+      break;
+    }
+    case CompositeKind::split_edge: {
+      const EdgeId e = a.as_edge();
+      p.dv = 1;
+      p.de = 1;
+      p.removed_edges = {e};
+      p.new_vertices = 1;
+      p.new_edges = 2;
+      // every face through e+ (u -> w) now passes u, x; through e- (w -> u): w, x
+      const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+      const bool one_face = face_key(rs, plus) == face_key(rs, minus);
+      for (Dart start : one_face ? std::vector<Dart>{plus} : std::vector<Dart>{plus, minus}) {
+        p.replaced_faces.push_back(start);
+        std::vector<Index> cycle;
+        rs.for_each_dart_of_face(start, [&](Dart d) {
+          cycle.push_back(rs.origin(d).value);
+          if (d.edge() == e) cycle.push_back(x);
+        });
+        p.made_faces.push_back(vertex_cycle(cycle));
+      }
+      break;
+    }
+    case CompositeKind::collapse_edge: {
+      const Dart d = a.as_dart();
+      const VertexId s = rs.origin(d), t = rs.target(d);
+      p.dv = -1;
+      p.de = -1;
+      p.removed_edges.push_back(d.edge());
+      p.removed_vertices = {t};
+      std::vector<Index> seen_edge;
+      for (Dart y = rs.next(d.rev()); y != d.rev(); y = rs.next(y))
+        if (std::find(seen_edge.begin(), seen_edge.end(), y.edge().value) == seen_edge.end()) {
+          seen_edge.push_back(y.edge().value);
+          p.removed_edges.push_back(y.edge());
+          ++p.new_edges;
+        }
+      p.renamed_from = t;
+      p.renamed_to = s;
+      // the faces through d and rev(d) lose that dart (t read as s everywhere)
+      const bool one_face = face_key(rs, d) == face_key(rs, d.rev());
+      for (Dart start : one_face ? std::vector<Dart>{d} : std::vector<Dart>{d, d.rev()}) {
+        p.replaced_faces.push_back(start);
+        std::vector<Index> cycle;
+        rs.for_each_dart_of_face(start, [&](Dart y) {
+          if (y.edge() != d.edge())
+            cycle.push_back(rs.origin(y) == t ? s.value : rs.origin(y).value);
+        });
+        // a lone edge: s is left as a point-sphere
+        p.made_faces.push_back(cycle.empty() ? VertexCycle{{s.value}, true} : vertex_cycle(cycle));
+      }
+      break;
+    }
+    case CompositeKind::flip_edge: {
+      const EdgeId e = a.as_edge();
+      const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+      p.removed_edges = {e};
+      p.new_edges = 1;
+      p.replaced_faces = {plus, minus};
+      // F+ = e+ n1 ... (vertices u w x ...), F- = e- n2 ... (w u y ...): the flipped edge
+      // joins x and y; the faces become  w x | F-[2..]  and  y | F+[2..] | u
+      const std::vector<Index> fp = origins(rs, face_darts(rs, plus)),
+                               fm = origins(rs, face_darts(rs, minus));
+      std::vector<Index> one{fp[1], fp.size() > 2 ? fp[2] : fp[0]};
+      std::vector<Index> two{fm.size() > 2 ? fm[2] : fm[0]};
+      one.insert(one.end(), fm.begin() + std::min<std::size_t>(2, fm.size()), fm.end());
+      two.insert(two.end(), fp.begin() + std::min<std::size_t>(2, fp.size()), fp.end());
+      two.push_back(fm[1]);
+      // (a 2-gon on a side: x = u, or y = w, the index 2 wraps round to 0)
+      p.made_faces = {vertex_cycle(one), vertex_cycle(two)};
+      break;
+    }
+    case CompositeKind::add_center_vertex: {
+      const std::vector<Dart> f = face_darts(rs, a.as_dart());
+      const std::size_t s = f.size();
+      p.dv = 1;
+      p.de = static_cast<long>(s);
+      p.df = static_cast<long>(s) - 1;
+      p.new_vertices = 1;
+      p.new_edges = s;
+      p.replaced_faces = {f[0]};
+      for (std::size_t i = 0; i < s; ++i)
+        p.made_faces.push_back(vertex_cycle({rs.origin(f[i]).value, rs.target(f[i]).value, x}));
+      break;
+    }
+    case CompositeKind::remove_center_vertex: {
+      const VertexId v = a.as_vertex();
+      p.dv = -1;
+      p.removed_vertices = {v};
+      if (rs.is_isolated(v)) {  // a point-sphere: it goes, with its face and its component
+        p.df = -1;
+        p.dc = -1;
+        p.replaced_point_spheres = {v};
+        break;
+      }
+      std::vector<Dart> star;
+      const Dart first = rs.first_dart(v);
+      Dart y = first;
+      do {
+        star.push_back(y);
+        y = rs.next(y);
+      } while (y != first);
+      const long k = static_cast<long>(star.size());
+      p.de = -k;
+      p.df = -(k - 1);
+      for (Dart z : star) p.removed_edges.push_back(z.edge());
+      // the faces around v, each without its two darts at v, joined in reverse rotation
+      // order: the face of the corner after z runs next(z) (leaving v), then a run of darts,
+      // then rev(z) (back to v); the run of the face after z is followed by the run of the
+      // face before z
+      std::vector<Index> merged;
+      for (std::size_t i = star.size(); i-- > 0;) {
+        p.replaced_faces.push_back(rs.next(star[i]));
+        for (Dart w = rs.phi(rs.next(star[i])); w != star[i].rev(); w = rs.phi(w))
+          merged.push_back(rs.origin(w).value);
+      }
+      if (merged.empty()) {  // v was the only neighbour of a lone vertex: a point-sphere
+        p.made_faces = {VertexCycle{{rs.target(first).value}, true}};
+      } else {
+        p.made_faces = {vertex_cycle(merged)};
+      }
+      break;
+    }
+    case CompositeKind::triangulate_face: {
+      const std::vector<Dart> f = face_darts(rs, a.as_dart());
+      const std::size_t s = f.size();
+      if (s <= 3) break;
+      p.de = static_cast<long>(s) - 3;
+      p.df = static_cast<long>(s) - 3;
+      p.new_edges = s - 3;
+      p.replaced_faces = {f[0]};
+      const Index o = rs.origin(f[0]).value;
+      for (std::size_t i = 1; i + 1 < s; ++i)
+        p.made_faces.push_back(vertex_cycle({o, rs.origin(f[i]).value, rs.target(f[i]).value}));
+      break;
+    }
+    case CompositeKind::create_pipe: {
+      const std::vector<Dart> fa = face_darts(rs, a.as_dart()), fb = face_darts(rs, b.as_dart());
+      const std::size_t n = fa.size();
+      p.de = static_cast<long>(n);
+      p.df = static_cast<long>(n) - 2;
+      p.new_edges = n;
+      const std::vector<Index> labels = component_labels(rs);
+      if (component_of(labels, rs.origin(fa[0])) == component_of(labels, rs.origin(fb[0])))
+        p.dg = 1;
+      else
+        p.dc = -1;
+      p.replaced_faces = {fa[0], fb[0]};
+      // quadrilateral i: origin(a_i), origin(a_i+1), origin(b_{n-1-i}), origin(b_{n-i})
+      for (std::size_t i = 0; i < n; ++i)
+        p.made_faces.push_back(
+            vertex_cycle({rs.origin(fa[i]).value, rs.origin(fa[(i + 1) % n]).value,
+                          rs.origin(fb[n - 1 - i]).value, rs.origin(fb[(n - i) % n]).value}));
+      break;
+    }
+  }
+  std::sort(p.made_faces.begin(), p.made_faces.end());
+  return p;
+}
+
+}  // namespace topofuzz

@@ -1,0 +1,459 @@
+// Composite operators (composite/): every catalog entry applied at every operand instance of
+// the known meshes and the unusual configurations, under every face policy with every oracle
+// after every minimal operator and the composite's own postcondition after the program;
+// known answers; every precondition's rejection; the postcondition's rules one by one; the
+// .ops version 2 composite statements.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "test_helpers.hpp"
+#include "topofuzz/composite/composite.hpp"
+#include "topofuzz/formats/ops.hpp"
+#include "topofuzz/fuzz/random_ops.hpp"
+#include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
+#include "topofuzz/oracles/known_meshes.hpp"
+
+namespace topofuzz {
+namespace {
+
+using namespace test_names;
+
+/// A mesh from .ops statements (version 1 syntax, no header).
+RotationSystem from_ops(const std::string& body) {
+  ImplicitMesh m;
+  apply_script(m, parse_ops("topofuzz-ops 1\n" + body, "fixture.ops").script());
+  return m.rotations();
+}
+
+/// The fixtures: every known mesh, and configurations the known meshes lack.
+std::vector<std::pair<std::string, Script>> fixtures() {
+  std::vector<std::pair<std::string, Script>> out;
+  for (const KnownMesh& km : known_meshes()) out.emplace_back(km.name, km.script);
+  auto add = [&](const char* name, const char* body) {
+    out.emplace_back(name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script());
+  };
+  add("bouquet of two loops", "V\nE v0 v0\nE 0+ 0+\n");
+  add("two loops on two faces", "V\nE v0 v0\nE 0- 0-\n");
+  add("2-gon between two vertices", "V\nV\nE v0 v1\nE 0+ 0-\n");
+  add("triangle and a point-sphere", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\n");
+  add("pendant edge on a triangle", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\nE 0+ v3\n");
+  add("torus from a square", "V\nE v0 v0\nE 0+ 0-\n");
+  add("two components", "V\nV\nE v0 v1\nV\nE v2 v2\n");
+  return out;
+}
+
+/// Every operand instance of `kind` on `rs`: live edges, darts, vertices, corners, and pairs
+/// of those (at most `max_pairs` of them, spread evenly).
+std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKind kind,
+                                   std::size_t max_pairs = 900) {
+  std::vector<Operand> edges, darts, vertices, corners;
+  for (Index e = 0; e < rs.edge_id_bound(); ++e)
+    if (rs.has_edge(EdgeId{e})) edges.push_back(Operand::edge(EdgeId{e}));
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d})) {
+      darts.push_back(Operand::dart(Dart{d}));
+      corners.push_back(Operand::corner(Corner::after(Dart{d})));
+    }
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v})) {
+      vertices.push_back(Operand::vertex(VertexId{v}));
+      if (rs.is_isolated(VertexId{v}))
+        corners.push_back(Operand::corner(Corner::at_vertex(VertexId{v})));
+    }
+  const CompositeSpec& s = spec_of(kind);
+  auto pool = [&](OperandKind k) -> const std::vector<Operand>& {
+    switch (k) {
+      case OperandKind::edge: return edges;
+      case OperandKind::dart: return darts;
+      case OperandKind::corner: return corners;
+      default: return vertices;
+    }
+  };
+  std::vector<CompositeOp> out;
+  const auto& first = pool(s.operand(0));
+  if (s.arity() == 1) {
+    for (const Operand& a : first) out.push_back(CompositeOp{kind, {a, Operand{}}});
+    return out;
+  }
+  const auto& second = pool(s.operand(1));
+  const std::size_t all = first.size() * second.size();
+  const std::size_t step = all > max_pairs ? all / max_pairs + 1 : 1;
+  for (std::size_t i = 0; i < all; i += step)
+    out.push_back(CompositeOp{kind, {first[i / second.size()], second[i % second.size()]}});
+  return out;
+}
+
+/// Applies every instance of every composite to a copy of `script`'s mesh under policy P
+/// (CheckedMesh: every oracle after every minimal operator, then the postcondition); counts
+/// applied and rejected instances per kind. A rejected instance must leave the mesh as it was.
+template <class P>
+void every_instance(const std::string& name, const Script& script,
+                    std::map<CompositeKind, std::pair<int, int>>& tally, std::size_t max_pairs) {
+  CheckedMesh<P> base(CheckOptions{true, false});
+  apply_script(base, script);
+  for (const CompositeSpec& spec : composite_catalog())
+    for (const CompositeOp& op : instances(base.mesh().rotations(), spec.kind, max_pairs)) {
+      CheckedMesh<P> m = base;
+      try {
+        apply_composite(m, op);
+        ++tally[spec.kind].first;
+      } catch (const TopologyError& e) {
+        ASSERT_EQ(e.code(), ErrorCode::precondition_failed) << name << ": " << e.what();
+        ASSERT_TRUE(m.mesh() == base.mesh()) << name << ": " << to_string(op);
+        ++tally[spec.kind].second;
+      } catch (const OracleFailure& e) {
+        FAIL() << name << " (" << P::name << "): " << to_string(op) << ": " << e.what();
+      }
+    }
+}
+
+TEST(Composites, EveryInstanceOnEveryFixtureUnderEveryOracle) {
+  std::map<CompositeKind, std::pair<int, int>> tally;
+  for (const auto& [name, script] : fixtures()) {
+    every_instance<LinearFaces>(name, script, tally, 900);
+    if (HasFatalFailure()) return;
+  }
+  for (const CompositeSpec& s : composite_catalog()) {
+    EXPECT_GT(tally[s.kind].first, 0) << s.name << " was never applied";
+    if (s.total)
+      EXPECT_EQ(tally[s.kind].second, 0) << s.name << " is total but rejected an instance";
+    else
+      EXPECT_GT(tally[s.kind].second, 0) << s.name << "'s preconditions never rejected anything";
+  }
+}
+
+TEST(Composites, EveryInstanceUnderTheOtherPolicies) {
+  // the same sweep on the smaller fixtures, under the implicit, balanced and hybrid policies
+  std::map<CompositeKind, std::pair<int, int>> tally;
+  for (const auto& [name, script] : fixtures()) {
+    if (script.size() > 40) continue;
+    every_instance<ImplicitFaces>(name, script, tally, 200);
+    every_instance<BalancedFaces>(name, script, tally, 200);
+    every_instance<HybridFaces4>(name, script, tally, 200);
+    if (HasFatalFailure()) return;
+  }
+  for (const CompositeSpec& s : composite_catalog())
+    EXPECT_GT(tally[s.kind].first, 0) << s.name << " was never applied";
+}
+
+/// The counts after `op` on the mesh built by `body`.
+Counts counts_after(const std::string& body, const CompositeOp& op) {
+  CheckedMesh<LinearFaces> m;
+  apply_script(m, parse_ops("topofuzz-ops 1\n" + body, "t").script());
+  apply_composite(m, op);
+  return counts_of(m.mesh().rotations());
+}
+
+std::string known(const std::string& name) {
+  for (const KnownMesh& km : known_meshes())
+    if (km.name == name) return write_ops(km.script).substr(std::string("topofuzz-ops 1\n").size());
+  ADD_FAILURE() << "no known mesh " << name;
+  return "";
+}
+
+CompositeOp op1(CompositeKind k, Operand a) { return CompositeOp{k, {a, Operand{}}}; }
+CompositeOp op2(CompositeKind k, Operand a, Operand b) { return CompositeOp{k, {a, b}}; }
+
+TEST(Composites, KnownAnswers) {
+  const std::string tet = known("tetrahedron"), cube = known("cube"), oct = known("octahedron");
+  using K = CompositeKind;
+  EXPECT_EQ(to_string(counts_after(tet, op1(K::split_edge, Operand::edge(EdgeId{0})))),
+            "V=5 E=7 F=4 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(tet, op1(K::collapse_edge, Operand::dart(P(0))))),
+            "V=3 E=5 F=4 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::add_center_vertex, Operand::dart(P(0))))),
+            "V=9 E=16 F=9 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::triangulate_face, Operand::dart(P(0))))),
+            "V=8 E=13 F=7 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::join_face, Operand::edge(EdgeId{0})))),
+            "V=8 E=11 F=5 C=1 G=0");
+  EXPECT_EQ(
+      to_string(counts_after(oct, op1(K::remove_center_vertex, Operand::vertex(VertexId{0})))),
+      "V=5 E=8 F=5 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(oct, op1(K::flip_edge, Operand::edge(EdgeId{0})))),
+            "V=6 E=12 F=8 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(
+                "V\n", op2(K::split_face, Operand::corner(at(0)), Operand::corner(at(0))))),
+            "V=1 E=1 F=2 C=1 G=0");
+}
+
+TEST(Composites, APipeBetweenTwoFacesOfACubeIsATorusOrAJoin) {
+  const std::string cube = known("cube");
+  const RotationSystem rs = from_ops(cube);
+  // two faces of the cube that share no vertex: opposite faces
+  std::vector<Dart> faces;
+  std::vector<char> seen(rs.dart_id_bound(), 0);
+  for (Index d = 0; d < rs.dart_id_bound(); ++d) {
+    if (seen[d]) continue;
+    faces.push_back(Dart{d});
+    rs.for_each_dart_of_face(Dart{d}, [&](Dart x) { seen[x.value] = 1; });
+  }
+  auto vertices_of = [&](Dart d) {
+    std::vector<Index> v;
+    rs.for_each_dart_of_face(d, [&](Dart x) { v.push_back(rs.origin(x).value); });
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  Dart a, b;
+  for (Dart x : faces)
+    for (Dart y : faces) {
+      std::vector<Index> both, vx = vertices_of(x), vy = vertices_of(y);
+      std::set_intersection(vx.begin(), vx.end(), vy.begin(), vy.end(), std::back_inserter(both));
+      if (x != y && both.empty() && !a.valid()) a = x, b = y;
+    }
+  ASSERT_TRUE(a.valid());
+  EXPECT_EQ(to_string(counts_after(
+                cube, op2(CompositeKind::create_pipe, Operand::dart(a), Operand::dart(b)))),
+            "V=8 E=16 F=8 C=1 G=1");
+  // between the cubes of two components: one component, no handle
+  const Script again = parse_ops("topofuzz-ops 1\n" + cube, "t").script();
+  const Index shift_v = 8, shift_e = 12;
+  CheckedMesh<BalancedFaces> both;
+  for (const Op& op : again) apply_op(both, op);
+  for (Op op : again) {  // the second cube, its ids shifted
+    if (op.kind == OpKind::insert_edge)
+      for (Corner* c : {&op.c1, &op.c2})
+        *c = c->is_vertex() ? at(c->vertex().value + shift_v)
+                            : after(Dart{c->dart().value + 2 * shift_e});
+    apply_op(both, op);
+  }
+  ASSERT_EQ(count_components(both.mesh().rotations()), 2u);
+  apply_composite(both,
+                  op2(CompositeKind::create_pipe, Operand::dart(P(0)), Operand::dart(P(shift_e))));
+  EXPECT_EQ(to_string(counts_of(both.mesh().rotations())), "V=16 E=28 F=14 C=1 G=0");
+}
+
+TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
+  using K = CompositeKind;
+  struct Case {
+    const char* body;
+    CompositeOp op;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"V\nE v0 v0\n", op1(K::collapse_edge, Operand::dart(P(0))), "self-loop"},
+      {"V\nV\nE v0 v1\n", op1(K::join_face, Operand::edge(EdgeId{0})), "same face on both sides"},
+      {"V\nV\nE v0 v1\n", op1(K::flip_edge, Operand::edge(EdgeId{0})), "same face on both sides"},
+      {"V\nE v0 v0\nE 0- 0-\n", op1(K::flip_edge, Operand::edge(EdgeId{1})), "1-gon"},
+      {"V\nE v0 v0\n", op1(K::remove_center_vertex, Operand::vertex(VertexId{0})), "self-loop"},
+      {"V\nV\nE v0 v1\nE 0+ 0-\nE 0+ 0+\n",
+       op2(K::create_pipe, Operand::dart(P(0)), Operand::dart(M(0))), "degrees"},
+      {"V\nV\nE v0 v1\n", op2(K::create_pipe, Operand::dart(P(0)), Operand::dart(M(0))),
+       "one face"},
+      {"V\nV\n", op2(K::split_face, Operand::corner(at(0)), Operand::corner(at(1))),
+       "different faces"},
+  };
+  for (const Case& c : cases) {
+    const RotationSystem rs = from_ops(c.body);
+    try {
+      (void)expand(rs, c.op);
+      ADD_FAILURE() << to_string(c.op) << " on " << c.body << " was accepted";
+    } catch (const TopologyError& e) {
+      EXPECT_EQ(e.code(), ErrorCode::precondition_failed) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.reason), std::string::npos) << e.what();
+      const std::string head =
+          "the precondition of " + std::string(spec_of(c.op.kind).name) + " fails: ";
+      EXPECT_EQ(std::string(e.what()).rfind(head, 0), 0u) << e.what();
+    }
+  }
+  // an operand naming nothing: the kernel's own codes
+  const RotationSystem rs = from_ops("V\nV\nE v0 v1\n");
+  EXPECT_THROW((void)expand(rs, op1(K::split_edge, Operand::edge(EdgeId{7}))), TopologyError);
+  try {
+    (void)expand(rs, op1(K::split_edge, Operand::edge(EdgeId{7})));
+  } catch (const TopologyError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::no_such_edge);
+  }
+}
+
+// ---- the postcondition's rules, each broken alone ---------------------------------------
+
+struct Applied {
+  RotationSystem before, after;
+  CompositeOp op;
+  CompositePrediction p;
+};
+
+Applied split_edge_of_the_tetrahedron() {
+  Applied a;
+  a.before = from_ops(known("tetrahedron"));
+  a.op = op1(CompositeKind::split_edge, Operand::edge(EdgeId{0}));
+  a.p = predict(a.before, a.op);
+  ImplicitMesh m(a.before);
+  apply_script(m, expand(a.before, a.op));
+  a.after = m.rotations();
+  return a;
+}
+
+TEST(CompositeRules, TheUnbrokenPredictionHolds) {
+  const Applied a = split_edge_of_the_tetrahedron();
+  EXPECT_FALSE(check_composite(a.before, a.after, a.op, a.p).has_value());
+}
+
+TEST(CompositeRules, Counts) {
+  Applied a = split_edge_of_the_tetrahedron();
+  a.p.df = 1;
+  const Verdict v = check_composite(a.before, a.after, a.op, a.p);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->to_string(),
+            "composite/counts: split_edge 0: F went from 4 to 4, predicted change 1");
+}
+
+TEST(CompositeRules, Ids) {
+  {
+    Applied a = split_edge_of_the_tetrahedron();
+    a.p.removed_edges.clear();
+    const Verdict v = check_composite(a.before, a.after, a.op, a.p);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->to_string(), "composite/ids: split_edge 0: edge 0 was not to be removed");
+  }
+  {
+    Applied a = split_edge_of_the_tetrahedron();
+    a.p.new_edges = 1;
+    const Verdict v = check_composite(a.before, a.after, a.op, a.p);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->rule, "ids");
+    EXPECT_NE(v->message.find("1 new vertices and 2 new edges live, predicted 1 and 1"),
+              std::string::npos);
+  }
+  {
+    Applied a = split_edge_of_the_tetrahedron();
+    a.p.removed_edges.push_back(EdgeId{1});
+    const Verdict v = check_composite(a.before, a.after, a.op, a.p);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->to_string(), "composite/ids: split_edge 0: edge 1 should be gone");
+  }
+}
+
+TEST(CompositeRules, Faces) {
+  Applied a = split_edge_of_the_tetrahedron();
+  std::swap(a.p.made_faces[0].vertices[0], a.p.made_faces[0].vertices[1]);
+  const Verdict v = check_composite(a.before, a.after, a.op, a.p);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->rule, "faces");
+  EXPECT_NE(v->message.find("the faces differ from the prediction: predicted but absent"),
+            std::string::npos)
+      << v->message;
+}
+
+TEST(CompositeRules, ProgramRuns) {
+  CheckedMesh<LinearFaces> m;
+  apply_script(m, parse_ops("topofuzz-ops 1\n" + known("tetrahedron"), "t").script());
+  int calls = 0;
+  try {
+    apply_composite(m, op1(CompositeKind::split_edge, Operand::edge(EdgeId{0})), [&](const Op& o) {
+      if (++calls == 2) throw TopologyError(ErrorCode::no_such_edge, "planted");
+      apply_op(m, o);
+    });
+    ADD_FAILURE() << "a program that breaks down was accepted";
+  } catch (const OracleFailure& e) {
+    EXPECT_EQ(e.violation().to_string(),
+              "composite/program_runs: split_edge 0: operator 2 (E 0+ v4) of its program was "
+              "rejected: planted");
+  }
+}
+
+// ---- .ops version 2 ------------------------------------------------------------------------
+
+TEST(CompositeStatements, ReadWriteAndExpand) {
+  const std::string text =
+      "topofuzz-ops 2\nV\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nsplit_edge 0\nsplit_face 4+ 2+\n"
+      "collapse_edge 3+\ncreate_pipe 1+ 1-\n? V=3 E=7 F=4 C=1 G=1\n";
+  const OpsProgram p = parse_ops(text, "c.ops");
+  ASSERT_EQ(p.statements.size(), 11u);
+  EXPECT_TRUE(p.has_composites());
+  EXPECT_TRUE(p.statements[6].is_composite);
+  EXPECT_FALSE(p.statements[6].is_op());
+  EXPECT_EQ(to_string(p.statements[7].composite), "split_face 4+ 2+");
+  EXPECT_EQ(write_ops(p), text);
+  // script(): each composite replaced by its program, written against the state it meets
+  ImplicitMesh by_hand;
+  Script expected;
+  for (const OpsStatement& st : p.statements) {
+    Script s;
+    if (st.is_op()) s = {st.op};
+    if (st.is_composite) s = expand(by_hand.rotations(), st.composite);
+    apply_script(by_hand, s);
+    expected.insert(expected.end(), s.begin(), s.end());
+  }
+  EXPECT_EQ(p.script(), expected);
+  EXPECT_EQ(to_string(counts_of(by_hand.rotations())), "V=3 E=7 F=4 C=1 G=1");
+  // a composite whose precondition fails: script() names its line
+  try {
+    (void)parse_ops("topofuzz-ops 2\nV\nV\nE v0 v1\njoin_face 0\n", "c.ops").script();
+    ADD_FAILURE() << "accepted";
+  } catch (const TopologyError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("line 5: the precondition of join_face fails", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(CompositeStatements, ErrorsNameTheLine) {
+  auto error = [](const std::string& text) {
+    try {
+      (void)parse_ops(text, "c.ops");
+    } catch (const FormatError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("topofuzz-ops 1\nV\nsplit_edge 0\n"),
+            "c.ops:3: 'split_edge' is a composite statement of version 2; the header says "
+            "'topofuzz-ops 1'");
+  EXPECT_EQ(error("topofuzz-ops 2\nsplit_edge\n"),
+            "c.ops:2: missing fields: expected 'split_edge <k>'");
+  EXPECT_EQ(error("topofuzz-ops 2\ncreate_pipe 0+ 1- 2+\n"),
+            "c.ops:2: extra fields: expected 'create_pipe <k>+|<k>- <k>+|<k>-'");
+  EXPECT_EQ(error("topofuzz-ops 2\ncollapse_edge v0\n"),
+            "c.ops:2: 'v0' is not a dart (<k>+ or <k>-), as operand 1 of collapse_edge must be");
+  EXPECT_NE(error("topofuzz-ops 2\nsplit_edges 0\n").find("unknown statement 'split_edges'"),
+            std::string::npos);
+}
+
+// ---- RapidCheck: random meshes, random composite instances, every oracle -------------------
+
+template <class P>
+void random_composites(std::uint64_t seed, std::uint8_t length,
+                       const std::vector<std::uint16_t>& picks) {
+  CheckedMesh<P> m(CheckOptions{true, false});
+  gen::RandomOps ops(seed);  // a random mesh: valid operators only
+  for (int i = 0; i < length; ++i) {
+    bool invalid = false;
+    const Op op = ops.next(m.mesh().rotations(), &invalid);
+    if (!invalid) apply_op(m, op);
+  }
+  for (std::uint16_t pick : picks) {
+    const CompositeSpec& s = composite_catalog()[pick % kCompositeKinds];
+    const std::vector<CompositeOp> all = instances(m.mesh().rotations(), s.kind, 400);
+    if (all.empty()) continue;
+    const CompositeOp& op = all[(pick / kCompositeKinds) % all.size()];
+    try {
+      apply_composite(m, op);
+    } catch (const TopologyError& e) {
+      RC_ASSERT(e.code() == ErrorCode::precondition_failed);
+    } catch (const OracleFailure& e) {
+      RC_FAIL(to_string(op) + ": " + e.what());
+    }
+  }
+}
+
+RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleLinear,
+              (std::uint64_t seed, std::uint8_t length, std::vector<std::uint16_t> picks)) {
+  random_composites<LinearFaces>(seed, length, picks);
+}
+
+RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleHybrid4,
+              (std::uint64_t seed, std::uint8_t length, std::vector<std::uint16_t> picks)) {
+  random_composites<HybridFaces4>(seed, length, picks);
+}
+
+}  // namespace
+}  // namespace topofuzz
