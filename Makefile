@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -95,14 +95,27 @@ mutants-source: build-release
 # CI's sample: a few source mutants of kernel/, oracles/ and formats/ (no adapters, so the
 # scratch build is short), chosen by seed; any survivor fails.
 mutants-source-sample: build-release
-	./build/release/cli/topofuzz mutants --source --folders kernel,oracles,formats --sample 4 \
+	CXX=$${CXX:-$$(command -v clang++ || echo c++)} ./build/release/cli/topofuzz mutants --source --folders kernel,oracles,formats --sample 4 \
 	  --seed 1 --min-score 1 --ctest '' --equivalent reports/source-mutants/equivalent.json \
 	  --work build/source-mutants-ci --out build/reports
 
 # The whole suite: g++ release, g++ with ASan + UBSan, clang 14 (every build with -Werror),
 # every libFuzzer target for a bounded time, a bounded campaign, the mutants' quick mode and
 # a sample of source-level mutants.
-test: test-release test-debug test-clang fuzz-smoke fuzz-cfl mutants-quick mutants-source-sample diff-quick
+# The debug preset is clang++ with ASan + UBSan: it is also the warning-free clang build
+# (test-clang, a plain clang++ build, is for local use). Under the sanitizers ctest leaves
+# out the tests whose work the release stage already does at full scale (CMakePresets.json,
+# the debug test preset's filter): the 100k-operator sequences, two campaign-isolation tests
+# that shrink through many hangs or crashes, the exhaustive composite sweeps, the rule
+# mutants, the real CGAL meshes and the report checks.
+# The fuzzers' smoke run in CI takes the targets that fuzz-cfl built with OSS-Fuzz's own
+# build script (the six parser and operator targets; diff_fuzzer and cli_fuzzer need the
+# adapters, which that image lacks: their corpora are replayed by ctest under ASan, and
+# `make fuzz-smoke` runs all eight).
+fuzz-smoke-cfl: fuzz-cfl
+	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
+
+test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

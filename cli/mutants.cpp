@@ -23,6 +23,7 @@
 #include "validators.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
+#include "topofuzz/fuzz/composite_checks.hpp"
 #include "topofuzz/fuzz/properties.hpp"
 #include "topofuzz/kernel/mutation.hpp"
 
@@ -76,6 +77,37 @@ nlohmann::json evaluate(const MutantsOptions& o) {
       if (assertion != std::string::npos)
         j["properties"]["oracle"] = captured.str().substr(assertion, captured.str().find('\n', assertion) - assertion);
     }
+  }
+  // (a') the composite operators (composite/): every instance on the fixtures, then random
+  // instances on random meshes; run only when the stateful properties did not kill the mutant
+  // (they never draw composites)
+  if (!j["properties"].value("killed", false)) {
+    const auto t = Clock::now();
+    composite_checks::Tally tally;
+    std::string problem = composite_checks::sweep<LinearFaces>(tally, 200, 60);
+    if (problem.empty()) {
+      std::ostringstream captured;
+      auto* out = std::cout.rdbuf(captured.rdbuf());
+      auto* err = std::cerr.rdbuf(captured.rdbuf());
+      const bool ok = rc::check("composites", [](std::uint64_t seed, std::uint8_t length,
+                                                 std::vector<std::uint16_t> picks) {
+        composite_checks::random_instances<HybridFaces4>(seed, length, picks);
+      });
+      std::cout.rdbuf(out);
+      std::cerr.rdbuf(err);
+      if (!ok) {
+        // RapidCheck prints the RC_FAIL line, then its message on the next line
+        const std::string text = captured.str();
+        problem = "the random composite property failed";
+        if (const auto at = text.find("RC_FAIL"); at != std::string::npos) {
+          const auto from = text.find('\n', at);
+          const auto to = from == std::string::npos ? from : text.find('\n', from + 2);
+          if (from != std::string::npos && to != std::string::npos)
+            problem = text.substr(from + 1, to - from - 1);
+        }
+      }
+    }
+    j["composites"] = {{"killed", !problem.empty()}, {"seconds", since(t)}, {"message", problem}};
   }
   // (b) the in-process campaign
   {
@@ -190,10 +222,12 @@ int run_mutants(MutantsOptions& o) {
     const bool by_campaign = j.contains("campaign") && j["campaign"].value("killed", false);
     const bool by_properties = j.contains("properties") && j["properties"].value("killed", false);
     const bool by_crash = j.contains("crash");
-    const bool is_killed = by_campaign || by_properties || by_crash;
+    const bool by_composites = j.contains("composites") && j["composites"].value("killed", false);
+    const bool is_killed = by_campaign || by_properties || by_crash || by_composites;
     j["killed"] = is_killed;
     std::string by;
     if (by_properties) by += "properties";
+    if (by_composites) by += std::string(by.empty() ? "" : " + ") + "composite checks";
     if (by_campaign) by += std::string(by.empty() ? "" : " + ") + "campaign";
     if (by_crash) by += std::string(by.empty() ? "" : " + ") + "crash (" + j["crash"].value("how", "") + ")";
     if (is_killed) ++killed;
@@ -221,7 +255,9 @@ int run_mutants(MutantsOptions& o) {
   std::ostringstream md;
   md << "# Mutation testing\n\n"
      << "Each named mutant of the kernel (`kernel/include/topofuzz/kernel/mutation.hpp`) run against the "
-        "RapidCheck stateful properties (" << o.properties << " successes to survive) and the in-process "
+        "RapidCheck stateful properties (" << o.properties << " successes to survive), then (when they do "
+        "not kill it) the composite checks (every composite instance on the fixtures of "
+        "`fuzz/composite_checks.hpp`, then random instances), and the in-process "
         "campaign (`topofuzz fuzz`, seed 1, " << o.seconds << " s budget), each in a forked child.\n\n"
      << fmt::format("**{} of {} killed**; median campaign time to kill {:.3f} s; longest shrunk reproducer "
                     "{} statements.\n\n",

@@ -111,6 +111,13 @@ if(TOPOFUZZ_BUILD_CLI AND TOPOFUZZ_BUILD_ADAPTERS)
                    $<TARGET_FILE:test_plugin_wrong_build> $<TARGET_FILE:test_plugin_not_a_plugin>
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(adapter_plugins PROPERTIES TIMEOUT 300)
+  if(TOPOFUZZ_SANITIZE)
+    # A plugin links its own static copy of topofuzz::diff (plugins are self-contained by
+    # design; the ABI check guards the boundary), so the process holds two copies of its
+    # globals, and clang's ASan reports their typeinfo names as an ODR violation.
+    set_tests_properties(adapter_plugins PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_odr_violation=0")
+  endif()
 endif()
 
 # The committed report renders in a browser: headless Chromium (Debian chromium) loads

@@ -16,6 +16,7 @@
 #include "test_helpers.hpp"
 #include "topofuzz/composite/composite.hpp"
 #include "topofuzz/formats/ops.hpp"
+#include "topofuzz/fuzz/composite_checks.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
@@ -25,6 +26,7 @@ namespace topofuzz {
 namespace {
 
 using namespace test_names;
+using namespace composite_checks;
 
 /// A mesh from .ops statements (version 1 syntax, no header).
 RotationSystem from_ops(const std::string& body) {
@@ -33,94 +35,9 @@ RotationSystem from_ops(const std::string& body) {
   return m.rotations();
 }
 
-/// The fixtures: every known mesh, and configurations the known meshes lack.
-std::vector<std::pair<std::string, Script>> fixtures() {
-  std::vector<std::pair<std::string, Script>> out;
-  for (const KnownMesh& km : known_meshes()) out.emplace_back(km.name, km.script);
-  auto add = [&](const char* name, const char* body) {
-    out.emplace_back(name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script());
-  };
-  add("bouquet of two loops", "V\nE v0 v0\nE 0+ 0+\n");
-  add("two loops on two faces", "V\nE v0 v0\nE 0- 0-\n");
-  add("2-gon between two vertices", "V\nV\nE v0 v1\nE 0+ 0-\n");
-  add("triangle and a point-sphere", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\n");
-  add("pendant edge on a triangle", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\nE 0+ v3\n");
-  add("torus from a square", "V\nE v0 v0\nE 0+ 0-\n");
-  add("two components", "V\nV\nE v0 v1\nV\nE v2 v2\n");
-  return out;
-}
-
-/// Every operand instance of `kind` on `rs`: live edges, darts, vertices, corners, and pairs
-/// of those (at most `max_pairs` of them, spread evenly).
-std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKind kind,
-                                   std::size_t max_pairs = 900) {
-  std::vector<Operand> edges, darts, vertices, corners;
-  for (Index e = 0; e < rs.edge_id_bound(); ++e)
-    if (rs.has_edge(EdgeId{e})) edges.push_back(Operand::edge(EdgeId{e}));
-  for (Index d = 0; d < rs.dart_id_bound(); ++d)
-    if (rs.has_dart(Dart{d})) {
-      darts.push_back(Operand::dart(Dart{d}));
-      corners.push_back(Operand::corner(Corner::after(Dart{d})));
-    }
-  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-    if (rs.has_vertex(VertexId{v})) {
-      vertices.push_back(Operand::vertex(VertexId{v}));
-      if (rs.is_isolated(VertexId{v}))
-        corners.push_back(Operand::corner(Corner::at_vertex(VertexId{v})));
-    }
-  const CompositeSpec& s = spec_of(kind);
-  auto pool = [&](OperandKind k) -> const std::vector<Operand>& {
-    switch (k) {
-      case OperandKind::edge: return edges;
-      case OperandKind::dart: return darts;
-      case OperandKind::corner: return corners;
-      default: return vertices;
-    }
-  };
-  std::vector<CompositeOp> out;
-  const auto& first = pool(s.operand(0));
-  if (s.arity() == 1) {
-    for (const Operand& a : first) out.push_back(CompositeOp{kind, {a, Operand{}}});
-    return out;
-  }
-  const auto& second = pool(s.operand(1));
-  const std::size_t all = first.size() * second.size();
-  const std::size_t step = all > max_pairs ? all / max_pairs + 1 : 1;
-  for (std::size_t i = 0; i < all; i += step)
-    out.push_back(CompositeOp{kind, {first[i / second.size()], second[i % second.size()]}});
-  return out;
-}
-
-/// Applies every instance of every composite to a copy of `script`'s mesh under policy P
-/// (CheckedMesh: every oracle after every minimal operator, then the postcondition); counts
-/// applied and rejected instances per kind. A rejected instance must leave the mesh as it was.
-template <class P>
-void every_instance(const std::string& name, const Script& script,
-                    std::map<CompositeKind, std::pair<int, int>>& tally, std::size_t max_pairs) {
-  CheckedMesh<P> base(CheckOptions{true, false});
-  apply_script(base, script);
-  for (const CompositeSpec& spec : composite_catalog())
-    for (const CompositeOp& op : instances(base.mesh().rotations(), spec.kind, max_pairs)) {
-      CheckedMesh<P> m = base;
-      try {
-        apply_composite(m, op);
-        ++tally[spec.kind].first;
-      } catch (const TopologyError& e) {
-        ASSERT_EQ(e.code(), ErrorCode::precondition_failed) << name << ": " << e.what();
-        ASSERT_TRUE(m.mesh() == base.mesh()) << name << ": " << to_string(op);
-        ++tally[spec.kind].second;
-      } catch (const OracleFailure& e) {
-        FAIL() << name << " (" << P::name << "): " << to_string(op) << ": " << e.what();
-      }
-    }
-}
-
 TEST(Composites, EveryInstanceOnEveryFixtureUnderEveryOracle) {
-  std::map<CompositeKind, std::pair<int, int>> tally;
-  for (const auto& [name, script] : fixtures()) {
-    every_instance<LinearFaces>(name, script, tally, 900);
-    if (HasFatalFailure()) return;
-  }
+  Tally tally;
+  EXPECT_EQ(sweep<LinearFaces>(tally, 900), "");
   for (const CompositeSpec& s : composite_catalog()) {
     EXPECT_GT(tally[s.kind].first, 0) << s.name << " was never applied";
     if (s.total)
@@ -132,14 +49,10 @@ TEST(Composites, EveryInstanceOnEveryFixtureUnderEveryOracle) {
 
 TEST(Composites, EveryInstanceUnderTheOtherPolicies) {
   // the same sweep on the smaller fixtures, under the implicit, balanced and hybrid policies
-  std::map<CompositeKind, std::pair<int, int>> tally;
-  for (const auto& [name, script] : fixtures()) {
-    if (script.size() > 40) continue;
-    every_instance<ImplicitFaces>(name, script, tally, 200);
-    every_instance<BalancedFaces>(name, script, tally, 200);
-    every_instance<HybridFaces4>(name, script, tally, 200);
-    if (HasFatalFailure()) return;
-  }
+  Tally tally;
+  EXPECT_EQ(sweep<ImplicitFaces>(tally, 200, 40), "");
+  EXPECT_EQ(sweep<BalancedFaces>(tally, 200, 40), "");
+  EXPECT_EQ(sweep<HybridFaces4>(tally, 200, 40), "");
   for (const CompositeSpec& s : composite_catalog())
     EXPECT_GT(tally[s.kind].first, 0) << s.name << " was never applied";
 }
@@ -420,39 +333,14 @@ TEST(CompositeStatements, ErrorsNameTheLine) {
 
 // ---- RapidCheck: random meshes, random composite instances, every oracle -------------------
 
-template <class P>
-void random_composites(std::uint64_t seed, std::uint8_t length,
-                       const std::vector<std::uint16_t>& picks) {
-  CheckedMesh<P> m(CheckOptions{true, false});
-  gen::RandomOps ops(seed);  // a random mesh: valid operators only
-  for (int i = 0; i < length; ++i) {
-    bool invalid = false;
-    const Op op = ops.next(m.mesh().rotations(), &invalid);
-    if (!invalid) apply_op(m, op);
-  }
-  for (std::uint16_t pick : picks) {
-    const CompositeSpec& s = composite_catalog()[pick % kCompositeKinds];
-    const std::vector<CompositeOp> all = instances(m.mesh().rotations(), s.kind, 400);
-    if (all.empty()) continue;
-    const CompositeOp& op = all[(pick / kCompositeKinds) % all.size()];
-    try {
-      apply_composite(m, op);
-    } catch (const TopologyError& e) {
-      RC_ASSERT(e.code() == ErrorCode::precondition_failed);
-    } catch (const OracleFailure& e) {
-      RC_FAIL(to_string(op) + ": " + e.what());
-    }
-  }
-}
-
 RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleLinear,
               (std::uint64_t seed, std::uint8_t length, std::vector<std::uint16_t> picks)) {
-  random_composites<LinearFaces>(seed, length, picks);
+  random_instances<LinearFaces>(seed, length, picks);
 }
 
 RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleHybrid4,
               (std::uint64_t seed, std::uint8_t length, std::vector<std::uint16_t> picks)) {
-  random_composites<HybridFaces4>(seed, length, picks);
+  random_instances<HybridFaces4>(seed, length, picks);
 }
 
 }  // namespace

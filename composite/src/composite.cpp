@@ -7,6 +7,7 @@
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/implicit_faces.hpp"
 #include "topofuzz/kernel/mesh.hpp"
+#include "topofuzz/kernel/mutation.hpp"
 #include "topofuzz/kernel/queries.hpp"
 
 namespace topofuzz {
@@ -126,7 +127,9 @@ Script expand_split_edge(const RotationSystem& rs, EdgeId e) {
   const Dart plus = Dart::plus(e), minus = Dart::minus(e);
   const VertexId x = r.create_vertex();
   const EdgeId a = r.insert_edge(Corner::after(plus), Corner::at_vertex(x));
-  r.insert_edge(Corner::after(Dart::minus(a)), corner_before(r.rs(), minus));
+  r.insert_edge(Corner::after(Dart::minus(a)), TOPOFUZZ_MUTANT(37)
+                                                   ? Corner::after(r.rs().next(minus))
+                                                   : corner_before(r.rs(), minus));
   r.delete_edge(e);
   return r.take();
 }
@@ -150,10 +153,10 @@ Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dar
     const EdgeId n = r.insert_edge(Corner::after(anchor), at_y);
     if (r.rs().origin(back) == t) moved[back.value] = Dart::minus(n);
     r.delete_edge(x.edge());
-    anchor = Dart::plus(n);
+    if (!TOPOFUZZ_MUTANT(38)) anchor = Dart::plus(n);
   }
   r.delete_edge(d.edge());
-  r.delete_vertex(t);
+  if (!TOPOFUZZ_MUTANT(39)) r.delete_vertex(t);
   return r.take();
 }
 
@@ -166,7 +169,7 @@ Script expand_flip_edge(const RotationSystem& rs, const CompositeOp& op, EdgeId 
   const Dart n1 = rs.phi(plus), n2 = rs.phi(minus);
   Recorder r(rs);
   r.delete_edge(e);
-  r.insert_edge(Corner::after(n1.rev()), Corner::after(n2.rev()));
+  r.insert_edge(Corner::after(n1.rev()), Corner::after(TOPOFUZZ_MUTANT(40) ? n2 : n2.rev()));
   return r.take();
 }
 
@@ -177,7 +180,8 @@ Script expand_add_center_vertex(const RotationSystem& rs, Dart d) {
   const VertexId x = r.create_vertex();
   const EdgeId a0 = r.insert_edge(Corner::after(f[s - 1].rev()), Corner::at_vertex(x));
   for (std::size_t i = 1; i < s; ++i)
-    r.insert_edge(Corner::after(f[i - 1].rev()), Corner::after(Dart::minus(a0)));
+    r.insert_edge(Corner::after(f[i - 1].rev()),
+                  Corner::after(TOPOFUZZ_MUTANT(41) ? Dart::plus(a0) : Dart::minus(a0)));
   return r.take();
 }
 
@@ -201,7 +205,9 @@ Script expand_remove_center_vertex(const RotationSystem& rs, const CompositeOp& 
   if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
     fail(op, "a face meets " + to_string(v) + " at more than one corner (its star is not a disk)");
   Recorder r(rs);
-  for (Dart x : star) r.delete_edge(x.edge());
+  for (std::size_t i = 0; i < star.size(); ++i)
+    if (!(TOPOFUZZ_MUTANT(46) && i + 1 == star.size() && star.size() > 1))
+      r.delete_edge(star[i].edge());
   r.delete_vertex(v);
   return r.take();
 }
@@ -212,7 +218,7 @@ Script expand_triangulate_face(const RotationSystem& rs, Dart d) {
   Recorder r(rs);
   // chord i from origin(f[i]) to origin(f[0]); the corner at origin(f[0]) on the rest of the
   // face is always the one after rev(f[s-1])
-  for (std::size_t i = 2; i + 1 < s; ++i)
+  for (std::size_t i = TOPOFUZZ_MUTANT(42) ? 3 : 2; i + 1 < s; ++i)
     r.insert_edge(Corner::after(f[i - 1].rev()), Corner::after(f[s - 1].rev()));
   return r.take();
 }
@@ -229,7 +235,8 @@ Script expand_create_pipe(const RotationSystem& rs, const CompositeOp& op, Dart 
   // origin(b_{n-i}), each splitting off the quadrilateral a_{i-1}, p_i+, b_{n-i}, p_{i-1}-
   r.insert_edge(Corner::after(a[n - 1].rev()), Corner::after(b[n - 1].rev()));
   for (std::size_t i = 1; i < n; ++i)
-    r.insert_edge(Corner::after(a[i - 1].rev()), Corner::after(b[n - 1 - i].rev()));
+    r.insert_edge(Corner::after(a[i - 1].rev()),
+                  Corner::after(b[TOPOFUZZ_MUTANT(43) ? (n - i) % n : n - 1 - i].rev()));
   return r.take();
 }
 
@@ -422,8 +429,10 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
           p.removed_edges.push_back(y.edge());
           ++p.new_edges;
         }
-      p.renamed_from = t;
-      p.renamed_to = s;
+      if (!TOPOFUZZ_MUTANT(44)) {
+        p.renamed_from = t;
+        p.renamed_to = s;
+      }
       // the faces through d and rev(d) lose that dart (t read as s everywhere)
       const bool one_face = face_key(rs, d) == face_key(rs, d.rev());
       for (Dart start : one_face ? std::vector<Dart>{d} : std::vector<Dart>{d, d.rev()}) {
@@ -528,7 +537,8 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       p.df = static_cast<long>(n) - 2;
       p.new_edges = n;
       const std::vector<Index> labels = component_labels(rs);
-      if (component_of(labels, rs.origin(fa[0])) == component_of(labels, rs.origin(fb[0])))
+      if (TOPOFUZZ_MUTANT(45) ||
+          component_of(labels, rs.origin(fa[0])) == component_of(labels, rs.origin(fb[0])))
         p.dg = 1;
       else
         p.dc = -1;

@@ -617,8 +617,8 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
     if (x.size != 1 + sz(x.left) + sz(x.right))
       return "tree node " + dart(d) + " records size " + std::to_string(x.size) +
              ", its subtrees hold " + std::to_string(sz(x.left) + sz(x.right)) + " + 1";
-    if (x.parent != kNil && (x.parent >= n || (nodes_[x.parent].left != d &&
-                                               nodes_[x.parent].right != d)))
+    if (x.parent != kNil &&
+        (x.parent >= n || (nodes_[x.parent].left != d && nodes_[x.parent].right != d)))
       return "tree node " + dart(d) + " names a parent that does not hold it";
     if (x.root_face != kNoIndex) {
       const Index f = x.root_face;

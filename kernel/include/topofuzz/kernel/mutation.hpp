@@ -52,6 +52,17 @@ inline constexpr Mutant kMutants[] = {
     // planted faults for the campaign's crash and hang isolation (fuzz/README.md)
     {35, "tree_join_nil_write", "tree join: a point-sphere joining a face of 12+ darts writes to its empty part's root (nil): an out-of-range write"},
     {36, "tree_run_walk_no_end", "tree merge: a plain cycle's run (merged face of 9+ darts) is walked to the reverse of its first dart, often on another face: the walk never ends"},
+    // composite operators (composite/src/composite.cpp): programs and predictions
+    {37, "split_edge_one_gap_late", "split_edge: the second new edge goes after the dart after e-, not before e- (after e- would be equivalent: the same rotations once e goes)"},
+    {38, "collapse_anchor_stays", "collapse_edge: every moved dart is placed right after d (their order reversed)"},
+    {39, "collapse_keeps_vertex", "collapse_edge: the isolated target vertex is not deleted"},
+    {40, "flip_wrong_corner", "flip_edge: the new edge's second end goes after phi(e-) instead of after its reverse"},
+    {41, "center_spokes_at_the_rim", "add_center_vertex: spokes 2..s start after a0+ at the rim, not after a0- at the center"},
+    {42, "triangulate_skips_a_chord", "triangulate_face: the first chord is not inserted"},
+    {43, "pipe_misaligned", "create_pipe: the i-th pipe edge ends one corner further on the second face"},
+    {44, "collapse_predicts_no_rename", "collapse_edge prediction: the removed vertex is not renamed to its survivor"},
+    {45, "pipe_predicts_a_handle", "create_pipe prediction: a join of two components is predicted as a handle"},
+    {46, "center_removal_keeps_an_edge", "remove_center_vertex: the last edge at v is not deleted"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.

@@ -1,0 +1,151 @@
+// Composite operators under every oracle, for the tests and for `topofuzz mutants`: every
+// operand instance of every composite on the known meshes and on configurations they lack,
+// and random instances on random meshes (a RapidCheck property). Each instance runs in a
+// CheckedMesh (every oracle after every minimal operator of its program) and then its own
+// postcondition (oracle `composite`); a rejected instance must be a failed precondition that
+// changed nothing.
+#pragma once
+
+#include <rapidcheck.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "topofuzz/composite/composite.hpp"
+#include "topofuzz/formats/ops.hpp"
+#include "topofuzz/fuzz/random_ops.hpp"
+#include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
+#include "topofuzz/oracles/known_meshes.hpp"
+
+namespace topofuzz::composite_checks {
+
+/// The fixtures: every known mesh, and configurations the known meshes lack.
+inline std::vector<std::pair<std::string, Script>> fixtures() {
+  std::vector<std::pair<std::string, Script>> out;
+  for (const KnownMesh& km : known_meshes()) out.emplace_back(km.name, km.script);
+  auto add = [&](const char* name, const char* body) {
+    out.emplace_back(name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script());
+  };
+  add("bouquet of two loops", "V\nE v0 v0\nE 0+ 0+\n");
+  add("two loops on two faces", "V\nE v0 v0\nE 0- 0-\n");
+  add("2-gon between two vertices", "V\nV\nE v0 v1\nE 0+ 0-\n");
+  add("triangle and a point-sphere", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\n");
+  add("pendant edge on a triangle", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\nE 0+ v3\n");
+  add("torus from a square", "V\nE v0 v0\nE 0+ 0-\n");
+  add("two components", "V\nV\nE v0 v1\nV\nE v2 v2\n");
+  return out;
+}
+
+/// Every operand instance of `kind` on `rs`: live edges, darts, vertices, corners, and pairs
+/// of those (at most `max_pairs` of them, spread evenly).
+inline std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKind kind,
+                                          std::size_t max_pairs = 900) {
+  std::vector<Operand> edges, darts, vertices, corners;
+  for (Index e = 0; e < rs.edge_id_bound(); ++e)
+    if (rs.has_edge(EdgeId{e})) edges.push_back(Operand::edge(EdgeId{e}));
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d})) {
+      darts.push_back(Operand::dart(Dart{d}));
+      corners.push_back(Operand::corner(Corner::after(Dart{d})));
+    }
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v})) {
+      vertices.push_back(Operand::vertex(VertexId{v}));
+      if (rs.is_isolated(VertexId{v}))
+        corners.push_back(Operand::corner(Corner::at_vertex(VertexId{v})));
+    }
+  const CompositeSpec& s = spec_of(kind);
+  auto pool = [&](OperandKind k) -> const std::vector<Operand>& {
+    switch (k) {
+      case OperandKind::edge: return edges;
+      case OperandKind::dart: return darts;
+      case OperandKind::corner: return corners;
+      default: return vertices;
+    }
+  };
+  std::vector<CompositeOp> out;
+  const auto& first = pool(s.operand(0));
+  if (s.arity() == 1) {
+    for (const Operand& a : first) out.push_back(CompositeOp{kind, {a, Operand{}}});
+    return out;
+  }
+  const auto& second = pool(s.operand(1));
+  const std::size_t all = first.size() * second.size();
+  const std::size_t step = all > max_pairs ? all / max_pairs + 1 : 1;
+  for (std::size_t i = 0; i < all; i += step)
+    out.push_back(CompositeOp{kind, {first[i / second.size()], second[i % second.size()]}});
+  return out;
+}
+
+/// Per kind: instances applied, instances rejected by a precondition.
+using Tally = std::map<CompositeKind, std::pair<int, int>>;
+
+/// Applies every instance of every composite to a copy of `script`'s mesh under policy P
+/// (CheckedMesh: every oracle after every minimal operator, then the postcondition) and counts
+/// them in `tally`. Returns the first problem (an oracle failure, a rejection that is not a
+/// failed precondition or that changed the mesh), empty when there is none.
+template <class P>
+std::string every_instance(const std::string& name, const Script& script, Tally& tally,
+                           std::size_t max_pairs) {
+  CheckedMesh<P> base(CheckOptions{true, false});
+  apply_script(base, script);
+  for (const CompositeSpec& spec : composite_catalog())
+    for (const CompositeOp& op : instances(base.mesh().rotations(), spec.kind, max_pairs)) {
+      CheckedMesh<P> m = base;
+      const std::string where = name + " (" + std::string(P::name) + "): " + to_string(op) + ": ";
+      try {
+        apply_composite(m, op);
+        ++tally[spec.kind].first;
+      } catch (const TopologyError& e) {
+        if (e.code() != ErrorCode::precondition_failed) return where + "rejected: " + e.what();
+        if (!(m.mesh() == base.mesh())) return where + "a rejection changed the mesh";
+        ++tally[spec.kind].second;
+      } catch (const OracleFailure& e) {
+        return where + e.what();
+      }
+    }
+  return {};
+}
+
+/// every_instance on every fixture (pairs spread to at most `max_pairs` per composite).
+template <class P>
+std::string sweep(Tally& tally, std::size_t max_pairs, std::size_t max_statements = SIZE_MAX) {
+  for (const auto& [name, script] : fixtures()) {
+    if (script.size() > max_statements) continue;
+    if (std::string problem = every_instance<P>(name, script, tally, max_pairs); !problem.empty())
+      return problem;
+  }
+  return {};
+}
+
+/// The RapidCheck property: a random mesh from (seed, length), then a composite instance
+/// per pick, each under every oracle and its postcondition.
+template <class P>
+void random_instances(std::uint64_t seed, std::uint8_t length,
+                      const std::vector<std::uint16_t>& picks) {
+  CheckedMesh<P> m(CheckOptions{true, false});
+  gen::RandomOps ops(seed);  // a random mesh: valid operators only
+  for (int i = 0; i < length; ++i) {
+    bool invalid = false;
+    const Op op = ops.next(m.mesh().rotations(), &invalid);
+    if (!invalid) apply_op(m, op);
+  }
+  for (std::uint16_t pick : picks) {
+    const CompositeSpec& s = composite_catalog()[pick % kCompositeKinds];
+    const std::vector<CompositeOp> all = instances(m.mesh().rotations(), s.kind, 400);
+    if (all.empty()) continue;
+    const CompositeOp& op = all[(pick / kCompositeKinds) % all.size()];
+    try {
+      apply_composite(m, op);
+    } catch (const TopologyError& e) {
+      RC_ASSERT(e.code() == ErrorCode::precondition_failed);
+    } catch (const OracleFailure& e) {
+      RC_FAIL(to_string(op) + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace topofuzz::composite_checks
