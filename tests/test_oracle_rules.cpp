@@ -794,6 +794,46 @@ TEST(StoredFacesRules, PolicyInternalsOfTheRealTrees) {
   stale_faces_are_reported<HybridFaces>();
 }
 
+}  // namespace
+
+// The test peer TreeFaces befriends: it corrupts what no operator reaches.
+struct TreeFacesFaults {
+  template <Index T>
+  static Index some_root(const TreeFaces<T>& f) {
+    for (Index d = 0; d < f.nodes_.size(); ++d)
+      if (f.nodes_[d].root_face != kNoIndex) return d;
+    return kNoIndex;
+  }
+  template <Index T>
+  static void name_face(TreeFaces<T>& f, Index root, Index face) {
+    f.nodes_[root].root_face = face;
+  }
+  template <Index T>
+  static Index face_slots(const TreeFaces<T>& f) {
+    return static_cast<Index>(f.faces_.size());
+  }
+};
+
+namespace {
+
+// A tree root naming a face id at the bound of the face records or past it is reported by
+// name, never read out of range (the bound itself is where an off-by-one would read).
+TEST(StoredFacesRules, PolicyInternalsOfACorruptTreeRoot) {
+  using F = TreeFacesFaults;
+  Mesh<BalancedFaces> m = cube_and_point<BalancedFaces>();
+  BalancedFaces faces = m.faces();
+  const Index root = F::some_root(faces);
+  ASSERT_NE(root, kNoIndex);
+  const Index slots = F::face_slots(faces);
+  const std::string named = "tree root " + to_string(Dart{root}) + " names ";
+  F::name_face(faces, root, slots);
+  EXPECT_EQ(faces.internal_problem(m.rotations()),
+            named + to_string(FaceId{slots}) + ", which does not hold it");
+  F::name_face(faces, root, slots + 1);
+  EXPECT_EQ(faces.internal_problem(m.rotations()),
+            named + to_string(FaceId{slots + 1}) + ", which does not hold it");
+}
+
 // Every earlier rule holds and the face sets still differ: v8's point-sphere face is gone and
 // v8 names a polygon face instead (point_sphere_is_isolated_vertex only asks for a live face).
 TEST(StoredFacesRules, SameFaces) {

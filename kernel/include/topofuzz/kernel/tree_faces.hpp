@@ -102,6 +102,10 @@ class TreeFaces {
   bool operator==(const TreeFaces& o) const;
 
  private:
+  /// Fault injection for tests (tests/test_oracle_rules.cpp defines it): corrupts the
+  /// internals that no operator can reach, so that internal_problem() is tested on them.
+  friend struct TreeFacesFaults;
+
   static constexpr Index kNil = kNoIndex;
   static constexpr Index kInTree = 0xFFFFFFFDu;  // dart_face_ of a dart held in a tree
 
