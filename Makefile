@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -29,6 +29,15 @@ demo: deps
 diff-quick: build-release
 	./build/release/cli/topofuzz diff --against all --seed 1 --operators 20000 \
 	  --baseline reports/findings/index.json --out build/findings
+
+# The libraries' own composite operators against the catalog (topofuzz native): a quick
+# deterministic run in `make test`, and the committed report (reports/native/, 10 minutes per
+# adapter) with `make native`.
+native-quick: build-release
+	./build/release/cli/topofuzz native --against all --seed 1 --sequences 2000 --out build/native
+
+native: build-release
+	./build/release/cli/topofuzz native --against all --seed 1 --seconds 600 --out reports/native
 
 # The committed findings report (reports/findings/): a longer campaign. Only this target
 # (and `make report`) writes into the tracked reports/; every default output is under build/.
@@ -115,7 +124,7 @@ mutants-source-sample: build-release
 fuzz-smoke-cfl: fuzz-cfl
 	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 
-test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick
+test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

@@ -62,6 +62,7 @@ int run(int argc, char** argv) {
   add_fuzz(app, exit_code);
   add_mutants(app, exit_code);
   add_diff(app, exit_code);
+  add_native(app, exit_code);
   add_bench(app, exit_code);
   add_demo(app, exit_code);
   app.footer(

@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "adapters.hpp"
 #include "commands.hpp"
 #include "validators.hpp"
 #include "topofuzz/diff/campaign.hpp"
@@ -13,10 +14,6 @@
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "weights.hpp"
-#ifdef TOPOFUZZ_HAVE_ADAPTERS
-#include "cgal_adapter.hpp"
-#include "openmesh_adapter.hpp"
-#endif
 
 namespace topofuzz::cli {
 
@@ -38,17 +35,6 @@ struct DiffCommand {
   std::string command_line;
   unsigned judge_timeout = 2;
 };
-
-std::vector<std::pair<std::string, diff::AdapterFactory>> registry(bool workarounds) {
-  std::vector<std::pair<std::string, diff::AdapterFactory>> r;
-#ifdef TOPOFUZZ_HAVE_ADAPTERS
-  r.emplace_back("cgal", [workarounds] { return cgal::make_adapter(workarounds); });
-  r.emplace_back("openmesh", [workarounds] { return openmesh::make_adapter(workarounds); });
-#else
-  (void)workarounds;
-#endif
-  return r;
-}
 
 /// The line of the `index`-th statement of an .ops file (for FILE:LINE messages).
 std::size_t line_of(const std::string& file, std::size_t index) {
@@ -147,29 +133,13 @@ bool add_plugins(DiffCommand& c,
 }
 
 int run_diff(DiffCommand& c) {
-  const auto all = registry(c.workarounds);
+  const NamedAdapters all = adapter_registry(c.workarounds);
   if (all.empty() && !c.against.empty()) {
     std::cerr << "diff: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
   }
-  std::vector<std::pair<std::string, diff::AdapterFactory>> chosen;
-  for (const std::string& want : c.against) {
-    bool found = false;
-    for (const auto& a : all)
-      if (want == "all" || want == a.first) {
-        found = true;
-        if (std::none_of(chosen.begin(), chosen.end(),
-                         [&](const auto& x) { return x.first == a.first; }))
-          chosen.push_back(a);
-      }
-    if (!found) {
-      std::vector<std::string> names;
-      for (const auto& a : all) names.push_back(a.first);
-      std::cerr << fmt::format("diff: unknown adapter '{}' (all, {})\n", want,
-                               fmt::join(names, ", "));
-      return 2;
-    }
-  }
+  NamedAdapters chosen;
+  if (!choose_adapters(all, c.against, "diff", chosen)) return 2;
   for (const auto& a : chosen)
     c.options.replay_args[a.first] =
         "--against " + a.first + (c.workarounds ? " --workarounds" : "");

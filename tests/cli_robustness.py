@@ -132,6 +132,21 @@ for args in (["--length", "0", "-n", "100"], ["--seconds", "0"], ["--seconds", "
 for args in (["--length", "0"], ["--seconds", "0"], ["--timeout", "0"], ["--seed", "-1"]):
     r = run("diff", *args, timeout=20)
     check(f"diff {' '.join(args)} is a usage error", r.returncode == 2, (r.returncode, r.stderr))
+for args in (["--steps", "0"], ["--seconds", "0"], ["--sequences", "0"], ["--seed", "-1"], ["--timeout", "0"]):
+    r = run("native", *args, timeout=20)
+    check(f"native {' '.join(args)} is a usage error", r.returncode == 2, (r.returncode, r.stderr))
+existing_file = write("native-out.txt", "keep me\n")
+r = run("native", "--out", existing_file, "-n", "1", timeout=60)
+check("native --out FILE exits 2 before the campaign", r.returncode == 2 and b"not a folder" in r.stderr
+      and open(existing_file).read() == "keep me\n", (r.returncode, r.stderr))
+late = write("native-late.ops", "topofuzz-ops 2\nV\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nsplit_edge 0\nV\n")
+r = run("native", "--against", "cgal", "--replay", late, timeout=60)
+check("native --replay: a minimal operator after a composite names the line",
+      r.returncode == 2 and f"{late}:9:".encode() in r.stderr, r.stderr)
+dead_step = write("native-dead.ops", "topofuzz-ops 2\nV\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nsplit_edge 7\n")
+r = run("native", "--against", "cgal", "--replay", dead_step, timeout=60)
+check("native --replay: a step on a missing edge names the line, no finding",
+      r.returncode == 2 and f"{dead_step}:8:".encode() in r.stderr, (r.returncode, r.stdout, r.stderr))
 r = run("demo", "-n", "0", timeout=20)
 check("demo -n 0 is a usage error", r.returncode == 2, r.returncode)
 

@@ -12,9 +12,10 @@ target_compile_definitions(topofuzz_cgal PRIVATE CGAL_DISABLE_GMP=1)
 add_library(topofuzz_adapter_cgal MODULE plugin.cpp)
 target_link_libraries(topofuzz_adapter_cgal PRIVATE topofuzz::cgal topofuzz_warnings)
 
-# Standalone reproducers of cgal bugs found by topofuzz (reports/findings/standalone/): each
-# uses the library alone and exits 1 while the bug is present. The test expects that; when it
-# starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.
+# Standalone reproducers of cgal behaviours found by topofuzz (reports/findings/standalone/: the
+# bugs and the behaviours outside the documented domain that the findings report keeps): each
+# uses the library alone and exits 1 while the behaviour is present. The test expects that; when
+# it starts failing, the library changed: update reports/findings and diff/src/known_findings.inc.
 if(TOPOFUZZ_BUILD_TESTS)
   file(GLOB standalone ${PROJECT_SOURCE_DIR}/reports/findings/standalone/cgal-*.cpp)
   foreach(src ${standalone})
@@ -23,6 +24,6 @@ if(TOPOFUZZ_BUILD_TESTS)
     target_link_libraries(standalone_${id} PRIVATE CGAL::CGAL)
     target_compile_definitions(standalone_${id} PRIVATE CGAL_DISABLE_GMP=1)
     add_test(NAME standalone_${id}_still_reproduces COMMAND standalone_${id})
-    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-bug)
+    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-behaviour)
   endforeach()
 endif()

@@ -15,6 +15,7 @@
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
 #include "topofuzz/diff/id_maps.hpp"
+#include "topofuzz/diff/native.hpp"
 
 namespace topofuzz::cgal {
 
@@ -183,6 +184,17 @@ bool build(SM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector
   return true;
 }
 
+/// What IdMaps::rebind asks of the library: the live half-edges and the links between them.
+struct Live {
+  const SM& m;
+  std::vector<H> halfedges() const { return {m.halfedges().begin(), m.halfedges().end()}; }
+  H next(H h) const { return m.next(h); }
+  H twin(H h) const { return m.opposite(h); }
+  V source(H h) const { return m.source(h); }
+  bool live(H h) const { return h.is_valid() && h.idx() < m.num_halfedges() && !m.is_removed(h); }
+  bool live(V v) const { return v.is_valid() && v.idx() < m.num_vertices() && !m.is_removed(v); }
+};
+
 class CgalAdapter final : public diff::Adapter {
  public:
   explicit CgalAdapter(bool workarounds) : workarounds_(workarounds) {}
@@ -249,6 +261,115 @@ class CgalAdapter final : public diff::Adapter {
       route = "low-level delete (set_next, set_face, remove_edge)";
     }
     ids_.drop_edge(e);
+    return diff::Applied::by(route);
+  }
+
+  // ---- CGAL's own operators (CGAL/boost/graph/Euler_operations.h of the installed CGAL) ---
+  std::vector<diff::NativeOperator> native_operators() const override {
+    return {{CompositeKind::split_face, "CGAL::Euler::split_face"},
+            {CompositeKind::join_face, "CGAL::Euler::join_face"},
+            {CompositeKind::split_edge, "CGAL::Euler::split_edge"},
+            {CompositeKind::collapse_edge, "CGAL::Euler::join_vertex"},
+            {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
+            {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
+            {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
+            {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"}};
+  }
+  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
+                                  const RotationSystem& after) const override {
+    // The HalfedgeGraph concept: "A HalfedgeGraph is undirected and does not allow parallel
+    // edges"; is_valid_polygon_mesh asks every face to have at least three sides.
+    if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
+      return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have 3 sides or "
+             "more: the result would have " + p;
+    const Dart d = op.args[0].as_dart();
+    switch (op.kind) {
+      case CompositeKind::split_face: {
+        // "\pre next(h1,g) != h2 and next(h2,g) != h1 (no loop)", h1, h2 the half-edges
+        // entering the two corners.
+        const Dart in1 = op.args[0].as_corner().dart().rev(), in2 = op.args[1].as_corner().dart().rev();
+        if (in1 == in2 || before.phi(in1) == in2 || before.phi(in2) == in1)
+          return "split_face: \"\\pre h1 != h2\" and \"next(h1,g) != h2 and next(h2,g) != h1 (no loop)\"";
+        return "";
+      }
+      case CompositeKind::join_face: {
+        const EdgeId e = op.args[0].as_edge();
+        if (before.valence(before.origin(Dart::plus(e))) < 3 ||
+            before.valence(before.origin(Dart::minus(e))) < 3)
+          return "join_face: \"\\pre out_degree(source(h,g)), g)) >= 3\" and \"out_degree(target(h,g)) >= 3\"";
+        return "";
+      }
+      case CompositeKind::collapse_edge:
+        if (diff::face_degree(before, d) < 4 || diff::face_degree(before, d.rev()) < 4)
+          return "join_vertex: \"\\pre The size of the faces incident to h and opposite(h,g) is at least 4.\"";
+        return "";
+      case CompositeKind::contract_edge: {
+        // "\pre g must be a triangulated graph", "\pre does_satisfy_link_condition(e,g) == true"
+        for (Index x = 0; x < before.dart_id_bound(); ++x)
+          if (before.has_dart(Dart{x}) && diff::face_degree(before, Dart{x}) != 3)
+            return "collapse_edge: \"\\pre g must be a triangulated graph\"";
+        if (!CGAL::Euler::does_satisfy_link_condition(m_.edge(ids_.darts.at(d.value)), m_))
+          return "collapse_edge: \"\\pre does_satisfy_link_condition(e,g) == true\"";
+        return "";
+      }
+      case CompositeKind::flip_edge: {
+        const EdgeId e = op.args[0].as_edge();
+        if (diff::face_degree(before, Dart::plus(e)) != 3 || diff::face_degree(before, Dart::minus(e)) != 3)
+          return "flip_edge: \"\\pre Both faces incident to h are triangles.\"";
+        return "";
+      }
+      case CompositeKind::remove_center_vertex:
+        if (diff::faces_beyond_star(before, op.args[0].as_vertex()) < 2)
+          return "remove_center_vertex: \"\\pre ... There are at least two distinct faces incident to "
+                 "the faces that are incident to target(h,g).\"";
+        return "";
+      case CompositeKind::split_edge:         // no precondition documented
+      case CompositeKind::add_center_vertex:  // "\pre h is not a border halfedge": none here
+        return "";
+      default: return "not a native operator of this adapter";
+    }
+  }
+  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
+                             const RotationSystem& after) override {
+    auto h = [&](Dart d) { return ids_.darts.at(d.value); };
+    std::string route;
+    switch (op.kind) {
+      case CompositeKind::split_face:  // the new edge runs from target(h1) to target(h2)
+        CGAL::Euler::split_face(h(op.args[0].as_corner().dart().rev()),
+                                h(op.args[1].as_corner().dart().rev()), m_);
+        route = "CGAL::Euler::split_face";
+        break;
+      case CompositeKind::join_face:
+        CGAL::Euler::join_face(h(Dart::plus(op.args[0].as_edge())), m_);
+        route = "CGAL::Euler::join_face";
+        break;
+      case CompositeKind::split_edge:
+        CGAL::Euler::split_edge(h(Dart::plus(op.args[0].as_edge())), m_);
+        route = "CGAL::Euler::split_edge";
+        break;
+      case CompositeKind::collapse_edge:  // "removes source(h,g)": h enters origin(d)
+        CGAL::Euler::join_vertex(h(op.args[0].as_dart().rev()), m_);
+        route = "CGAL::Euler::join_vertex";
+        break;
+      case CompositeKind::contract_edge:  // which end survives is CGAL's choice (rebind)
+        CGAL::Euler::collapse_edge(m_.edge(h(op.args[0].as_dart())), m_);
+        route = "CGAL::Euler::collapse_edge";
+        break;
+      case CompositeKind::flip_edge:
+        CGAL::Euler::flip_edge(h(Dart::plus(op.args[0].as_edge())), m_);
+        route = "CGAL::Euler::flip_edge";
+        break;
+      case CompositeKind::add_center_vertex:
+        CGAL::Euler::add_center_vertex(h(op.args[0].as_dart()), m_);
+        route = "CGAL::Euler::add_center_vertex";
+        break;
+      case CompositeKind::remove_center_vertex:  // removes target(h, g)
+        CGAL::Euler::remove_center_vertex(h(before.first_dart(op.args[0].as_vertex()).rev()), m_);
+        route = "CGAL::Euler::remove_center_vertex";
+        break;
+      default: return diff::Applied::outside("not a native operator of this adapter");
+    }
+    ids_.rebind(before, after, Live{m_});
     return diff::Applied::by(route);
   }
 

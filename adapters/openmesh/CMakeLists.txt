@@ -11,9 +11,10 @@ target_link_libraries(topofuzz_openmesh PUBLIC topofuzz::diff PRIVATE OpenMeshCo
 add_library(topofuzz_adapter_openmesh MODULE plugin.cpp)
 target_link_libraries(topofuzz_adapter_openmesh PRIVATE topofuzz::openmesh topofuzz_warnings)
 
-# Standalone reproducers of openmesh bugs found by topofuzz (reports/findings/standalone/): each
-# uses the library alone and exits 1 while the bug is present. The test expects that; when it
-# starts failing, the library was fixed: update reports/findings and diff/src/known_findings.inc.
+# Standalone reproducers of openmesh behaviours found by topofuzz (reports/findings/standalone/: the
+# bugs and the behaviours outside the documented domain that the findings report keeps): each
+# uses the library alone and exits 1 while the behaviour is present. The test expects that; when
+# it starts failing, the library changed: update reports/findings and diff/src/known_findings.inc.
 if(TOPOFUZZ_BUILD_TESTS)
   file(GLOB standalone ${PROJECT_SOURCE_DIR}/reports/findings/standalone/openmesh-*.cpp)
   foreach(src ${standalone})
@@ -22,6 +23,6 @@ if(TOPOFUZZ_BUILD_TESTS)
     target_link_libraries(standalone_${id} PRIVATE OpenMeshCore OpenMeshTools)
     
     add_test(NAME standalone_${id}_still_reproduces COMMAND standalone_${id})
-    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-bug)
+    set_tests_properties(standalone_${id}_still_reproduces PROPERTIES WILL_FAIL TRUE LABELS library-behaviour)
   endforeach()
 endif()

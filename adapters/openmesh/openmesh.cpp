@@ -10,6 +10,7 @@
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
 #include "topofuzz/diff/id_maps.hpp"
+#include "topofuzz/diff/native.hpp"
 
 namespace topofuzz::openmesh {
 
@@ -158,6 +159,27 @@ bool build(PM& m, const diff::HalfEdgeView& raw, std::vector<H>& hs, std::vector
   return true;
 }
 
+/// What IdMaps::rebind asks of the library: the live half-edges and the links between them.
+struct Live {
+  const PM& m;
+  std::vector<H> halfedges() const {
+    std::vector<H> out;
+    for (std::size_t i = 0; i < m.n_halfedges(); ++i)
+      if (live(H(static_cast<int>(i)))) out.push_back(H(static_cast<int>(i)));
+    return out;
+  }
+  H next(H h) const { return m.next_halfedge_handle(h); }
+  H twin(H h) const { return m.opposite_halfedge_handle(h); }
+  V source(H h) const { return m.from_vertex_handle(h); }
+  bool live(H h) const {
+    return h.is_valid() && static_cast<std::size_t>(h.idx()) < m.n_halfedges() &&
+           !m.status(m.edge_handle(h)).deleted();  // as view_of reads it
+  }
+  bool live(V v) const {
+    return v.is_valid() && static_cast<std::size_t>(v.idx()) < m.n_vertices() && !m.status(v).deleted();
+  }
+};
+
 class OpenMeshAdapter final : public diff::Adapter {
  public:
   explicit OpenMeshAdapter(bool workarounds) : workarounds_(workarounds) { request_status(m_); }
@@ -225,6 +247,90 @@ class OpenMeshAdapter final : public diff::Adapter {
       route = "low-level delete (set_next_halfedge_handle, set_face_handle, status)";
     }
     ids_.drop_edge(e);
+    return diff::Applied::by(route);
+  }
+
+  // ---- OpenMesh's own operators (OpenMesh/Core/Mesh/PolyConnectivity.hh) -----------------
+  std::vector<diff::NativeOperator> native_operators() const override {
+    return {{CompositeKind::split_face, "PolyConnectivity::insert_edge"},
+            {CompositeKind::join_face, "PolyConnectivity::remove_edge"},
+            {CompositeKind::split_edge, "PolyConnectivity::split_edge"},
+            {CompositeKind::collapse_edge, "PolyConnectivity::collapse"},
+            {CompositeKind::contract_edge, "PolyConnectivity::collapse"},
+            {CompositeKind::add_center_vertex, "PolyConnectivity::split(FaceHandle, VertexHandle)"},
+            {CompositeKind::triangulate_face, "PolyConnectivity::triangulate(FaceHandle)"}};
+  }
+  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
+                                  const RotationSystem& after) const override {
+    // Faces of three sides or more without parallel edges: what add_face builds and
+    // MeshChecker accepts (a self-loop is a "complex" edge to it).
+    if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
+      return "a polygon mesh (faces of 3 sides or more, no self-loops or parallel edges): the "
+             "result would have " + p;
+    switch (op.kind) {
+      case CompositeKind::join_face:
+        // remove_edge: "\pre is_simple_link(_eh). This ensures that there are no hole faces or
+        // isolated vertices appearing in result of the operation."
+        if (!m_.is_simple_link(m_.edge_handle(ids_.darts.at(2 * op.args[0].as_edge().value))))
+          return "remove_edge: \"\\pre is_simple_link(_eh)\"";
+        return "";
+      case CompositeKind::collapse_edge:
+      case CompositeKind::contract_edge: {
+        // collapse: "A halfedge collapse may lead to topological inconsistencies. Therefore
+        // you should check this using is_collapse_ok()." (which only sets tagged bits)
+        const H h = ids_.darts.at(op.args[0].as_dart().rev().value);
+        if (!const_cast<PM&>(m_).is_collapse_ok(h)) return "collapse: is_collapse_ok() is false";
+        return "";
+      }
+      case CompositeKind::split_face:  // "assumes _prev_heh and _next_heh ... pointed to the
+                                       // same face": the catalog's precondition
+      case CompositeKind::split_edge:
+      case CompositeKind::add_center_vertex:
+      case CompositeKind::triangulate_face: (void)before; return "";
+      default: return "not a native operator of this adapter";
+    }
+  }
+  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
+                             const RotationSystem& after) override {
+    auto h = [&](Dart d) { return ids_.darts.at(d.value); };
+    std::string route;
+    switch (op.kind) {
+      case CompositeKind::split_face: {  // an edge from to(prev) to from(next)
+        const H in1 = h(op.args[0].as_corner().dart().rev()), in2 = h(op.args[1].as_corner().dart().rev());
+        m_.insert_edge(in1, m_.next_halfedge_handle(in2));
+        route = "PolyConnectivity::insert_edge";
+        break;
+      }
+      case CompositeKind::join_face:
+        m_.remove_edge(m_.edge_handle(h(Dart::plus(op.args[0].as_edge()))));
+        route = "PolyConnectivity::remove_edge";
+        break;
+      case CompositeKind::split_edge:
+        m_.split_edge(m_.edge_handle(h(Dart::plus(op.args[0].as_edge()))), m_.add_vertex(PM::Point(0, 0, 0)));
+        route = "PolyConnectivity::split_edge";
+        break;
+      case CompositeKind::collapse_edge:  // "The from vertex is marked as deleted"
+      case CompositeKind::contract_edge:  // … and the 2-gons it makes are collapsed too
+        m_.collapse(h(op.args[0].as_dart().rev()));
+        route = "PolyConnectivity::collapse";
+        break;
+      case CompositeKind::add_center_vertex:
+        m_.split(m_.face_handle(h(op.args[0].as_dart())), m_.add_vertex(PM::Point(0, 0, 0)));
+        route = "PolyConnectivity::split(FaceHandle, VertexHandle)";
+        break;
+      case CompositeKind::triangulate_face: {
+        // The fan's apex is where the face's own half-edge starts: the catalog fans from
+        // origin(d), so the face is first made to name d's half-edge (a representation
+        // choice, not a change of topology).
+        const H hd = h(op.args[0].as_dart());
+        m_.set_halfedge_handle(m_.face_handle(hd), hd);
+        m_.triangulate(m_.face_handle(hd));
+        route = "PolyConnectivity::triangulate(FaceHandle)";
+        break;
+      }
+      default: return diff::Applied::outside("not a native operator of this adapter");
+    }
+    ids_.rebind(before, after, Live{m_});
     return diff::Applied::by(route);
   }
 

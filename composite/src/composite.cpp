@@ -41,6 +41,10 @@ constexpr CompositeSpec kCatalog[] = {
     {CompositeKind::create_pipe, "create_pipe", "d d",
      "§7.1, Fig. 7.1 (CREATEPIPE as a sequence of INSERTEDGE)",
      "a tube of quadrilaterals between two faces of one degree: a handle or a join", false},
+    {CompositeKind::contract_edge, "contract_edge", "d",
+     "§18.1 (EDGE COLLAPSE on a triangulated surface: the two triangles on the edge vanish)",
+     "collapse_edge, then each triangle on the edge (a 2-gon now) merged into its neighbour",
+     false},
 };
 static_assert(std::size(kCatalog) == kCompositeKinds);
 
@@ -157,6 +161,47 @@ Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dar
   }
   r.delete_edge(d.edge());
   if (!TOPOFUZZ_MUTANT(39)) r.delete_vertex(t);
+  return r.take();
+}
+
+/// The darts that survive collapse_edge on the triangles of d's edge and bound the 2-gons it
+/// makes: per triangle, the dart that touches neither t = target(d) nor the edge (for the
+/// face of d it ends at s, for the face of rev(d) it leaves s). Fails unless contract_edge's
+/// preconditions hold.
+std::vector<Dart> contracted_triangles(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+  if (rs.origin(d) == rs.target(d)) fail(op, "the edge is a self-loop (it has one vertex)");
+  if (face_key(rs, d) == face_key(rs, d.rev()))
+    fail(op, "the edge has the same face on both sides");
+  std::vector<Dart> out;
+  std::vector<VertexId> third;
+  for (Dart side : {d, d.rev()}) {
+    if (face_darts(rs, side).size() != 3) continue;
+    const Dart a = rs.phi(side), b = rs.phi(a);
+    const VertexId y = rs.origin(b);
+    if (y == rs.origin(d) || y == rs.target(d))
+      fail(op, "a triangle on the edge has its third corner at an end of the edge");
+    if (!third.empty() && third.front() == y)
+      fail(op, "the two triangles on the edge have the same third vertex");
+    third.push_back(y);
+    out.push_back(side == d ? b : a);
+  }
+  return out;
+}
+
+Script expand_contract_edge(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+  const std::vector<Dart> keep = contracted_triangles(rs, op, d);
+  Script program = expand_collapse_edge(rs, op, d);
+  Recorder r(rs);
+  for (const Op& o : program) {
+    switch (o.kind) {
+      case OpKind::insert_edge: r.insert_edge(o.c1, o.c2); break;
+      case OpKind::delete_edge: r.delete_edge(o.edge); break;
+      case OpKind::delete_vertex: r.delete_vertex(o.vertex); break;
+      case OpKind::create_vertex: r.create_vertex(); break;
+    }
+  }
+  // Each triangle is now a 2-gon (w, phi(w)): its new edge goes, w's edge stays.
+  for (Dart w : keep) r.delete_edge(r.rs().phi(w).edge());
   return r.take();
 }
 
@@ -311,6 +356,7 @@ Script expand(const RotationSystem& rs, const CompositeOp& op) {
       return expand_remove_center_vertex(rs, op, a.as_vertex());
     case CompositeKind::triangulate_face: return expand_triangulate_face(rs, a.as_dart());
     case CompositeKind::create_pipe: return expand_create_pipe(rs, op, a.as_dart(), b.as_dart());
+    case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart());
   }
   fail(op, "unknown composite");
 }
@@ -548,6 +594,26 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         p.made_faces.push_back(
             vertex_cycle({rs.origin(fa[i]).value, rs.origin(fa[(i + 1) % n]).value,
                           rs.origin(fb[n - 1 - i]).value, rs.origin(fb[(n - i) % n]).value}));
+      break;
+    }
+    case CompositeKind::contract_edge: {
+      // collapse_edge's prediction, less the triangles on the edge: each one's 2-gon (s, y)
+      // is merged away with the edge collapse_edge made for it.
+      CompositeOp collapse = op;
+      collapse.kind = CompositeKind::collapse_edge;
+      p = predict(rs, collapse);
+      const Dart d = a.as_dart();
+      for (Dart side : {d, d.rev()}) {
+        const std::vector<Dart> f = face_darts(rs, side);
+        if (f.size() != 3) continue;
+        const VertexCycle two = vertex_cycle({rs.origin(d).value, rs.origin(f[2]).value});
+        if (const auto it = std::find(p.made_faces.begin(), p.made_faces.end(), two);
+            it != p.made_faces.end())
+          p.made_faces.erase(it);
+        --p.de;
+        --p.df;
+        --p.new_edges;
+      }
       break;
     }
   }

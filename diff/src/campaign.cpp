@@ -16,6 +16,7 @@
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
+#include "internal.hpp"
 #include "worker.hpp"
 
 namespace topofuzz::diff {
@@ -24,11 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string hex8(const std::string& s) {
-  std::uint32_t h = 2166136261u;  // FNV-1a
-  for (unsigned char c : s) h = (h ^ c) * 16777619u;
-  return fmt::format("{:08x}", h);
-}
 
 const Event* find_event(const LockstepResult& r, const std::string& library,
                         const std::string& signature) {

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "topofuzz/diff/compare.hpp"
+#include "internal.hpp"
 #include "worker.hpp"
 
 namespace topofuzz::diff {
@@ -265,6 +266,61 @@ std::optional<Mismatch> compare_with(const RotationSystem& rs, const Adapter& ad
   return compare(rs, adapter.view());
 }
 
+}  // namespace
+
+std::vector<Event> check_state(const RotationSystem& rs, const Adapter& adapter,
+                               const Event& base, bool library_verdicts) {
+  std::vector<Event> out;
+  std::optional<Mismatch> mm;
+  std::vector<LibraryVerdict> verdicts;
+  try {
+    set_phase(1);
+    mm = compare_with(rs, adapter);
+    set_phase(2);
+    if (library_verdicts) verdicts = adapter.verdicts();
+  } catch (const std::exception& ex) {
+    Event e = base;
+    e.kind = "exception";
+    e.check = "view";
+    e.expected = "the library's structure can be read";
+    e.actual = ex.what();
+    out.push_back(std::move(e));
+    return out;
+  }
+  if (mm) {
+    if (mm->check == "structure" || mm->check == "corners")
+      for (const LibraryVerdict& v : verdicts)
+        if (v.valid) {
+          Event e = base;
+          e.kind = "validator_accepts_invalid";
+          e.check = v.check;
+          e.expected = "invalid: " + mm->actual;
+          e.actual = "valid";
+          out.push_back(std::move(e));
+        }
+    Event e = base;
+    e.kind = "disagreement";
+    e.check = mm->check;
+    e.rule = mm->rule;
+    e.expected = mm->expected;
+    e.actual = mm->actual;
+    out.push_back(std::move(e));
+    return out;
+  }
+  for (const LibraryVerdict& v : verdicts)
+    if (!v.valid) {
+      Event e = base;
+      e.kind = "validator_rejects_valid";
+      e.check = v.check;
+      e.expected = "valid: the state equals the reference, a valid closed surface";
+      e.actual = v.message.empty() ? std::string("invalid") : v.message;
+      out.push_back(std::move(e));
+    }
+  return out;
+}
+
+namespace {
+
 LockstepResult lockstep(Adapter& adapter, const Source& src, const DiffOptions& o,
                         const Hooks& hooks) {
   LockstepResult r;
@@ -336,54 +392,16 @@ LockstepResult lockstep(Adapter& adapter, const Source& src, const DiffOptions& 
     ++r.stats.operators;
     ++r.stats.routes[done.route];
 
-    std::optional<Mismatch> mm;
-    std::vector<LibraryVerdict> verdicts;
-    try {
-      set_phase(1);
-      mm = compare_with(ref.rotations(), adapter);
-      set_phase(2);
-      if (o.library_verdicts) verdicts = adapter.verdicts();
-    } catch (const std::exception& ex) {
-      base.kind = "exception";
-      base.check = "view";
-      base.expected = "the library's structure can be read";
-      base.actual = ex.what();
-      emit(base);
-      return r;
-    }
-    if (mm) {
-      if (mm->check == "structure" || mm->check == "corners")
-        for (const LibraryVerdict& v : verdicts)
-          if (v.valid) {
-            Event e = base;
-            e.kind = "validator_accepts_invalid";
-            e.check = v.check;
-            e.expected = "invalid: " + mm->actual;
-            e.actual = "valid";
-            emit(e);
-          }
-      Event e = base;
-      e.kind = "disagreement";
-      e.check = mm->check;
-      e.rule = mm->rule;
-      e.expected = mm->expected;
-      e.actual = mm->actual;
-      emit(e);
-      return r;
-    }
-    for (const LibraryVerdict& v : verdicts)
-      if (!v.valid) {
-        Event e = base;
-        e.kind = "validator_rejects_valid";
-        e.check = v.check;
-        e.expected = "valid: the state equals the reference, a valid closed surface";
-        e.actual = v.message.empty() ? std::string("invalid") : v.message;
-        emit(e);
-      }
+    std::vector<Event> found = check_state(ref.rotations(), adapter, base, o.library_verdicts);
+    const bool fatal = !found.empty() && found.back().fatal();
+    for (Event& e : found) emit(std::move(e));
+    if (fatal) return r;
   }
   set_phase(3);
   return r;
 }
+
+}  // namespace
 
 nlohmann::json to_json(const Event& e) {
   return {{"kind", e.kind},           {"check", e.check},  {"rule", e.rule},
@@ -403,6 +421,8 @@ Event event_of(const nlohmann::json& j) {
   return e;
 }
 
+namespace {
+
 /// The operators a source made, given what happened to each statement (a worker's record).
 void rebuild_script(const Source& src, const unsigned char* statuses, std::size_t upto,
                     const DiffOptions& o, LockstepResult& r) {
@@ -421,6 +441,39 @@ void rebuild_script(const Source& src, const unsigned char* statuses, std::size_
     }
   }
 }
+
+}  // namespace
+
+Event death_event(const WorkerExit& w, unsigned timeout_seconds, const std::string& phase) {
+  Event e;
+  e.log = w.log;
+  const SanitizerReport san = sanitizer_report(w.log);
+  const std::string frames = fmt::format("{}", fmt::join(w.frames, " < "));
+  if (w.leaked) {
+    e.kind = "leak";
+    e.check = san.kind.empty() ? "LeakSanitizer: memory leak" : san.kind;
+    e.rule = san.place;
+  } else if (w.signal == SIGALRM) {
+    e.kind = "hang";
+    e.check = fmt::format("no answer within {} s", timeout_seconds);
+  } else {
+    e.kind = "crash";
+    if (!san.kind.empty()) {
+      e.check = san.kind;
+      e.rule = san.place.empty() ? frames : san.place;
+    } else {
+      e.check = w.signal ? std::string(strsignal(w.signal))
+                         : fmt::format("exit status {}", w.exit_status);
+      e.rule = frames;
+    }
+  }
+  e.route = phase;
+  e.expected = "the operator and the comparison complete";
+  e.actual = e.check + (e.rule.empty() ? "" : " at " + e.rule) + " " + phase;
+  return e;
+}
+
+namespace {
 
 LockstepResult isolated(const AdapterFactory& make, const Source& src, const DiffOptions& o) {
   if (!o.isolate) {
@@ -497,34 +550,10 @@ LockstepResult isolated(const AdapterFactory& make, const Source& src, const Dif
   if (finished && w.signal == 0 && w.exit_status == 0) return r;
 
   // The worker died (or leaked) in operator `at` of the applied script.
-  Event e;
   const std::size_t at = r.script.empty() ? 0 : r.script.size() - 1;
+  Event e = death_event(w, o.timeout_seconds, phase_name(phase));
   e.statement = at;
   e.op = r.script.empty() ? std::string("(before the first operator)") : to_string(r.script[at]);
-  e.log = w.log;
-  const SanitizerReport san = sanitizer_report(w.log);
-  const std::string frames = fmt::format("{}", fmt::join(w.frames, " < "));
-  if (w.leaked) {
-    e.kind = "leak";
-    e.check = san.kind.empty() ? "LeakSanitizer: memory leak" : san.kind;
-    e.rule = san.place;
-  } else if (w.signal == SIGALRM) {
-    e.kind = "hang";
-    e.check = fmt::format("no answer within {} s", o.timeout_seconds);
-  } else {
-    e.kind = "crash";
-    if (!san.kind.empty()) {
-      e.check = san.kind;
-      e.rule = san.place.empty() ? frames : san.place;
-    } else {
-      e.check = w.signal ? std::string(strsignal(w.signal))
-                         : fmt::format("exit status {}", w.exit_status);
-      e.rule = frames;
-    }
-  }
-  e.route = phase_name(phase);
-  e.expected = "the operator and the comparison complete";
-  e.actual = e.check + (e.rule.empty() ? "" : " at " + e.rule) + " " + phase_name(phase);
   r.events.push_back(e);
   r.stats.operators = r.script.size();
   return r;

@@ -32,6 +32,7 @@ constexpr std::size_t kMaxLog = 64 * 1024;
 bool engine_frame(const std::string& symbol) {
   return symbol.rfind("topofuzz::diff::", 0) == 0 &&
          (symbol.find("lockstep") != std::string::npos ||
+          symbol.find("check_state") != std::string::npos ||
           symbol.find("run_worker") != std::string::npos);
 }
 

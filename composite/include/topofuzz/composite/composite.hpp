@@ -32,9 +32,10 @@ enum class CompositeKind : std::uint8_t {
   remove_center_vertex,  ///< v: v and its edges removed, the faces around v merged
   triangulate_face,      ///< d: a fan of chords from origin(d) across d's face
   create_pipe,           ///< d1 d2: a tube of quadrilaterals between two faces of one degree
+  contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
 };
 
-inline constexpr std::size_t kCompositeKinds = 9;
+inline constexpr std::size_t kCompositeKinds = 10;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.

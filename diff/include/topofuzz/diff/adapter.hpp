@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "topofuzz/composite/composite.hpp"
 #include "topofuzz/kernel/handles.hpp"
 
 namespace topofuzz {
@@ -136,6 +137,13 @@ struct RawJudgement {
   std::vector<LibraryVerdict> verdicts;
 };
 
+/// A composite operator (composite/composite.hpp) that the library implements with a function
+/// of its own, which the native lockstep (native.hpp) calls instead of the four operators.
+struct NativeOperator {
+  CompositeKind kind;
+  std::string route;  ///< the library's function, e.g. "CGAL::Euler::split_edge"
+};
+
 /// One mesh library under test.
 class Adapter {
  public:
@@ -178,6 +186,32 @@ class Adapter {
       if (v.check == check) return v;
     return std::nullopt;
   }
+  // ---- the library's own composite operators (docs/adapter-contract.md, "Native operators")
+  /// The composite operators this adapter drives with the library's own functions.
+  [[nodiscard]] virtual std::vector<NativeOperator> native_operators() const { return {}; }
+  /// Whether `op`, whose reference preconditions hold on `before` and which takes the
+  /// reference to `after`, is inside the library's documented domain: its function's
+  /// preconditions on `before`, and the kind of mesh the library holds for `after` (no
+  /// parallel edges in a CGAL HalfedgeGraph, say). "" when it is, else the documented rule it
+  /// breaks (the adapter quotes the documentation). apply_native() is called only inside.
+  [[nodiscard]] virtual std::string native_precondition(const RotationSystem& before,
+                                                        const CompositeOp& op,
+                                                        const RotationSystem& after) const {
+    (void)before;
+    (void)op;
+    (void)after;
+    return "not a native operator of this adapter";
+  }
+  /// Applies `op` with the library's own function. `before` and `after` are the reference
+  /// around it; the adapter then maps the ids the operator made and renamed (IdMaps::rebind).
+  virtual Applied apply_native(const CompositeOp& op, const RotationSystem& before,
+                               const RotationSystem& after) {
+    (void)op;
+    (void)before;
+    (void)after;
+    return Applied::outside("not a native operator of this adapter");
+  }
+
   /// Makes the library hold `raw` (which may be corrupt) and runs its checkers. May crash or
   /// hang on a corrupt structure: the engine calls it in a forked worker.
   [[nodiscard]] virtual RawJudgement judge(const HalfEdgeView& raw) const {

@@ -158,6 +158,13 @@ LockstepResult run_lockstep_choices_isolated(const AdapterFactory& make,
                                              const std::vector<gen::Choice>& choices,
                                              const DiffOptions& o);
 
+/// After an operator: compares `adapter` with the reference `rs` and runs the library's own
+/// checkers (with `library_verdicts`). The events of that state, each a copy of `base` (the
+/// operator, its statement and route) with its kind and details: validator_rejects_valid ones,
+/// or validator_accepts_invalid ones followed by the fatal disagreement (or exception) last.
+std::vector<Event> check_state(const RotationSystem& rs, const Adapter& adapter,
+                               const Event& base, bool library_verdicts);
+
 /// Shapes of the final reference state worth naming in a finding ("self-loop", "2-gon",
 /// "point-sphere", "vertex of degree 1", "edge with one face on both sides", "genus 1", …).
 std::vector<std::string> shapes_of(const RotationSystem& rs);

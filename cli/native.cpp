@@ -1,0 +1,177 @@
+// `topofuzz native`: the libraries' own composite operators against the catalog's programs
+// (diff/native.hpp, docs/native-operators.md).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "adapters.hpp"
+#include "commands.hpp"
+#include "topofuzz/diff/native.hpp"
+#include "topofuzz/formats/format_error.hpp"
+#include "topofuzz/formats/ops.hpp"
+#include "topofuzz/formats/output.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
+#include "validators.hpp"
+
+namespace topofuzz::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct NativeCommand {
+  diff::NativeOptions options;
+  std::vector<std::string> against = {"all"};
+  std::uint64_t sequences = 0;
+  double seconds = 0;
+  std::string out = "build/reports/native";
+  std::vector<std::string> replay;
+  bool no_isolate = false, no_verdicts = false;
+};
+
+void print_event(const std::string& where, const diff::Event& e) {
+  std::cout << fmt::format("{}: {} {} {} at step {} `{}` (route {})\n  expected: {}\n  actual:   {}\n",
+                           where, e.kind, e.check, e.rule, e.statement + 1, e.op, e.route,
+                           e.expected, e.actual);
+}
+
+int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
+  int status = 0;
+  for (const std::string& file : c.replay) {
+    Script start;
+    std::vector<CompositeOp> steps;
+    try {
+      const OpsProgram program = read_ops_file(file);
+      diff::split_native_program(program, file, start, steps);
+      // The program must run on the reference: an operator it rejects or a composite whose
+      // precondition fails is an input error naming its line, never a finding.
+      std::vector<int> lines;
+      for (const OpsStatement& s : program.statements)
+        if (s.is_op() || s.is_composite) lines.push_back(s.line);
+      LinearMesh ref;
+      std::size_t at = 0;
+      try {
+        for (; at < start.size(); ++at) apply_op(ref, start[at]);
+        for (const CompositeOp& op : steps) {
+          apply_composite(ref, op);
+          ++at;
+        }
+      } catch (const TopologyError& e) {
+        throw FormatError(file, at < lines.size() ? lines[at] : 0, e.what());
+      }
+    } catch (const FormatError& e) {
+      std::cerr << "native: " << e.what() << "\n";
+      return 2;
+    }
+    for (const auto& [name, make] : chosen) {
+      const diff::NativeRun r = diff::replay_native_isolated(make, start, steps, c.options);
+      const std::string where = file + " on " + name;
+      for (const diff::Event& e : r.events) print_event(where, e);
+      if (r.fatal()) {
+        status = 1;
+      } else if (!r.stopped.empty()) {  // outside the library's documented domain
+        std::cerr << fmt::format("native: {}: not replayed on {} past {}\n", file, name, r.stopped);
+        return 2;
+      } else {
+        std::cout << fmt::format("{}: {} native steps applied, every state agrees\n", where,
+                                 r.steps.size());
+      }
+    }
+  }
+  return status;
+}
+
+int run_native(NativeCommand& c) {
+  const NamedAdapters all = adapter_registry(false);
+  if (all.empty()) {
+    std::cerr << "native: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
+    return 2;
+  }
+  NamedAdapters chosen;
+  if (!choose_adapters(all, c.against, "native", chosen)) return 2;
+  c.options.isolate = !c.no_isolate;
+  c.options.library_verdicts = !c.no_verdicts;
+  if (!c.replay.empty()) return replay_files(c, chosen);
+  if (c.sequences == 0 && c.seconds == 0) c.seconds = 10;
+  try {
+    check_output_dir(c.out);  // a file, or a folder that cannot be made, is refused now
+  } catch (const std::exception& e) {
+    std::cerr << "native: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<diff::NativeCampaign> runs;
+  for (const auto& [name, make] : chosen) {
+    runs.push_back(diff::run_native_campaign(make, c.options, c.sequences, c.seconds));
+    const diff::NativeCampaign& r = runs.back();
+    std::uint64_t applied = 0;
+    for (const auto& [op, s] : r.stats) applied += s.applied;
+    std::cout << fmt::format("{}: {} sequences, {} native operators applied in {:.1f} s, {} findings\n",
+                             name, r.sequences, applied, r.seconds, r.findings.size());
+    for (const auto& [op, s] : r.stats)
+      std::cout << fmt::format("  {:22} {:>7} applied {:>7} outside the library's domain  ({})\n",
+                               op, s.applied, s.outside_library, s.route);
+  }
+  std::size_t findings = 0;
+  try {
+    prepare_output_dir(c.out);
+    for (diff::NativeCampaign& r : runs)
+      for (diff::Finding& f : r.findings) {
+        f.reproducer = f.id + ".ops";
+        write_file_atomically((fs::path(c.out) / f.reproducer).string(), f.ops);
+        ++findings;
+      }
+    write_file_atomically((fs::path(c.out) / "native.md").string(),
+                          diff::native_report_md(runs, c.options));
+  } catch (const std::exception& e) {
+    std::cerr << "native: " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << fmt::format("wrote {}/native.md and {} reproducers\n", c.out, findings);
+  for (const diff::NativeCampaign& r : runs)
+    for (const diff::Finding& f : r.findings)
+      std::cout << fmt::format("  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {} --replay {}/{}\n",
+                               f.id, f.classification, f.event.kind, f.event.check, f.event.op,
+                               f.library, c.out, f.reproducer);
+  return findings ? 1 : 0;
+}
+
+}  // namespace
+
+void add_native(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<NativeCommand>();
+  auto* cmd = app.add_subcommand(
+      "native",
+      "The libraries' own composite operators (CGAL::Euler, OpenMesh's PolyConnectivity) "
+      "against the catalog's minimal-operator programs, inside each library's documented domain");
+  cmd->add_option("-a,--against", o->against, "adapters: cgal, openmesh or all")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("-s,--seed", o->options.seed, "seed (the campaign is deterministic for a seed)")
+      ->capture_default_str()
+      ->check(whole_number());
+  cmd->add_option("-t,--seconds", o->seconds,
+                  "time budget per adapter in seconds (default 10 when no budget is given)")
+      ->check(positive());
+  cmd->add_option("-n,--sequences", o->sequences, "sequences per adapter")
+      ->check(whole_number_in(1, 1ull << 40));
+  cmd->add_option("--steps", o->options.steps, "composite operators per sequence")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 1 << 16));
+  cmd->add_option("--timeout", o->options.timeout_seconds, "seconds before a worker counts as hung")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 86400));
+  cmd->add_option("-o,--out", o->out, "folder for native.md and the reproducers")
+      ->capture_default_str();
+  cmd->add_option("--replay", o->replay,
+                  "replay .ops v2 programs (a start of minimal operators, then composite "
+                  "statements) natively instead of a campaign")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--no-isolate", o->no_isolate, "run in-process instead of in forked workers");
+  cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
+  cmd->footer("Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "
+              "or input error.");
+  cmd->callback([o, &exit_code] { exit_code = run_native(*o); });
+}
+
+}  // namespace topofuzz::cli

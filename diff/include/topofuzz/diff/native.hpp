@@ -1,0 +1,118 @@
+// The native lockstep: the libraries' own composite operators (CGAL::Euler::split_edge,
+// OpenMesh's collapse, …) against the catalog's minimal-operator programs. A sequence starts
+// from a closed polygon mesh that the adapter loads, then draws composite instances among the
+// adapter's native operators; each instance whose reference preconditions hold and which the
+// adapter says is inside the library's documented domain is applied to the reference as its
+// program (with the composite oracle) and to the library by its own function, and the two are
+// compared as in the lockstep (up to a renaming of what the operator touched, IdMaps::rebind).
+// Anything that goes wrong inside the documented domain is a finding.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "topofuzz/diff/adapter.hpp"
+#include "topofuzz/diff/campaign.hpp"
+#include "topofuzz/diff/engine.hpp"
+#include "topofuzz/formats/ops.hpp"
+
+namespace topofuzz::diff {
+
+struct NativeOptions {
+  std::uint64_t seed = 1;
+  unsigned steps = 16;           ///< composite operators applied per sequence
+  unsigned draws_per_step = 24;  ///< draws for one step until one is inside both domains
+  bool library_verdicts = true;  ///< run the library's own checkers after every step
+  bool isolate = true;           ///< run each sequence in a forked worker
+  unsigned timeout_seconds = 20;
+};
+
+/// What happened to the draws of one native operator.
+struct NativeOperatorStats {
+  std::string route;                ///< the library function
+  std::uint64_t applied = 0;        ///< applied by the library and compared
+  std::uint64_t outside_reference = 0;  ///< the catalog's own precondition fails
+  std::uint64_t outside_library = 0;    ///< outside the library's documented domain
+  std::uint64_t declined = 0;           ///< the adapter declined it after all
+  std::uint64_t failures = 0;           ///< applied, and a fatal event followed
+  std::map<std::string, std::uint64_t> outside_reasons;  ///< the documented rule, by count
+  void add(const NativeOperatorStats& o);
+};
+
+// ---- for adapters' native_precondition ------------------------------------------------
+/// What makes `rs` something other than a polygon mesh of simple faces without parallel
+/// edges (CGAL's HalfedgeGraph "does not allow parallel edges", polygon meshes and OpenMesh's
+/// faces have at least three sides, and a face is a simple polygon: no vertex twice on it, so
+/// no edge with one face on both sides): "a self-loop (edge 3)", "parallel edges 2 and 5", "a
+/// face of 2 sides (through 4+)", "a face that is not a simple polygon …"; "" when none.
+std::string polygon_mesh_problem(const RotationSystem& rs);
+/// The number of darts on the face of `d`.
+std::size_t face_degree(const RotationSystem& rs, Dart d);
+/// How many distinct faces outside the faces around `v` share an edge with one of them.
+std::size_t faces_beyond_star(const RotationSystem& rs, VertexId v);
+
+/// A closed polygon mesh a sequence starts from: inside CGAL's and OpenMesh's documented
+/// domains (no self-loops, no parallel edges, every face at least a triangle).
+struct StartMesh {
+  std::string name;
+  Index vertices = 0;
+  std::vector<std::vector<Index>> faces;
+};
+const std::vector<StartMesh>& native_start_meshes();
+
+struct NativeRun {
+  Script start;                    ///< the start mesh's program
+  std::string start_name;          ///< which start mesh (empty for a replayed program)
+  std::vector<CompositeOp> steps;  ///< the composite operators applied, in order
+  std::vector<Event> events;       ///< non-fatal ones first, at most one fatal event, last
+  std::map<std::string, NativeOperatorStats> stats;  ///< by composite name
+  std::string stopped;  ///< a replay that stopped early: why (a step outside a domain)
+  [[nodiscard]] const Event* fatal() const {
+    return !events.empty() && events.back().fatal() ? &events.back() : nullptr;
+  }
+};
+
+/// Sequence `index` of the campaign seeded by o.seed: a start mesh, then up to o.steps
+/// composite instances drawn among the adapter's native operators.
+NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o);
+/// A given program: the start, then each step as written; a step outside a domain (or whose
+/// operands are gone) ends the run, and `stopped` says why.
+NativeRun replay_native(Adapter& adapter, const Script& start,
+                        const std::vector<CompositeOp>& steps, const NativeOptions& o);
+/// The same two in a forked worker (with o.isolate): a crash, an abort, a sanitizer report or
+/// a timeout becomes the fatal event of the step it happened in.
+NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
+                                       const NativeOptions& o);
+NativeRun replay_native_isolated(const AdapterFactory& make, const Script& start,
+                                 const std::vector<CompositeOp>& steps, const NativeOptions& o);
+
+/// The .ops version 2 program of a run: the start's minimal operators, then one composite
+/// statement per step.
+std::string native_ops(const Script& start, const std::vector<CompositeOp>& steps);
+/// Reads such a program back: the minimal operators before the first composite statement are
+/// the start, the composite statements after it the steps. Throws FormatError (naming `file`
+/// and the line) on a minimal operator after a composite, or on a hole statement.
+void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
+                          std::vector<CompositeOp>& steps);
+
+/// A native campaign on one adapter.
+struct NativeCampaign {
+  std::string adapter, version;
+  std::uint64_t sequences = 0;
+  double seconds = 0;
+  std::map<std::string, NativeOperatorStats> stats;
+  std::vector<Finding> findings;  ///< each with a shrunk .ops v2 reproducer (Finding::ops)
+};
+/// Runs sequences 0, 1, … until `sequences` (0: no limit) or `max_seconds` (0: no limit).
+/// A fatal event with a new signature is shrunk (steps removed while it still happens) and
+/// classified with `policy` and the built-in table.
+NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& o,
+                                   std::uint64_t sequences, double max_seconds,
+                                   const std::vector<FindingRule>& policy = {});
+/// The report: per adapter and native operator, what was applied, what fell outside the
+/// library's documented domain and why, and the findings with their reproducers.
+std::string native_report_md(const std::vector<NativeCampaign>& runs, const NativeOptions& o);
+
+}  // namespace topofuzz::diff

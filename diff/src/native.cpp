@@ -1,0 +1,598 @@
+#include "topofuzz/diff/native.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "internal.hpp"
+#include "topofuzz/formats/format_error.hpp"
+#include "topofuzz/kernel/builders.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
+#include "worker.hpp"
+
+namespace topofuzz::diff {
+
+void NativeOperatorStats::add(const NativeOperatorStats& o) {
+  if (route.empty()) route = o.route;
+  applied += o.applied;
+  outside_reference += o.outside_reference;
+  outside_library += o.outside_library;
+  declined += o.declined;
+  failures += o.failures;
+  for (const auto& [why, n] : o.outside_reasons) outside_reasons[why] += n;
+}
+
+namespace {
+
+/// Per dart id: the id of its face (the smallest dart id on it), kNoIndex for dead darts.
+std::vector<Index> face_labels(const RotationSystem& rs) {
+  std::vector<Index> label(rs.dart_id_bound(), kNoIndex);
+  for (Index d = 0; d < rs.dart_id_bound(); ++d) {
+    if (!rs.has_dart(Dart{d}) || label[d] != kNoIndex) continue;
+    Dart x{d};
+    do {
+      label[x.value] = d;
+      x = rs.phi(x);
+    } while (x != Dart{d});
+  }
+  return label;
+}
+
+}  // namespace
+
+std::string polygon_mesh_problem(const RotationSystem& rs) {
+  std::map<std::pair<Index, Index>, Index> between;
+  for (Index e = 0; e < rs.edge_id_bound(); ++e) {
+    if (!rs.has_edge(EdgeId{e})) continue;
+    const Index a = rs.origin(Dart::plus(EdgeId{e})).value,
+                b = rs.origin(Dart::minus(EdgeId{e})).value;
+    if (a == b) return fmt::format("a self-loop (edge {})", e);
+    const auto [it, fresh] = between.emplace(std::minmax(a, b), e);
+    if (!fresh) return fmt::format("parallel edges {} and {}", it->second, e);
+  }
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && face_degree(rs, Dart{d}) < 3)
+      return fmt::format("a face of {} sides (through {})", face_degree(rs, Dart{d}),
+                         to_string(Dart{d}));
+  const std::vector<Index> label = face_labels(rs);
+  std::set<std::pair<Index, Index>> face_vertex;
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && !face_vertex.emplace(label[d], rs.origin(Dart{d}).value).second)
+      return fmt::format("a face that is not a simple polygon: it passes v{} twice (through {})",
+                         rs.origin(Dart{d}).value, to_string(Dart{label[d]}));
+  return "";
+}
+
+std::size_t face_degree(const RotationSystem& rs, Dart d) {
+  std::size_t n = 0;
+  Dart x = d;
+  do {
+    ++n;
+    x = rs.phi(x);
+  } while (x != d && n <= rs.dart_id_bound());
+  return n;
+}
+
+std::size_t faces_beyond_star(const RotationSystem& rs, VertexId v) {
+  const std::vector<Index> label = face_labels(rs);
+  std::set<Index> star, beyond;
+  const Dart first = rs.first_dart(v);
+  if (!first.valid()) return 0;
+  Dart x = first;
+  do {
+    star.insert(label[x.value]);
+    x = rs.next(x);
+  } while (x != first);
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && star.count(label[d]) && !star.count(label[d ^ 1u]))
+      beyond.insert(label[d ^ 1u]);
+  return beyond.size();
+}
+
+namespace {
+
+std::vector<std::vector<Index>> quad_torus(Index n, bool triangulate) {
+  std::vector<std::vector<Index>> faces;
+  auto v = [n](Index i, Index j) { return (i % n) * n + (j % n); };
+  for (Index i = 0; i < n; ++i)
+    for (Index j = 0; j < n; ++j) {
+      const Index a = v(i, j), b = v(i + 1, j), c = v(i + 1, j + 1), d = v(i, j + 1);
+      if (triangulate) {
+        faces.push_back({a, b, c});
+        faces.push_back({a, c, d});
+      } else {
+        faces.push_back({a, b, c, d});
+      }
+    }
+  return faces;
+}
+
+}  // namespace
+
+const std::vector<StartMesh>& native_start_meshes() {
+  static const std::vector<StartMesh> meshes = {
+      {"tetrahedron", 4, {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}},
+      {"cube",
+       8,
+       {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
+      {"octahedron",
+       6,
+       {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {5, 2, 1}, {5, 3, 2}, {5, 4, 3}, {5, 1, 4}}},
+      {"triangular prism", 6, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}},
+      {"3x3 quadrilateral torus", 9, quad_torus(3, false)},
+      {"3x3 triangulated torus", 9, quad_torus(3, true)},
+  };
+  return meshes;
+}
+
+namespace {
+
+using Rng = std::mt19937_64;
+
+Index pick(Rng& rng, std::size_t n) {
+  return static_cast<Index>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
+}
+
+/// An instance of `kind` with operands drawn from the live elements of `rs` (both corners of
+/// a split_face on one face). nullopt when `rs` has nothing to draw from.
+std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, CompositeKind kind) {
+  std::vector<Dart> darts;
+  std::vector<VertexId> vertices;
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d})) darts.push_back(Dart{d});
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (rs.has_vertex(VertexId{v})) vertices.push_back(VertexId{v});
+  CompositeOp op;
+  op.kind = kind;
+  const CompositeSpec& spec = spec_of(kind);
+  if (kind == CompositeKind::split_face) {
+    if (darts.empty()) return std::nullopt;
+    // The corner after x lies on the face of rev(x): two corners on the face of f.
+    const Dart f = darts[pick(rng, darts.size())];
+    Dart g = f;
+    for (Index k = 1 + pick(rng, 6); k > 0; --k) g = rs.phi(g);
+    op.args[0] = Operand::corner(Corner::after(f.rev()));
+    op.args[1] = Operand::corner(Corner::after(g.rev()));
+    return op;
+  }
+  for (std::size_t i = 0; i < spec.arity(); ++i) {
+    switch (spec.operand(i)) {
+      case OperandKind::edge:
+        if (darts.empty()) return std::nullopt;
+        op.args[i] = Operand::edge(darts[pick(rng, darts.size())].edge());
+        break;
+      case OperandKind::dart:
+      case OperandKind::corner:
+        if (darts.empty()) return std::nullopt;
+        op.args[i] = Operand::dart(darts[pick(rng, darts.size())]);
+        break;
+      case OperandKind::vertex:
+        if (vertices.empty()) return std::nullopt;
+        op.args[i] = Operand::vertex(vertices[pick(rng, vertices.size())]);
+        break;
+    }
+  }
+  return op;
+}
+
+Script start_script(const StartMesh& m) {
+  return script_from_rotations(rotations_from_polygons(m.vertices, m.faces));
+}
+
+/// Where a run's steps come from: drawn from a seed, or given.
+struct StepSource {
+  Rng* rng = nullptr;
+  const std::vector<CompositeOp>* given = nullptr;
+};
+
+/// Told each step before the library applies it, and again (declined true) if it declines it.
+using StepHook = std::function<void(const CompositeOp&, bool declined)>;
+
+NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
+                          const NativeOptions& o, const StepHook& before_step) {
+  NativeRun r;
+  r.start = std::move(start);
+  const std::vector<NativeOperator> natives = adapter.native_operators();
+  std::map<CompositeKind, std::string> route_of;
+  for (const NativeOperator& n : natives) route_of[n.kind] = n.route;
+  LinearMesh ref;
+  apply_script(ref, r.start);
+  adapter.clear();
+  std::set<std::string> seen;
+  const std::string lib = adapter.name();
+  auto emit_all = [&](std::vector<Event> found) {
+    for (Event& e : found)
+      if (seen.insert(e.signature(lib)).second || e.fatal()) r.events.push_back(std::move(e));
+    return r.fatal() != nullptr;
+  };
+  Event base;
+  base.op = "(the start mesh)";
+  base.route = "load";
+  try {
+    adapter.load(ref.rotations());
+  } catch (const std::exception& ex) {
+    base.kind = "exception";
+    base.check = "load";
+    base.expected = "the library holds the start mesh";
+    base.actual = ex.what();
+    r.events.push_back(base);
+    return r;
+  }
+  if (emit_all(check_state(ref.rotations(), adapter, base, o.library_verdicts))) return r;
+  if (natives.empty() && !src.given) return r;
+  const std::size_t steps = src.given ? src.given->size() : o.steps;
+  for (std::size_t step = 0; step < steps; ++step) {
+    const RotationSystem& rs = ref.rotations();
+    std::optional<CompositeOp> chosen;
+    LinearMesh next;
+    for (unsigned attempt = 0; attempt < (src.given ? 1u : o.draws_per_step); ++attempt) {
+      std::optional<CompositeOp> op =
+          src.given ? std::optional<CompositeOp>((*src.given)[step])
+                    : draw(*src.rng, rs, natives[pick(*src.rng, natives.size())].kind);
+      if (!op) break;
+      NativeOperatorStats& st = r.stats[std::string(spec_of(op->kind).name)];
+      if (st.route.empty()) st.route = route_of.count(op->kind) ? route_of[op->kind] : "";
+      next = ref;
+      try {
+        apply_composite(next, *op);
+      } catch (const TopologyError& e) {
+        ++st.outside_reference;
+        if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), e.what());
+        continue;
+      } catch (const OracleFailure& e) {  // the catalog's own program is wrong
+        Event ev;
+        ev.kind = "reference_failure";
+        ev.check = e.violation().oracle;
+        ev.rule = e.violation().rule;
+        ev.statement = r.steps.size();
+        ev.op = to_string(*op);
+        ev.route = "the catalog's program";
+        ev.expected = "the program does what the composite predicts";
+        ev.actual = e.what();
+        r.events.push_back(ev);
+        return r;
+      }
+      const std::string why = adapter.native_precondition(rs, *op, next.rotations());
+      if (!why.empty()) {
+        ++st.outside_library;
+        ++st.outside_reasons[why];
+        if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), why);
+        continue;
+      }
+      chosen = op;
+      break;
+    }
+    if (!chosen) {
+      if (src.given) return r;
+      continue;
+    }
+    NativeOperatorStats& st = r.stats[std::string(spec_of(chosen->kind).name)];
+    if (before_step) before_step(*chosen, false);
+    Event at;
+    at.statement = r.steps.size();
+    at.op = to_string(*chosen);
+    at.route = st.route;
+    Applied done;
+    try {
+      done = adapter.apply_native(*chosen, rs, next.rotations());
+    } catch (const std::exception& ex) {
+      r.steps.push_back(*chosen);
+      ++st.applied;
+      ++st.failures;
+      at.kind = "exception";
+      at.check = "operator";
+      at.expected = "the operator completes";
+      at.actual = ex.what();
+      r.events.push_back(at);
+      return r;
+    }
+    if (!done.done) {
+      ++st.declined;
+      if (before_step) before_step(*chosen, true);
+      if (src.given) {
+        r.stopped = fmt::format("step {} ({}): declined: {}", step + 1, at.op, done.reason);
+        return r;
+      }
+      continue;
+    }
+    at.route = done.route;
+    ref = std::move(next);
+    r.steps.push_back(*chosen);
+    ++st.applied;
+    if (emit_all(check_state(ref.rotations(), adapter, at, o.library_verdicts))) {
+      ++st.failures;
+      return r;
+    }
+  }
+  return r;
+}
+
+nlohmann::json stats_json(const std::map<std::string, NativeOperatorStats>& stats) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, s] : stats)
+    j[name] = {{"route", s.route},
+               {"applied", s.applied},
+               {"outside_reference", s.outside_reference},
+               {"outside_library", s.outside_library},
+               {"declined", s.declined},
+               {"failures", s.failures},
+               {"outside_reasons", s.outside_reasons}};
+  return j;
+}
+
+std::map<std::string, NativeOperatorStats> stats_of(const nlohmann::json& j) {
+  std::map<std::string, NativeOperatorStats> out;
+  for (const auto& [name, s] : j.items()) {
+    NativeOperatorStats& x = out[name];
+    x.route = s.at("route");
+    x.applied = s.at("applied");
+    x.outside_reference = s.at("outside_reference");
+    x.outside_library = s.at("outside_library");
+    x.declined = s.at("declined");
+    x.failures = s.at("failures");
+    x.outside_reasons = s.at("outside_reasons").get<std::map<std::string, std::uint64_t>>();
+  }
+  return out;
+}
+
+CompositeOp parse_step(const std::string& text) {
+  const OpsProgram p = parse_ops("topofuzz-ops 2\n" + text + "\n", "(worker)");
+  if (p.statements.size() != 1 || !p.statements[0].is_composite)
+    throw std::logic_error("the worker reported a step that is not a composite: " + text);
+  return p.statements[0].composite;
+}
+
+/// `work(adapter, hook)` in a forked worker (or in-process without o.isolate).
+NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Script& start,
+                   const std::function<NativeRun(Adapter&, const StepHook&)>& work) {
+  if (!o.isolate) {
+    std::unique_ptr<Adapter> a = make();
+    return work(*a, {});
+  }
+  const WorkerExit w = run_worker(
+      [&](int fd) {
+        std::unique_ptr<Adapter> a = make();
+        const NativeRun r = work(*a, [&](const CompositeOp& op, bool declined) {
+          write_all(fd, nlohmann::json{{declined ? "declined" : "step", to_string(op)}}.dump() + "\n");
+        });
+        nlohmann::json events = nlohmann::json::array();
+        for (const Event& e : r.events) events.push_back(to_json(e));
+        write_all(fd, nlohmann::json{{"done", true},
+                                     {"start_name", r.start_name},
+                                     {"events", events},
+                                     {"stats", stats_json(r.stats)},
+                                     {"stopped", r.stopped},
+                                     {"applied", r.steps.size()}}
+                              .dump() +
+                          "\n");
+      },
+      o.timeout_seconds);
+  NativeRun r;
+  r.start = start;
+  std::vector<CompositeOp> reached;
+  bool finished = false;
+  std::size_t applied = 0;
+  std::size_t from = 0;
+  while (from < w.output.size()) {
+    std::size_t to = w.output.find('\n', from);
+    if (to == std::string::npos) break;  // a line cut short by the worker's death
+    const nlohmann::json j = nlohmann::json::parse(w.output.substr(from, to - from));
+    from = to + 1;
+    if (j.contains("step")) {
+      reached.push_back(parse_step(j.at("step")));
+    } else if (j.contains("declined")) {
+      if (!reached.empty()) reached.pop_back();
+    } else if (j.contains("done")) {
+      r.start_name = j.at("start_name");
+      for (const auto& e : j.at("events")) r.events.push_back(event_of(e));
+      r.stats = stats_of(j.at("stats"));
+      r.stopped = j.at("stopped");
+      applied = j.at("applied");
+      finished = true;
+    }
+  }
+  if (finished && w.signal == 0 && w.exit_status == 0 && applied == reached.size()) {
+    r.steps = std::move(reached);
+    return r;
+  }
+  r.steps = std::move(reached);
+  Event e = death_event(w, o.timeout_seconds, "in the step or its comparison");
+  e.statement = r.steps.empty() ? 0 : r.steps.size() - 1;
+  e.op = r.steps.empty() ? std::string("(the start mesh)") : to_string(r.steps.back());
+  r.events.push_back(std::move(e));
+  return r;
+}
+
+
+}  // namespace
+
+NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
+  Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
+  const auto& meshes = native_start_meshes();
+  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  StepSource src;
+  src.rng = &rng;
+  NativeRun r = native_lockstep(adapter, start_script(m), src, o, {});
+  r.start_name = m.name;
+  return r;
+}
+
+NativeRun replay_native(Adapter& adapter, const Script& start,
+                        const std::vector<CompositeOp>& steps, const NativeOptions& o) {
+  StepSource src;
+  src.given = &steps;
+  return native_lockstep(adapter, start, src, o, {});
+}
+
+NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
+                                       const NativeOptions& o) {
+  Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
+  const auto& meshes = native_start_meshes();
+  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  NativeRun r = isolated(make, o, start_script(m), [&](Adapter& a, const StepHook& hook) {
+    Rng inner(o.seed * 0x9E3779B97F4A7C15ull + index);
+    (void)pick(inner, meshes.size());
+    StepSource src;
+    src.rng = &inner;
+    NativeRun x = native_lockstep(a, start_script(m), src, o, hook);
+    x.start_name = m.name;
+    return x;
+  });
+  r.start_name = m.name;
+  return r;
+}
+
+NativeRun replay_native_isolated(const AdapterFactory& make, const Script& start,
+                                 const std::vector<CompositeOp>& steps, const NativeOptions& o) {
+  return isolated(make, o, start, [&](Adapter& a, const StepHook& hook) {
+    StepSource src;
+    src.given = &steps;
+    return native_lockstep(a, start, src, o, hook);
+  });
+}
+
+std::string native_ops(const Script& start, const std::vector<CompositeOp>& steps) {
+  OpsProgram p;
+  p.version = 2;
+  for (const Op& op : start) {
+    OpsStatement s;
+    s.op = op;
+    p.statements.push_back(s);
+  }
+  for (const CompositeOp& c : steps) {
+    OpsStatement s;
+    s.is_composite = true;
+    s.composite = c;
+    p.statements.push_back(s);
+  }
+  return write_ops(p);
+}
+
+void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
+                          std::vector<CompositeOp>& steps) {
+  start.clear();
+  steps.clear();
+  for (const OpsStatement& s : p.statements) {
+    if (s.is_expectation) continue;
+    if (s.hole != HoleStatement::none)
+      throw FormatError(file, s.line, "a native program has no hole statements (H, U)");
+    if (s.is_composite) {
+      steps.push_back(s.composite);
+    } else if (!steps.empty()) {
+      throw FormatError(file, s.line,
+                        "a native program's minimal operators (its start mesh) come before its "
+                        "first composite statement");
+    } else {
+      start.push_back(s.op);
+    }
+  }
+}
+
+NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& o,
+                                   std::uint64_t sequences, double max_seconds,
+                                   const std::vector<FindingRule>& policy) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  NativeCampaign c;
+  {
+    std::unique_ptr<Adapter> a = make();
+    c.adapter = a->name();
+    c.version = a->version();
+  }
+  std::set<std::string> signatures;
+  for (std::uint64_t seq = 0; sequences == 0 || seq < sequences; ++seq) {
+    if (max_seconds > 0 && elapsed() >= max_seconds) break;
+    const NativeRun r = run_native_sequence_isolated(make, seq, o);
+    ++c.sequences;
+    for (const auto& [name, s] : r.stats) c.stats[name].add(s);
+    const Event* fatal = r.fatal();
+    if (!fatal) continue;
+    const std::string sig = fatal->signature(c.adapter);
+    if (!signatures.insert(sig).second) continue;
+    // Shrink: drop the steps after the failing one, then each earlier step while the same
+    // signature still comes out.
+    const auto shrink_start = Clock::now();
+    std::vector<CompositeOp> steps(r.steps.begin(),
+                                   r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1));
+    Event event = *fatal;
+    auto fails = [&](const std::vector<CompositeOp>& candidate) -> std::optional<Event> {
+      const NativeRun x = replay_native_isolated(make, r.start, candidate, o);
+      if (const Event* e = x.fatal(); e && e->signature(c.adapter) == sig) return *e;
+      return std::nullopt;
+    };
+    for (std::size_t i = steps.size(); i-- > 0;) {
+      if (steps.size() <= 1) break;
+      std::vector<CompositeOp> candidate = steps;
+      candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
+      if (auto e = fails(candidate)) {
+        steps = std::move(candidate);
+        event = *e;
+      }
+    }
+    Finding f;
+    f.signature = sig;
+    f.library = c.adapter;
+    f.version = c.version;
+    f.event = event;
+    f.id = fmt::format("{}-native-{}-{}", f.library, f.event.kind, hex8(sig));
+    f.sequence = seq;
+    f.original_statements = r.start.size() + r.steps.size();
+    f.statements = r.start.size() + steps.size();
+    f.seconds_to_find = elapsed();
+    f.sequences_to_find = c.sequences;
+    f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - shrink_start).count();
+    f.ops = fmt::format("# {}: {} {} {}\n# start: {}, then {} native steps\n", f.id, f.event.kind,
+                        f.event.check, f.event.rule, r.start_name, steps.size()) +
+            native_ops(r.start, steps);
+    f.replay = "topofuzz native --against " + c.adapter + " --replay THIS_FILE";
+    classify_finding(f, policy);
+    c.findings.push_back(std::move(f));
+  }
+  c.seconds = elapsed();
+  return c;
+}
+
+std::string native_report_md(const std::vector<NativeCampaign>& runs, const NativeOptions& o) {
+  std::string md = fmt::format(
+      "# Native operators\n\nEach library's own composite operators against the catalog's "
+      "minimal-operator programs (`topofuzz native`, seed {}, {} steps a sequence, library "
+      "checkers {}). A sequence starts from one of {} closed polygon meshes; an instance is "
+      "applied only inside both the catalog's preconditions and the library's documented "
+      "domain, and compared after every step.\n",
+      o.seed, o.steps, o.library_verdicts ? "on" : "off", native_start_meshes().size());
+  for (const NativeCampaign& c : runs) {
+    std::uint64_t applied = 0;
+    for (const auto& [name, s] : c.stats) applied += s.applied;
+    md += fmt::format(
+        "\n## {} ({})\n\n{} sequences in {:.1f} s: {} native operators applied ({:.0f} a "
+        "second), {} findings.\n\n",
+        c.adapter, c.version, c.sequences, c.seconds, applied,
+        c.seconds > 0 ? applied / c.seconds : 0.0, c.findings.size());
+    md += "| operator | library function | applied | outside the catalog's preconditions | "
+          "outside the library's documented domain | declined | failed |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, s] : c.stats)
+      md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} | {} |\n", name, s.route, s.applied,
+                        s.outside_reference, s.outside_library, s.declined, s.failures);
+    bool any = false;
+    for (const auto& [name, s] : c.stats)
+      for (const auto& [why, n] : s.outside_reasons) {
+        if (!any) md += "\nWhy instances were outside the library's documented domain:\n\n";
+        any = true;
+        md += fmt::format("- `{}` ({}×): {}\n", name, n, why);
+      }
+    for (const Finding& f : c.findings)
+      md += fmt::format("\n### `{}` ({})\n\n{} {} {} at `{}` (route `{}`)\n\n- expected: {}\n- "
+                        "actual: {}\n\n```\n{}```\n",
+                        f.id, f.classification, f.event.kind, f.event.check, f.event.rule,
+                        f.event.op, f.event.route, f.event.expected, f.event.actual, f.ops);
+  }
+  return md;
+}
+
+}  // namespace topofuzz::diff

@@ -1,0 +1,184 @@
+// The native lockstep (diff/native.hpp): the libraries' own composite operators against the
+// catalog's programs, the renaming it allows, what it catches, and its .ops programs.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "cgal_adapter.hpp"
+#include "openmesh_adapter.hpp"
+#include "topofuzz/diff/native.hpp"
+#include "topofuzz/formats/format_error.hpp"
+#include "topofuzz/formats/ops.hpp"
+#include "topofuzz/kernel/builders.hpp"
+#include "topofuzz/oracles/known_meshes.hpp"
+
+namespace topofuzz {
+namespace {
+
+using diff::Adapter;
+using diff::AdapterFactory;
+
+std::vector<std::pair<std::string, AdapterFactory>> libraries() {
+  return {{"cgal", [] { return cgal::make_adapter(false); }},
+          {"openmesh", [] { return openmesh::make_adapter(false); }}};
+}
+
+diff::NativeOptions quick() {
+  diff::NativeOptions o;
+  o.seed = 7;
+  o.isolate = false;  // the libraries are not expected to crash here; a crash fails the test
+  return o;
+}
+
+// Every native operator of each adapter is drawn, applied inside the library's documented
+// domain and agrees with the catalog's program on every state, the libraries' own checkers
+// included.
+TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
+  for (const auto& [name, make] : libraries()) {
+    const diff::NativeCampaign c = diff::run_native_campaign(make, quick(), 120, 0);
+    EXPECT_EQ(c.sequences, 120u) << name;
+    for (const diff::Finding& f : c.findings)
+      ADD_FAILURE() << name << ": " << f.id << " " << f.event.actual << "\n" << f.ops;
+    for (const diff::NativeOperator& n : make()->native_operators()) {
+      const std::string op(spec_of(n.kind).name);
+      ASSERT_TRUE(c.stats.count(op)) << name << " never drew " << op;
+      EXPECT_GT(c.stats.at(op).applied, 10u) << name << " " << op;
+      EXPECT_EQ(c.stats.at(op).route, n.route) << name << " " << op;
+      EXPECT_EQ(c.stats.at(op).failures, 0u) << name << " " << op;
+    }
+  }
+}
+
+/// A library adapter whose native operator is applied to other operands than asked, or with
+/// the operands of a split_face swapped (the same edge, its darts the other way round).
+class Twisted final : public Adapter {
+ public:
+  enum class How { other_face, swapped_corners };
+  Twisted(std::unique_ptr<Adapter> inner, How how) : in_(std::move(inner)), how_(how) {}
+  std::string name() const override { return in_->name(); }
+  std::string version() const override { return in_->version(); }
+  diff::Capabilities capabilities() const override { return in_->capabilities(); }
+  void clear() override { in_->clear(); }
+  void load(const RotationSystem& rs) override { in_->load(rs); }
+  diff::Applied create_vertex(VertexId v) override { return in_->create_vertex(v); }
+  diff::Applied delete_vertex(VertexId v) override { return in_->delete_vertex(v); }
+  diff::Applied insert_edge(EdgeId e, Corner a, Corner b) override {
+    return in_->insert_edge(e, a, b);
+  }
+  diff::Applied delete_edge(EdgeId e) override { return in_->delete_edge(e); }
+  diff::HalfEdgeView view() const override { return in_->view(); }
+  std::vector<diff::LibraryVerdict> verdicts() const override { return in_->verdicts(); }
+  std::vector<diff::NativeOperator> native_operators() const override {
+    std::vector<diff::NativeOperator> out;
+    for (const diff::NativeOperator& n : in_->native_operators())
+      if (n.kind == (how_ == How::other_face ? CompositeKind::add_center_vertex
+                                             : CompositeKind::split_face))
+        out.push_back(n);
+    return out;
+  }
+  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
+                                  const RotationSystem& after) const override {
+    return in_->native_precondition(before, op, after);
+  }
+  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
+                             const RotationSystem& after) override {
+    CompositeOp twisted = op;
+    if (how_ == How::other_face)
+      twisted.args[0] = Operand::dart(op.args[0].as_dart().rev());
+    else
+      std::swap(twisted.args[0], twisted.args[1]);
+    return in_->apply_native(twisted, before, after);
+  }
+
+ private:
+  std::unique_ptr<Adapter> in_;
+  How how_;
+};
+
+// A library that puts the centre vertex into the face across the edge is a disagreement at
+// that step, found and shrunk to a reproducer that replays it.
+TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
+  for (const auto& [name, make] : libraries()) {
+    const AdapterFactory wrong = [make = make] {
+      return std::make_unique<Twisted>(make(), Twisted::How::other_face);
+    };
+    diff::NativeOptions o = quick();
+    o.isolate = true;
+    const diff::NativeCampaign c = diff::run_native_campaign(wrong, o, 3, 0);
+    ASSERT_FALSE(c.findings.empty()) << name;
+    const diff::Finding& f = c.findings.front();
+    EXPECT_EQ(f.event.kind, "disagreement") << name;
+    EXPECT_EQ(f.event.op.rfind("add_center_vertex ", 0), 0u) << name << ": " << f.event.op;
+    EXPECT_LE(f.statements, f.original_statements) << name;
+    Script start;
+    std::vector<CompositeOp> steps;
+    diff::split_native_program(parse_ops(f.ops, "finding.ops"), "finding.ops", start, steps);
+    const diff::NativeRun again = diff::replay_native_isolated(wrong, start, steps, o);
+    ASSERT_NE(again.fatal(), nullptr) << name << "\n" << f.ops;
+    EXPECT_EQ(again.fatal()->signature(name), f.signature) << name;
+    // The same program on the real library agrees at every step.
+    const diff::NativeRun right = diff::replay_native_isolated(make, start, steps, o);
+    EXPECT_EQ(right.fatal(), nullptr) << name << "\n" << f.ops;
+    EXPECT_EQ(right.steps.size(), steps.size()) << name << " " << right.stopped;
+  }
+}
+
+// The comparison is up to a renaming of what the operator touched: the same edge made with
+// its darts the other way round is not a finding.
+TEST(NativeLockstep, ComparesUpToTheRenamingOfWhatTheOperatorTouched) {
+  for (const auto& [name, make] : libraries()) {
+    const AdapterFactory swapped = [make = make] {
+      return std::make_unique<Twisted>(make(), Twisted::How::swapped_corners);
+    };
+    const diff::NativeCampaign c = diff::run_native_campaign(swapped, quick(), 60, 0);
+    EXPECT_TRUE(c.findings.empty()) << name << ": " << c.findings.front().event.actual;
+    EXPECT_GT(c.stats.at("split_face").applied, 20u) << name;
+  }
+}
+
+TEST(NativeLockstep, TheDomainRuleNamesWhatFallsOutsideIt) {
+  auto problem = [](const std::string& mesh) {
+    for (const KnownMesh& k : known_meshes())
+      if (k.name == mesh) {
+        LinearMesh m;
+        apply_script(m, k.script);
+        return diff::polygon_mesh_problem(m.rotations());
+      }
+    ADD_FAILURE() << "no known mesh " << mesh;
+    return std::string();
+  };
+  EXPECT_EQ(problem("tetrahedron from point-spheres"), "");
+  EXPECT_EQ(problem("self-loop"), "a self-loop (edge 0)");
+  EXPECT_EQ(problem("two-sided 2-gon").rfind("parallel edges 0 and 1", 0), 0u);
+  EXPECT_EQ(problem("line").rfind("a face of 2 sides", 0), 0u);
+  for (const diff::StartMesh& s : diff::native_start_meshes()) {
+    LinearMesh m;
+    apply_script(m, script_from_rotations(rotations_from_polygons(s.vertices, s.faces)));
+    EXPECT_EQ(diff::polygon_mesh_problem(m.rotations()), "") << s.name;
+  }
+}
+
+TEST(NativeLockstep, ProgramsReadBackAndRejectOperatorsAfterTheSteps) {
+  const diff::StartMesh& cube = diff::native_start_meshes()[1];
+  const Script start = script_from_rotations(rotations_from_polygons(cube.vertices, cube.faces));
+  const std::vector<CompositeOp> steps = {
+      CompositeOp{CompositeKind::split_edge, {Operand::edge(EdgeId{3}), {}}},
+      CompositeOp{CompositeKind::add_center_vertex, {Operand::dart(Dart{5}), {}}}};
+  const std::string text = diff::native_ops(start, steps);
+  Script start2;
+  std::vector<CompositeOp> steps2;
+  diff::split_native_program(parse_ops(text, "p.ops"), "p.ops", start2, steps2);
+  EXPECT_EQ(start2, start);
+  EXPECT_EQ(steps2, steps);
+  try {
+    diff::split_native_program(parse_ops(text + "V\n", "p.ops"), "p.ops", start2, steps2);
+    FAIL() << "a minimal operator after the steps was accepted";
+  } catch (const FormatError& e) {
+    EXPECT_EQ(e.file(), "p.ops");
+    EXPECT_EQ(e.line(), static_cast<int>(1 + start.size() + 2 + 1));  // header, start, steps, V
+    EXPECT_NE(std::string(e.what()).find("come before its first composite"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace topofuzz
