@@ -45,6 +45,8 @@ TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
       EXPECT_GT(c.stats.at(op).applied, 10u) << name << " " << op;
       EXPECT_EQ(c.stats.at(op).route, n.route) << name << " " << op;
       EXPECT_EQ(c.stats.at(op).failures, 0u) << name << " " << op;
+      for (const auto& reason : c.stats.at(op).outside_reasons)  // rules, not instances
+        EXPECT_EQ(reason.first.find_first_of("0123456789"), std::string::npos) << name << " " << reason.first;
     }
   }
 }

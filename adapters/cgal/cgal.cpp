@@ -280,7 +280,7 @@ class CgalAdapter final : public diff::Adapter {
     // The HalfedgeGraph concept: "A HalfedgeGraph is undirected and does not allow parallel
     // edges"; is_valid_polygon_mesh asks every face to have at least three sides.
     if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
-      return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have 3 sides or "
+      return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have three sides or "
              "more: the result would have " + p;
     const Dart d = op.args[0].as_dart();
     switch (op.kind) {

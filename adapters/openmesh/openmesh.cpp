@@ -265,7 +265,7 @@ class OpenMeshAdapter final : public diff::Adapter {
     // Faces of three sides or more without parallel edges: what add_face builds and
     // MeshChecker accepts (a self-loop is a "complex" edge to it).
     if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
-      return "a polygon mesh (faces of 3 sides or more, no self-loops or parallel edges): the "
+      return "a polygon mesh (faces of three sides or more, no self-loops or parallel edges): the "
              "result would have " + p;
     switch (op.kind) {
       case CompositeKind::join_face:

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -180,6 +181,22 @@ std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, CompositeKin
   return op;
 }
 
+/// A reason without its element names ("v3", "4+", "edge 7" become "v#", "#", "edge #"), so
+/// that the report counts rules, not instances.
+std::string reason_class(const std::string& why) {
+  std::string out;
+  for (std::size_t i = 0; i < why.size(); ++i) {
+    if (std::isdigit(static_cast<unsigned char>(why[i]))) {
+      while (i + 1 < why.size() && std::isdigit(static_cast<unsigned char>(why[i + 1]))) ++i;
+      if (i + 1 < why.size() && (why[i + 1] == '+' || why[i + 1] == '-')) ++i;
+      out += '#';
+    } else {
+      out += why[i];
+    }
+  }
+  return out;
+}
+
 Script start_script(const StartMesh& m) {
   return script_from_rotations(rotations_from_polygons(m.vertices, m.faces));
 }
@@ -260,7 +277,7 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
       const std::string why = adapter.native_precondition(rs, *op, next.rotations());
       if (!why.empty()) {
         ++st.outside_library;
-        ++st.outside_reasons[why];
+        ++st.outside_reasons[reason_class(why)];
         if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), why);
         continue;
       }

@@ -37,7 +37,8 @@ struct NativeOperatorStats {
   std::uint64_t outside_library = 0;    ///< outside the library's documented domain
   std::uint64_t declined = 0;           ///< the adapter declined it after all
   std::uint64_t failures = 0;           ///< applied, and a fatal event followed
-  std::map<std::string, std::uint64_t> outside_reasons;  ///< the documented rule, by count
+  /// The documented rule each was outside, element names blanked ("v#"), with its count.
+  std::map<std::string, std::uint64_t> outside_reasons;
   void add(const NativeOperatorStats& o);
 };
 
