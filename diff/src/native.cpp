@@ -139,15 +139,24 @@ Index pick(Rng& rng, std::size_t n) {
   return static_cast<Index>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
 }
 
-/// An instance of `kind` with operands drawn from the live elements of `rs` (both corners of
-/// a split_face on one face). nullopt when `rs` has nothing to draw from.
-std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, CompositeKind kind) {
+/// The live darts and vertices of a state, which the draws of one step pick from.
+struct LiveElements {
   std::vector<Dart> darts;
   std::vector<VertexId> vertices;
-  for (Index d = 0; d < rs.dart_id_bound(); ++d)
-    if (rs.has_dart(Dart{d})) darts.push_back(Dart{d});
-  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-    if (rs.has_vertex(VertexId{v})) vertices.push_back(VertexId{v});
+  explicit LiveElements(const RotationSystem& rs) {
+    for (Index d = 0; d < rs.dart_id_bound(); ++d)
+      if (rs.has_dart(Dart{d})) darts.push_back(Dart{d});
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+      if (rs.has_vertex(VertexId{v})) vertices.push_back(VertexId{v});
+  }
+};
+
+/// An instance of `kind` with operands drawn from the live elements `live` of `rs` (both
+/// corners of a split_face on one face). nullopt when there is nothing to draw from.
+std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveElements& live,
+                                CompositeKind kind) {
+  const std::vector<Dart>& darts = live.darts;
+  const std::vector<VertexId>& vertices = live.vertices;
   CompositeOp op;
   op.kind = kind;
   const CompositeSpec& spec = spec_of(kind);
@@ -247,10 +256,11 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
     const RotationSystem& rs = ref.rotations();
     std::optional<CompositeOp> chosen;
     LinearMesh next;
+    const LiveElements live(rs);  // once per step, for every draw of it
     for (unsigned attempt = 0; attempt < (src.given ? 1u : o.draws_per_step); ++attempt) {
       std::optional<CompositeOp> op =
           src.given ? std::optional<CompositeOp>((*src.given)[step])
-                    : draw(*src.rng, rs, natives[pick(*src.rng, natives.size())].kind);
+                    : draw(*src.rng, rs, live, natives[pick(*src.rng, natives.size())].kind);
       if (!op) break;
       NativeOperatorStats& st = r.stats[std::string(spec_of(op->kind).name)];
       if (st.route.empty()) st.route = route_of.count(op->kind) ? route_of[op->kind] : "";
@@ -428,10 +438,21 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
 
 }  // namespace
 
-NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
+namespace {
+
+/// Sequence `index`'s random stream and its start mesh, drawn first from that stream.
+std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const NativeOptions& o) {
   Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
   const auto& meshes = native_start_meshes();
-  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  const StartMesh* m = &meshes[pick(rng, meshes.size())];
+  return {rng, m};
+}
+
+}  // namespace
+
+NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
+  auto [rng, start] = sequence_start(index, o);
+  const StartMesh& m = *start;
   StepSource src;
   src.rng = &rng;
   NativeRun r = native_lockstep(adapter, start_script(m), src, o, {});
@@ -448,12 +469,9 @@ NativeRun replay_native(Adapter& adapter, const Script& start,
 
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
                                        const NativeOptions& o) {
-  Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
-  const auto& meshes = native_start_meshes();
-  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  const StartMesh& m = *sequence_start(index, o).second;
   NativeRun r = isolated(make, o, start_script(m), [&](Adapter& a, const StepHook& hook) {
-    Rng inner(o.seed * 0x9E3779B97F4A7C15ull + index);
-    (void)pick(inner, meshes.size());
+    Rng inner = sequence_start(index, o).first;
     StepSource src;
     src.rng = &inner;
     NativeRun x = native_lockstep(a, start_script(m), src, o, hook);
