@@ -107,7 +107,7 @@ void load_ops(Loaded& l) {
     try {
       if (st.is_composite) {
         // the program on the kernel, and the composite's postcondition after it
-        apply_composite(mesh, st.composite, [&](const Op& o) { holes.apply(mesh, o); });
+        apply_composite(mesh, st.composite, holes);
       } else {
         holes.apply(mesh, st.op);
       }

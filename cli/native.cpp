@@ -40,21 +40,31 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
   int status = 0;
   for (const std::string& file : c.replay) {
     Script start;
+    std::vector<Dart> start_holes;
     std::vector<CompositeOp> steps;
     try {
       const OpsProgram program = read_ops_file(file);
-      diff::split_native_program(program, file, start, steps);
+      diff::split_native_program(program, file, start, start_holes, steps);
       // The program must run on the reference: an operator it rejects or a composite whose
       // precondition fails is an input error naming its line, never a finding.
       std::vector<int> lines;
       for (const OpsStatement& s : program.statements)
         if (s.is_op() || s.is_composite) lines.push_back(s.line);
       LinearMesh ref;
+      HoleFlags holes;
       std::size_t at = 0;
       try {
         for (; at < start.size(); ++at) apply_op(ref, start[at]);
+        for (const OpsStatement& s : program.statements)
+          if (s.hole == HoleStatement::mark) {
+            if (!ref.rotations().has_edge(s.hole_dart.edge()))
+              throw FormatError(file, s.line,
+                                "H " + to_string(s.hole_dart) + ": edge " +
+                                    std::to_string(s.hole_dart.edge().value) + " does not exist");
+            holes.set_face(ref.rotations(), s.hole_dart, true);
+          }
         for (const CompositeOp& op : steps) {
-          apply_composite(ref, op);
+          apply_composite(ref, op, holes);
           ++at;
         }
       } catch (const TopologyError& e) {
@@ -65,7 +75,7 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
       return 2;
     }
     for (const auto& [name, make] : chosen) {
-      const diff::NativeRun r = diff::replay_native_isolated(make, start, steps, c.options);
+      const diff::NativeRun r = diff::replay_native_isolated(make, start, start_holes, steps, c.options);
       const std::string where = file + " on " + name;
       for (const diff::Event& e : r.events) print_event(where, e);
       if (r.fatal()) {

@@ -24,6 +24,7 @@ struct ReplayOptions {
 /// the composite as a comment: a version 1 file unless hole statements remain.
 int print_expansion(const OpsProgram& program, const std::string& file) {
   ImplicitMesh scratch;
+  HoleFlags holes;
   OpsProgram out;
   out.version = 1;
   std::string text;
@@ -36,20 +37,34 @@ int print_expansion(const OpsProgram& program, const std::string& file) {
   for (const OpsStatement& st : program.statements) {
     try {
       if (st.is_composite) {
-        const Script s = expand(scratch.rotations(), st.composite);
+        const Expansion x = expand(scratch.rotations(), st.composite, holes);
         flush();
         text += "# " + to_string(st.composite) + "\n";
-        for (const Op& op : s) {
-          apply_op(scratch, op);
+        std::size_t mark = 0;
+        for (std::size_t i = 0; i <= x.ops.size(); ++i) {
+          for (; mark < x.marks.size() && x.marks[mark].at == i; ++mark) {
+            // a hole mark of the program: an H or U statement (version 2)
+            holes.set_face(scratch.rotations(), x.marks[mark].dart, x.marks[mark].hole);
+            OpsStatement m;
+            m.hole = x.marks[mark].hole ? HoleStatement::mark : HoleStatement::unmark;
+            m.hole_dart = x.marks[mark].dart;
+            m.line = st.line;
+            out.statements.push_back(m);
+            v2 = true;
+          }
+          if (i == x.ops.size()) break;
+          holes.apply(scratch, x.ops[i]);
           OpsStatement m;
-          m.op = op;
+          m.op = x.ops[i];
           m.line = st.line;
           out.statements.push_back(m);
         }
         flush();
         continue;
       }
-      if (st.is_op()) apply_op(scratch, st.op);
+      if (st.is_op()) holes.apply(scratch, st.op);
+      if (st.hole != HoleStatement::none && scratch.rotations().has_edge(st.hole_dart.edge()))
+        holes.set_face(scratch.rotations(), st.hole_dart, st.hole == HoleStatement::mark);
     } catch (const TopologyError& e) {
       std::cerr << FormatError::render(file, st.line,
                                        (st.is_composite ? to_string(st.composite) : to_string(st.op)) +
@@ -96,7 +111,7 @@ int replay_with(const OpsProgram& program, const std::string& file, std::size_t&
     const std::string what = st.is_composite ? to_string(st.composite) : to_string(st.op);
     try {
       if (st.is_composite)
-        apply_composite(checked, st.composite, [&](const Op& o) { holes.apply(checked, o); });
+        apply_composite(checked, st.composite, holes);
       else
         holes.apply(checked, st.op);
     } catch (const TopologyError& e) {

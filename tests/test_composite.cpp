@@ -98,6 +98,58 @@ TEST(Composites, KnownAnswers) {
             "V=1 E=1 F=2 C=1 G=0");
 }
 
+/// Applies `ops` in turn to the mesh of `body` with its hole flags; the counts and the number
+/// of holes after them.
+std::string with_holes(const std::string& body, const std::vector<CompositeOp>& ops) {
+  CheckedMesh<LinearFaces> m;
+  apply_script(m, parse_ops("topofuzz-ops 1\n" + body, "t").script());
+  HoleFlags holes;
+  for (const CompositeOp& op : ops) apply_composite(m, op, holes);
+  return to_string(counts_of(m.mesh().rotations())) + " holes=" +
+         std::to_string(holes.count(m.mesh().rotations()));
+}
+
+TEST(Composites, HoleOperatorsKnownAnswers) {
+  using K = CompositeKind;
+  const std::string tet = known("tetrahedron");
+  const Dart f = P(0), g = Dart::minus(EdgeId{0});  // the faces on the two sides of edge 0
+  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f))}), "V=4 E=6 F=4 C=1 G=0 holes=1");
+  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)), op1(K::fill_hole, Operand::dart(f))}),
+            "V=4 E=6 F=4 C=1 G=0 holes=0");
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f))}), "V=4 E=6 F=4 C=1 G=0 holes=1");
+  // the second face across edge 0: edge 0 goes, the two holes are one
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f)), op1(K::remove_face, Operand::dart(g))}),
+            "V=4 E=5 F=3 C=1 G=0 holes=1");
+  // a triangle hole: an edge across it makes a triangle face and a 2-gon hole; through a new
+  // vertex, a quadrilateral face and a triangle hole
+  CheckedMesh<LinearFaces> scratch;
+  apply_script(scratch, parse_ops("topofuzz-ops 1\n" + tet, "t").script());
+  const RotationSystem& rs = scratch.mesh().rotations();
+  const Dart f2 = rs.phi(rs.phi(f));
+  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)),
+                             op2(K::add_face_to_border, Operand::dart(f), Operand::dart(f2))}),
+            "V=4 E=7 F=5 C=1 G=0 holes=1");
+  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)),
+                             op2(K::add_vertex_and_face_to_border, Operand::dart(f), Operand::dart(f2))}),
+            "V=5 E=8 F=5 C=1 G=0 holes=1");
+  // every face removed: nothing is left
+  std::vector<CompositeOp> all;
+  for (Index e : {0u, 1u, 2u, 3u, 4u, 5u})
+    for (Dart d : {P(e), Dart::minus(EdgeId{e})}) all.push_back(op1(K::remove_face, Operand::dart(d)));
+  CheckedMesh<LinearFaces> m;
+  apply_script(m, parse_ops("topofuzz-ops 1\n" + tet, "t").script());
+  HoleFlags holes;
+  for (const CompositeOp& op : all) {
+    const RotationSystem& now = m.mesh().rotations();
+    if (!now.has_dart(op.args[0].as_dart()) || holes.is_hole(op.args[0].as_dart())) continue;
+    apply_composite(m, op, holes);
+  }
+  EXPECT_EQ(to_string(counts_of(m.mesh().rotations())), "V=0 E=0 F=0 C=0 G=0");
+  // a composite that makes a hole has no version 1 expansion
+  EXPECT_THROW((void)expand(rs, op1(K::make_hole, Operand::dart(f))), TopologyError);
+  EXPECT_THROW((void)expand(rs, op1(K::fill_hole, Operand::dart(f))), TopologyError);
+}
+
 TEST(Composites, APipeBetweenTwoFacesOfACubeIsATorusOrAJoin) {
   const std::string cube = known("cube");
   const RotationSystem rs = from_ops(cube);
@@ -153,6 +205,13 @@ TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
   };
   const Case cases[] = {
       {"V\nE v0 v0\n", op1(K::collapse_edge, Operand::dart(P(0))), "self-loop"},
+      {"V\nV\nE v0 v1\n", op1(K::fill_hole, Operand::dart(P(0))), "is not a hole"},
+      {"V\nV\nE v0 v1\n",
+       op2(K::add_face_to_border, Operand::dart(P(0)), Operand::dart(Dart::minus(EdgeId{0}))),
+       "is not a hole"},
+      {"V\nV\nE v0 v1\n",
+       op2(K::add_vertex_and_face_to_border, Operand::dart(P(0)), Operand::dart(P(0))),
+       "both darts are"},
       {"V\nV\nE v0 v1\n", op1(K::join_face, Operand::edge(EdgeId{0})), "same face on both sides"},
       {"V\nV\nE v0 v1\n", op1(K::flip_edge, Operand::edge(EdgeId{0})), "same face on both sides"},
       {"V\nE v0 v0\nE 0- 0-\n", op1(K::flip_edge, Operand::edge(EdgeId{1})), "1-gon"},
@@ -262,7 +321,8 @@ TEST(CompositeRules, ProgramRuns) {
   apply_script(m, parse_ops("topofuzz-ops 1\n" + known("tetrahedron"), "t").script());
   int calls = 0;
   try {
-    apply_composite(m, op1(CompositeKind::split_edge, Operand::edge(EdgeId{0})), [&](const Op& o) {
+    HoleFlags holes;
+    apply_composite(m, op1(CompositeKind::split_edge, Operand::edge(EdgeId{0})), holes, [&](const Op& o) {
       if (++calls == 2) throw TopologyError(ErrorCode::no_such_edge, "planted");
       apply_op(m, o);
     });

@@ -107,7 +107,7 @@ TEST(OpsFormat, WorkedExamplesHoldTheirExpectations) {
         ASSERT_TRUE(m.mesh().rotations().has_edge(st.hole_dart.edge())) << entry.path() << ":" << st.line;
         holes.set_face(m.mesh().rotations(), st.hole_dart, st.hole == HoleStatement::mark);
       } else if (st.is_composite) {
-        apply_composite(m, st.composite, [&](const Op& o) { holes.apply(m, o); });
+        apply_composite(m, st.composite, holes);
       } else {
         holes.apply(m, st.op);
       }

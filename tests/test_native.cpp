@@ -6,6 +6,7 @@
 
 #include "cgal_adapter.hpp"
 #include "openmesh_adapter.hpp"
+#include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/native.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
@@ -19,8 +20,10 @@ using diff::Adapter;
 using diff::AdapterFactory;
 
 std::vector<std::pair<std::string, AdapterFactory>> libraries() {
-  return {{"cgal", [] { return cgal::make_adapter(false); }},
-          {"openmesh", [] { return openmesh::make_adapter(false); }}};
+  // with the workarounds: OpenMesh's remove_edge on a boundary edge aborts (a known bug, kept
+  // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
+  return {{"cgal", [] { return cgal::make_adapter(true); }},
+          {"openmesh", [] { return openmesh::make_adapter(true); }}};
 }
 
 diff::NativeOptions quick() {
@@ -35,8 +38,8 @@ diff::NativeOptions quick() {
 // included.
 TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
   for (const auto& [name, make] : libraries()) {
-    const diff::NativeCampaign c = diff::run_native_campaign(make, quick(), 120, 0);
-    EXPECT_EQ(c.sequences, 120u) << name;
+    const diff::NativeCampaign c = diff::run_native_campaign(make, quick(), 240, 0);
+    EXPECT_EQ(c.sequences, 240u) << name;
     for (const diff::Finding& f : c.findings)
       ADD_FAILURE() << name << ": " << f.id << " " << f.event.actual << "\n" << f.ops;
     for (const diff::NativeOperator& n : make()->native_operators()) {
@@ -62,6 +65,9 @@ class Twisted final : public Adapter {
   diff::Capabilities capabilities() const override { return in_->capabilities(); }
   void clear() override { in_->clear(); }
   void load(const RotationSystem& rs) override { in_->load(rs); }
+  void load_with_holes(const RotationSystem& rs, const HoleFlags& holes) override {
+    in_->load_with_holes(rs, holes);
+  }
   diff::Applied create_vertex(VertexId v) override { return in_->create_vertex(v); }
   diff::Applied delete_vertex(VertexId v) override { return in_->delete_vertex(v); }
   diff::Applied insert_edge(EdgeId e, Corner a, Corner b) override {
@@ -78,12 +84,12 @@ class Twisted final : public Adapter {
         out.push_back(n);
     return out;
   }
-  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
-                                  const RotationSystem& after) const override {
+  std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
+                                  const diff::Surface& after) const override {
     return in_->native_precondition(before, op, after);
   }
-  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
-                             const RotationSystem& after) override {
+  diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
+                             const diff::Surface& after) override {
     CompositeOp twisted = op;
     if (how_ == How::other_face)
       twisted.args[0] = Operand::dart(op.args[0].as_dart().rev());
@@ -113,13 +119,14 @@ TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
     EXPECT_EQ(f.event.op.rfind("add_center_vertex ", 0), 0u) << name << ": " << f.event.op;
     EXPECT_LE(f.statements, f.original_statements) << name;
     Script start;
+    std::vector<Dart> holes;
     std::vector<CompositeOp> steps;
-    diff::split_native_program(parse_ops(f.ops, "finding.ops"), "finding.ops", start, steps);
-    const diff::NativeRun again = diff::replay_native_isolated(wrong, start, steps, o);
+    diff::split_native_program(parse_ops(f.ops, "finding.ops"), "finding.ops", start, holes, steps);
+    const diff::NativeRun again = diff::replay_native_isolated(wrong, start, holes, steps, o);
     ASSERT_NE(again.fatal(), nullptr) << name << "\n" << f.ops;
     EXPECT_EQ(again.fatal()->signature(name), f.signature) << name;
     // The same program on the real library agrees at every step.
-    const diff::NativeRun right = diff::replay_native_isolated(make, start, steps, o);
+    const diff::NativeRun right = diff::replay_native_isolated(make, start, holes, steps, o);
     EXPECT_EQ(right.fatal(), nullptr) << name << "\n" << f.ops;
     EXPECT_EQ(right.steps.size(), steps.size()) << name << " " << right.stopped;
   }
@@ -153,10 +160,80 @@ TEST(NativeLockstep, TheDomainRuleNamesWhatFallsOutsideIt) {
   EXPECT_EQ(problem("self-loop"), "a self-loop (edge 0)");
   EXPECT_EQ(problem("two-sided 2-gon").rfind("parallel edges 0 and 1", 0), 0u);
   EXPECT_EQ(problem("line").rfind("a face of 2 sides", 0), 0u);
+  std::size_t open = 0;
   for (const diff::StartMesh& s : diff::native_start_meshes()) {
     LinearMesh m;
-    apply_script(m, script_from_rotations(rotations_from_polygons(s.vertices, s.faces)));
-    EXPECT_EQ(diff::polygon_mesh_problem(m.rotations()), "") << s.name;
+    apply_script(m, diff::start_mesh_script(s));
+    HoleFlags holes;
+    for (Dart d : diff::start_mesh_holes(s)) holes.set_face(m.rotations(), d, true);
+    EXPECT_EQ(holes.count(m.rotations()), s.holes.size()) << s.name;
+    EXPECT_EQ(diff::polygon_mesh_problem(m.rotations(), holes), "") << s.name;
+    open += !s.holes.empty();
+  }
+  EXPECT_GE(open, 4u);
+  // with holes: a dangling edge, a pinched vertex
+  auto dart_from_to = [](const RotationSystem& rs, Index a, Index b) {
+    for (Index d = 0; d < rs.dart_id_bound(); ++d)
+      if (rs.has_dart(Dart{d}) && rs.origin(Dart{d}).value == a && rs.target(Dart{d}).value == b)
+        return Dart{d};
+    ADD_FAILURE() << "no dart v" << a << " -> v" << b;
+    return Dart{0};
+  };
+  auto start = [](const std::string& name) {
+    for (const diff::StartMesh& s : diff::native_start_meshes())
+      if (s.name == name) return s;
+    ADD_FAILURE() << "no start mesh " << name;
+    return diff::StartMesh{};
+  };
+  {
+    const diff::StartMesh disk = start("two triangles (a disk)");
+    LinearMesh m;
+    apply_script(m, diff::start_mesh_script(disk));
+    HoleFlags holes;
+    for (Dart d : diff::start_mesh_holes(disk)) holes.set_face(m.rotations(), d, true);
+    holes.set_face(m.rotations(), dart_from_to(m.rotations(), 0, 1), true);  // face (v0 v1 v2)
+    EXPECT_NE(diff::polygon_mesh_problem(m.rotations(), holes).find("with a border on both sides"),
+              std::string::npos);
+  }
+  {
+    const diff::StartMesh torus = start("3x3 quadrilateral torus");
+    LinearMesh m;
+    apply_script(m, diff::start_mesh_script(torus));
+    HoleFlags holes;  // the quadrilaterals (v0 v3 v4 v1) and (v4 v7 v8 v5) meet at v4 only
+    holes.set_face(m.rotations(), dart_from_to(m.rotations(), 0, 3), true);
+    EXPECT_EQ(diff::polygon_mesh_problem(m.rotations(), holes), "");
+    holes.set_face(m.rotations(), dart_from_to(m.rotations(), 4, 7), true);
+    EXPECT_EQ(diff::polygon_mesh_problem(m.rotations(), holes),
+              "v4 on two border loops (a pinched, non-manifold vertex)");
+  }
+}
+
+// Holes are compared: a library that holds a hole as a face, or a face as a border loop, is
+// a mismatch naming the dart; with the border half-edges where the holes are it agrees.
+TEST(NativeLockstep, BorderHalfEdgesAreExactlyTheHoles) {
+  for (const diff::StartMesh& s : diff::native_start_meshes()) {
+    if (s.holes.empty()) continue;
+    LinearMesh m;
+    apply_script(m, diff::start_mesh_script(s));
+    HoleFlags holes;
+    for (Dart d : diff::start_mesh_holes(s)) holes.set_face(m.rotations(), d, true);
+    const RotationSystem& rs = m.rotations();
+    EXPECT_EQ(diff::compare(rs, diff::reference_view(rs, holes), holes), std::nullopt) << s.name;
+    const auto as_faces = diff::compare(rs, diff::reference_view(rs), holes);
+    ASSERT_TRUE(as_faces.has_value()) << s.name;
+    EXPECT_EQ(as_faces->rule, "border") << s.name;
+    EXPECT_NE(as_faces->expected.find("a hole"), std::string::npos) << as_faces->expected;
+    const auto closed = diff::compare(rs, diff::reference_view(rs, holes));
+    ASSERT_TRUE(closed.has_value()) << s.name;
+    EXPECT_EQ(closed->rule, "closed") << s.name;
+    // and each library holds exactly these border loops after loading
+    for (const auto& [name, make] : libraries()) {
+      std::unique_ptr<diff::Adapter> a = make();
+      a->load_with_holes(rs, holes);
+      EXPECT_EQ(diff::compare(rs, a->view(), holes), std::nullopt) << name << " " << s.name;
+      for (const diff::LibraryVerdict& v : a->verdicts())
+        EXPECT_TRUE(v.valid) << name << " " << s.name << ": " << v.check << ": " << v.message;
+    }
   }
 }
 
@@ -166,14 +243,15 @@ TEST(NativeLockstep, ProgramsReadBackAndRejectOperatorsAfterTheSteps) {
   const std::vector<CompositeOp> steps = {
       CompositeOp{CompositeKind::split_edge, {Operand::edge(EdgeId{3}), {}}},
       CompositeOp{CompositeKind::add_center_vertex, {Operand::dart(Dart{5}), {}}}};
-  const std::string text = diff::native_ops(start, steps);
+  const std::string text = diff::native_ops(start, {}, steps);
   Script start2;
+  std::vector<Dart> holes2;
   std::vector<CompositeOp> steps2;
-  diff::split_native_program(parse_ops(text, "p.ops"), "p.ops", start2, steps2);
+  diff::split_native_program(parse_ops(text, "p.ops"), "p.ops", start2, holes2, steps2);
   EXPECT_EQ(start2, start);
   EXPECT_EQ(steps2, steps);
   try {
-    diff::split_native_program(parse_ops(text + "V\n", "p.ops"), "p.ops", start2, steps2);
+    diff::split_native_program(parse_ops(text + "V\n", "p.ops"), "p.ops", start2, holes2, steps2);
     FAIL() << "a minimal operator after the steps was accepted";
   } catch (const FormatError& e) {
     EXPECT_EQ(e.file(), "p.ops");

@@ -201,21 +201,16 @@ class CgalAdapter final : public diff::Adapter {
   std::string name() const override { return "cgal"; }
   std::string version() const override { return cgal::version() + " Surface_mesh"; }
   diff::Capabilities capabilities() const override {
-    return {};
-  }  // everything, via low-level calls
+    diff::Capabilities c;  // everything, via low-level calls
+    c.borders = true;      // null faces: load_with_holes()
+    return c;
+  }
 
   void clear() override {
     m_.clear();
     ids_.clear();
   }
-  void load(const RotationSystem& rs) override {
-    const diff::HalfEdgeView v = diff::reference_view(rs);
-    std::vector<H> hs;
-    std::vector<V> vs;
-    std::string why;
-    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
-    ids_.adopt(v, hs, vs);
-  }
+  void load(const RotationSystem& rs) override { load_with_holes(rs, HoleFlags{}); }
 
   diff::Applied create_vertex(VertexId v) override {
     const V x = m_.add_vertex();
@@ -273,40 +268,69 @@ class CgalAdapter final : public diff::Adapter {
             {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
             {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
             {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
-            {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"}};
+            {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"},
+            {CompositeKind::make_hole, "CGAL::Euler::make_hole"},
+            {CompositeKind::fill_hole, "CGAL::Euler::fill_hole"},
+            {CompositeKind::remove_face, "CGAL::Euler::remove_face"},
+            {CompositeKind::add_face_to_border, "CGAL::Euler::add_face_to_border"},
+            {CompositeKind::add_vertex_and_face_to_border,
+             "CGAL::Euler::add_vertex_and_face_to_border"}};
   }
-  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
-                                  const RotationSystem& after) const override {
+  void load_with_holes(const RotationSystem& rs, const HoleFlags& holes) override {
+    const diff::HalfEdgeView v = diff::reference_view(rs, holes);  // holes: null faces
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
+    // Surface_mesh::halfedge(v): "If v is a border vertex this will be a border halfedge."
+    m_.set_vertex_halfedge_to_border_halfedge();
+    ids_.adopt(v, hs, vs);
+  }
+  std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
+                                  const diff::Surface& after) const override {
+    const RotationSystem& rs = before.rs;
     // The HalfedgeGraph concept: "A HalfedgeGraph is undirected and does not allow parallel
-    // edges"; is_valid_polygon_mesh asks every face to have at least three sides.
-    if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
+    // edges"; is_valid_polygon_mesh asks every face to have at least three sides. The Euler
+    // operations are written for "an oriented 2-manifold with or without boundaries" (flip_edge,
+    // collapse_edge): no dangling edge, no vertex on two border loops.
+    if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
       return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have three sides or "
-             "more: the result would have " + p;
+             "more, a 2-manifold with or without boundary: the result would have " + p;
     const Dart d = op.args[0].as_dart();
+    // the functions that speak of "the faces incident to h": a border half-edge has none
+    auto on_border = [&](std::initializer_list<Dart> ds) {
+      for (Dart x : ds)
+        if (before.hole(x)) return true;
+      return false;
+    };
     switch (op.kind) {
       case CompositeKind::split_face: {
-        // "\pre next(h1,g) != h2 and next(h2,g) != h1 (no loop)", h1, h2 the half-edges
-        // entering the two corners.
+        // "\pre h1 and h2 are incident to the same face", "\pre next(h1,g) != h2 and
+        // next(h2,g) != h1 (no loop)", h1, h2 the half-edges entering the two corners.
         const Dart in1 = op.args[0].as_corner().dart().rev(), in2 = op.args[1].as_corner().dart().rev();
-        if (in1 == in2 || before.phi(in1) == in2 || before.phi(in2) == in1)
+        if (on_border({in1}))
+          return "split_face: \"\\pre h1 and h2 are incident to the same face\" (a border loop is no face)";
+        if (in1 == in2 || rs.phi(in1) == in2 || rs.phi(in2) == in1)
           return "split_face: \"\\pre h1 != h2\" and \"next(h1,g) != h2 and next(h2,g) != h1 (no loop)\"";
         return "";
       }
       case CompositeKind::join_face: {
         const EdgeId e = op.args[0].as_edge();
-        if (before.valence(before.origin(Dart::plus(e))) < 3 ||
-            before.valence(before.origin(Dart::minus(e))) < 3)
+        if (on_border({Dart::plus(e), Dart::minus(e)}))
+          return "join_face: \"joins the two faces incident to h and opposite(h,g)\" (a border half-edge has none)";
+        if (rs.valence(rs.origin(Dart::plus(e))) < 3 || rs.valence(rs.origin(Dart::minus(e))) < 3)
           return "join_face: \"\\pre out_degree(source(h,g)), g)) >= 3\" and \"out_degree(target(h,g)) >= 3\"";
         return "";
       }
       case CompositeKind::collapse_edge:
-        if (diff::face_degree(before, d) < 4 || diff::face_degree(before, d.rev()) < 4)
-          return "join_vertex: \"\\pre The size of the faces incident to h and opposite(h,g) is at least 4.\"";
+        if (on_border({d, d.rev()}) || diff::face_degree(rs, d) < 4 || diff::face_degree(rs, d.rev()) < 4)
+          return "join_vertex: \"\\pre The size of the faces incident to h and opposite(h,g) is at least 4.\" (a border half-edge has none)";
         return "";
       case CompositeKind::contract_edge: {
-        // "\pre g must be a triangulated graph", "\pre does_satisfy_link_condition(e,g) == true"
-        for (Index x = 0; x < before.dart_id_bound(); ++x)
-          if (before.has_dart(Dart{x}) && diff::face_degree(before, Dart{x}) != 3)
+        // "\pre g must be a triangulated graph", "\pre does_satisfy_link_condition(e,g) == true";
+        // border half-edges are handled ("If h is not a border halfedge, ...").
+        for (Index x = 0; x < rs.dart_id_bound(); ++x)
+          if (rs.has_dart(Dart{x}) && !before.hole(Dart{x}) && diff::face_degree(rs, Dart{x}) != 3)
             return "collapse_edge: \"\\pre g must be a triangulated graph\"";
         if (!CGAL::Euler::does_satisfy_link_condition(m_.edge(ids_.darts.at(d.value)), m_))
           return "collapse_edge: \"\\pre does_satisfy_link_condition(e,g) == true\"";
@@ -314,23 +338,50 @@ class CgalAdapter final : public diff::Adapter {
       }
       case CompositeKind::flip_edge: {
         const EdgeId e = op.args[0].as_edge();
-        if (diff::face_degree(before, Dart::plus(e)) != 3 || diff::face_degree(before, Dart::minus(e)) != 3)
+        if (on_border({Dart::plus(e), Dart::minus(e)}) || diff::face_degree(rs, Dart::plus(e)) != 3 ||
+            diff::face_degree(rs, Dart::minus(e)) != 3)
           return "flip_edge: \"\\pre Both faces incident to h are triangles.\"";
         return "";
       }
-      case CompositeKind::remove_center_vertex:
-        if (diff::faces_beyond_star(before, op.args[0].as_vertex()) < 2)
+      case CompositeKind::remove_center_vertex: {
+        // "\pre None of the incident faces of target(h,g) is a hole. There are at least two
+        // distinct faces incident to the faces that are incident to target(h,g)."
+        bool hole = false;
+        rs.for_each_dart_at(op.args[0].as_vertex(), [&](Dart x) { hole = hole || before.hole(x); });
+        if (hole) return "remove_center_vertex: \"\\pre None of the incident faces of target(h,g) is a hole.\"";
+        if (diff::faces_beyond_star(rs, op.args[0].as_vertex()) < 2)
           return "remove_center_vertex: \"\\pre ... There are at least two distinct faces incident to "
                  "the faces that are incident to target(h,g).\"";
         return "";
-      case CompositeKind::split_edge:         // no precondition documented
-      case CompositeKind::add_center_vertex:  // "\pre h is not a border halfedge": none here
+      }
+      case CompositeKind::add_center_vertex:
+        if (on_border({d})) return "add_center_vertex: \"\\pre h is not a border halfedge.\"";
+        return "";
+      case CompositeKind::split_edge:  // no precondition documented; border edges are fine
+        return "";
+      case CompositeKind::make_hole: {
+        bool border = false;
+        rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
+        if (border) return "make_hole: \"\\pre None of the incident edges of the face is a border edge.\"";
+        return "";
+      }
+      case CompositeKind::fill_hole:    // "\pre h must be a border halfedge": the reference's own
+      case CompositeKind::remove_face:  // "\pre h is not a border halfedge": the reference's own
+        return "";
+      case CompositeKind::add_face_to_border:
+        // "\pre h1 and h2 are border halfedges, h1 != h2, next(h1,g) != h2, h1 and h2 are on the
+        // same border": all but next(h1) != h2 are the reference's own
+        if (rs.phi(d) == op.args[1].as_dart())
+          return "add_face_to_border: \"\\pre next(h1,g) != h2\"";
+        return "";
+      case CompositeKind::add_vertex_and_face_to_border:
+        // "\pre h1 and h2 are border halfedges, h1 != h2, h1 and h2 are on the same border"
         return "";
       default: return "not a native operator of this adapter";
     }
   }
-  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
-                             const RotationSystem& after) override {
+  diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
+                             const diff::Surface& after) override {
     auto h = [&](Dart d) { return ids_.darts.at(d.value); };
     std::string route;
     switch (op.kind) {
@@ -364,12 +415,32 @@ class CgalAdapter final : public diff::Adapter {
         route = "CGAL::Euler::add_center_vertex";
         break;
       case CompositeKind::remove_center_vertex:  // removes target(h, g)
-        CGAL::Euler::remove_center_vertex(h(before.first_dart(op.args[0].as_vertex()).rev()), m_);
+        CGAL::Euler::remove_center_vertex(h(before.rs.first_dart(op.args[0].as_vertex()).rev()), m_);
         route = "CGAL::Euler::remove_center_vertex";
+        break;
+      case CompositeKind::make_hole:
+        CGAL::Euler::make_hole(h(op.args[0].as_dart()), m_);
+        route = "CGAL::Euler::make_hole";
+        break;
+      case CompositeKind::fill_hole:
+        CGAL::Euler::fill_hole(h(op.args[0].as_dart()), m_);
+        route = "CGAL::Euler::fill_hole";
+        break;
+      case CompositeKind::remove_face:
+        CGAL::Euler::remove_face(h(op.args[0].as_dart()), m_);
+        route = "CGAL::Euler::remove_face";
+        break;
+      case CompositeKind::add_face_to_border:  // joins target(h2) to target(h1); the face on h2
+        CGAL::Euler::add_face_to_border(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
+        route = "CGAL::Euler::add_face_to_border";
+        break;
+      case CompositeKind::add_vertex_and_face_to_border:
+        CGAL::Euler::add_vertex_and_face_to_border(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
+        route = "CGAL::Euler::add_vertex_and_face_to_border";
         break;
       default: return diff::Applied::outside("not a native operator of this adapter");
     }
-    ids_.rebind(before, after, Live{m_});
+    ids_.rebind(before.rs, after.rs, Live{m_});
     return diff::Applied::by(route);
   }
 

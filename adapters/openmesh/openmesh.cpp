@@ -186,22 +186,17 @@ class OpenMeshAdapter final : public diff::Adapter {
   std::string name() const override { return "openmesh"; }
   std::string version() const override { return openmesh::version() + " PolyMesh_ArrayKernelT"; }
   diff::Capabilities capabilities() const override {
-    return {};
-  }  // everything, via low-level calls
+    diff::Capabilities c;  // everything, via low-level calls
+    c.borders = true;      // boundary half-edges: load_with_holes()
+    return c;
+  }
 
   void clear() override {
     m_.clear();
     request_status(m_);
     ids_.clear();
   }
-  void load(const RotationSystem& rs) override {
-    const diff::HalfEdgeView v = diff::reference_view(rs);
-    std::vector<H> hs;
-    std::vector<V> vs;
-    std::string why;
-    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
-    ids_.adopt(v, hs, vs);
-  }
+  void load(const RotationSystem& rs) override { load_with_holes(rs, HoleFlags{}); }
 
   diff::Applied create_vertex(VertexId v) override {
     ids_.set_vertex(v, m_.new_vertex());
@@ -258,21 +253,46 @@ class OpenMeshAdapter final : public diff::Adapter {
             {CompositeKind::collapse_edge, "PolyConnectivity::collapse"},
             {CompositeKind::contract_edge, "PolyConnectivity::collapse"},
             {CompositeKind::add_center_vertex, "PolyConnectivity::split(FaceHandle, VertexHandle)"},
-            {CompositeKind::triangulate_face, "PolyConnectivity::triangulate(FaceHandle)"}};
+            {CompositeKind::triangulate_face, "PolyConnectivity::triangulate(FaceHandle)"},
+            {CompositeKind::make_hole, "PolyConnectivity::delete_face(fh, false) + garbage_collection"},
+            {CompositeKind::remove_face, "PolyConnectivity::delete_face(fh, true) + garbage_collection"},
+            {CompositeKind::fill_hole, "PolyConnectivity::add_face"},
+            {CompositeKind::add_face_to_border, "PolyConnectivity::insert_edge (on a boundary)"},
+            {CompositeKind::add_vertex_and_face_to_border, "add_vertex + PolyConnectivity::add_face"}};
   }
-  std::string native_precondition(const RotationSystem& before, const CompositeOp& op,
-                                  const RotationSystem& after) const override {
+  void load_with_holes(const RotationSystem& rs, const HoleFlags& holes) override {
+    const diff::HalfEdgeView v = diff::reference_view(rs, holes);  // holes: boundary half-edges
+    std::vector<H> hs;
+    std::vector<V> vs;
+    std::string why;
+    if (!build(m_, v, hs, vs, why)) throw std::logic_error(why);
+    // OpenMesh's invariant, which add_face relies on and MeshChecker checks ("outgoing
+    // halfedge not on boundary"): a boundary vertex's outgoing half-edge is a boundary one
+    for (V x : vs) m_.adjust_outgoing_halfedge(x);
+    ids_.adopt(v, hs, vs);
+  }
+  std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
+                                  const diff::Surface& after) const override {
+    const RotationSystem& rs = before.rs;
     // Faces of three sides or more without parallel edges: what add_face builds and
-    // MeshChecker accepts (a self-loop is a "complex" edge to it).
-    if (const std::string p = diff::polygon_mesh_problem(after); !p.empty())
-      return "a polygon mesh (faces of three sides or more, no self-loops or parallel edges): the "
-             "result would have " + p;
+    // MeshChecker accepts (a self-loop is a "complex" edge to it); add_face refuses a
+    // "complex vertex" (one on two boundary loops) and delete_face removes an edge left with
+    // the boundary on both sides: a 2-manifold with boundary.
+    if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
+      return "a polygon mesh (faces of three sides or more, no self-loops or parallel edges, a "
+             "manifold with boundary): the result would have " + p;
+    const Dart d = op.args[0].as_dart();
     switch (op.kind) {
       case CompositeKind::join_face:
         // remove_edge: "\pre is_simple_link(_eh). This ensures that there are no hole faces or
         // isolated vertices appearing in result of the operation."
         if (!m_.is_simple_link(m_.edge_handle(ids_.darts.at(2 * op.args[0].as_edge().value))))
           return "remove_edge: \"\\pre is_simple_link(_eh)\"";
+        // a boundary edge is documented ("InvalidFaceHandle is returned if _eh is a boundary
+        // edge") but aborts: finding openmesh-native-crash-e8a38862, avoided with workarounds
+        if (workarounds_ && (before.hole(Dart::plus(op.args[0].as_edge())) ||
+                             before.hole(Dart::minus(op.args[0].as_edge()))))
+          return "remove_edge on a boundary edge: a known OpenMesh bug, avoided (workarounds)";
         return "";
       case CompositeKind::collapse_edge:
       case CompositeKind::contract_edge: {
@@ -282,18 +302,49 @@ class OpenMeshAdapter final : public diff::Adapter {
         if (!const_cast<PM&>(m_).is_collapse_ok(h)) return "collapse: is_collapse_ok() is false";
         return "";
       }
-      case CompositeKind::split_face:  // "assumes _prev_heh and _next_heh ... pointed to the
-                                       // same face": the catalog's precondition
-      case CompositeKind::split_edge:
+      case CompositeKind::split_face:
+        // insert_edge "assumes _prev_heh and _next_heh are either boundary or pointed to the
+        // same face"; on a boundary it makes a new face, which is add_face_to_border
+        if (before.hole(op.args[0].as_corner().dart().rev()))
+          return "insert_edge: on a boundary \"A new face is created\" (add_face_to_border, not split_face)";
+        return "";
       case CompositeKind::add_center_vertex:
-      case CompositeKind::triangulate_face: (void)before; return "";
+      case CompositeKind::triangulate_face:
+        // split(fh, vh) and triangulate(fh) take a face: a boundary loop has no face handle
+        if (before.hole(d)) return "split(FaceHandle)/triangulate(FaceHandle): a boundary loop has no face";
+        return "";
+      case CompositeKind::make_hole: {
+        // delete_face removes "resulting degenerated empty halfedges as well": with a boundary
+        // edge on the face it removes edges, which is remove_face
+        bool border = false;
+        rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
+        if (border) return "delete_face(fh, false): with a boundary edge on the face it deletes edges (remove_face)";
+        return "";
+      }
+      case CompositeKind::split_edge:  // "inserts a vertex on the edge only"
+      case CompositeKind::remove_face:  // delete_face: "Needs the Attributes::Status attribute"
+      case CompositeKind::fill_hole:    // add_face: the boundary loop's vertices, in its order
+      case CompositeKind::add_face_to_border:
+      case CompositeKind::add_vertex_and_face_to_border:
+        return "";
       default: return "not a native operator of this adapter";
     }
   }
-  diff::Applied apply_native(const CompositeOp& op, const RotationSystem& before,
-                             const RotationSystem& after) override {
+  diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
+                             const diff::Surface& after) override {
     auto h = [&](Dart d) { return ids_.darts.at(d.value); };
     std::string route;
+    bool collect = false;
+    // the vertices from target(a) to target(b) along their boundary loop: origin(phi(a)) ..
+    auto loop_vertices = [&](Dart a, Dart b) {
+      std::vector<V> out;
+      for (Dart y = before.rs.phi(a);; y = before.rs.phi(y)) {
+        out.push_back(ids_.verts.at(before.rs.origin(y).value));
+        if (y == b) break;
+      }
+      out.push_back(ids_.verts.at(before.rs.target(b).value));
+      return out;
+    };
     switch (op.kind) {
       case CompositeKind::split_face: {  // an edge from to(prev) to from(next)
         const H in1 = h(op.args[0].as_corner().dart().rev()), in2 = h(op.args[1].as_corner().dart().rev());
@@ -328,9 +379,50 @@ class OpenMeshAdapter final : public diff::Adapter {
         route = "PolyConnectivity::triangulate(FaceHandle)";
         break;
       }
+      case CompositeKind::make_hole:
+      case CompositeKind::remove_face: {
+        const bool vertices = op.kind == CompositeKind::remove_face;
+        m_.delete_face(m_.face_handle(h(op.args[0].as_dart())), vertices);
+        route = vertices ? "PolyConnectivity::delete_face(fh, true)" : "PolyConnectivity::delete_face(fh, false)";
+        collect = true;
+        break;
+      }
+      case CompositeKind::fill_hole: {
+        const Dart d = op.args[0].as_dart();
+        std::vector<V> loop;
+        before.rs.for_each_dart_of_face(d, [&](Dart y) { loop.push_back(ids_.verts.at(before.rs.origin(y).value)); });
+        if (!m_.add_face(loop).is_valid()) throw std::runtime_error("add_face returned an invalid face handle");
+        route = "PolyConnectivity::add_face";
+        break;
+      }
+      case CompositeKind::add_face_to_border:  // the new face's loop includes prev = d2 and next = phi(d1)
+        m_.insert_edge(h(op.args[1].as_dart()), h(before.rs.phi(op.args[0].as_dart())));
+        route = "PolyConnectivity::insert_edge (on a boundary)";
+        break;
+      case CompositeKind::add_vertex_and_face_to_border: {
+        std::vector<V> face{m_.add_vertex(PM::Point(0, 0, 0))};
+        const std::vector<V> rest = loop_vertices(op.args[0].as_dart(), op.args[1].as_dart());
+        face.insert(face.end(), rest.begin(), rest.end());
+        if (!m_.add_face(face).is_valid()) throw std::runtime_error("add_face returned an invalid face handle");
+        route = "add_vertex + PolyConnectivity::add_face";
+        break;
+      }
       default: return diff::Applied::outside("not a native operator of this adapter");
     }
-    ids_.rebind(before, after, Live{m_});
+    ids_.rebind(before.rs, after.rs, Live{m_});
+    if (collect) {
+      // garbage_collection "invalidates all handles": the id maps' handles are passed to it to
+      // be remapped, and the comparison then reads the compacted arrays
+      std::vector<V*> vh;
+      std::vector<H*> hh;
+      std::vector<F*> fh;
+      for (V& v : ids_.verts)
+        if (v.is_valid()) vh.push_back(&v);
+      for (H& x : ids_.darts)
+        if (x.is_valid()) hh.push_back(&x);
+      m_.garbage_collection(vh, hh, fh);
+      route += " + garbage_collection";
+    }
     return diff::Applied::by(route);
   }
 

@@ -45,6 +45,25 @@ constexpr CompositeSpec kCatalog[] = {
      "§18.1 (EDGE COLLAPSE on a triangulated surface: the two triangles on the edge vanish)",
      "collapse_edge, then each triangle on the edge (a 2-gon now) merged into its neighbour",
      false},
+    {CompositeKind::make_hole, "make_hole", "d",
+     "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
+     "the face of d becomes a hole: no operator, one flag", false},
+    {CompositeKind::fill_hole, "fill_hole", "d",
+     "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
+     "the hole of d becomes a face: no operator, one flag", false},
+    {CompositeKind::remove_face, "remove_face", "d", "§5.2 (DELETEEDGE repeated, then DELETEVERTEX)",
+     "the face of d becomes a hole; its edges with a hole on both sides and the vertices they "
+     "leave alone go",
+     false},
+    {CompositeKind::add_face_to_border, "add_face_to_border", "d d",
+     "§5.2 (INSERTEDGE inside a face, here a hole)",
+     "an edge from target(d1) to target(d2) across their hole; the part of d2 becomes a face",
+     false},
+    {CompositeKind::add_vertex_and_face_to_border, "add_vertex_and_face_to_border", "d d",
+     "§5.2 (CREATEVERTEX, then INSERTEDGE twice inside a hole)",
+     "a new vertex in the hole joined to target(d1) and target(d2); the part of d2 becomes a "
+     "face",
+     false},
 };
 static_assert(std::size(kCatalog) == kCompositeKinds);
 
@@ -168,14 +187,16 @@ Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dar
 /// makes: per triangle, the dart that touches neither t = target(d) nor the edge (for the
 /// face of d it ends at s, for the face of rev(d) it leaves s). Fails unless contract_edge's
 /// preconditions hold.
-std::vector<Dart> contracted_triangles(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+std::vector<Dart> contracted_triangles(const RotationSystem& rs, const CompositeOp& op, Dart d,
+                                       const HoleFlags& holes) {
   if (rs.origin(d) == rs.target(d)) fail(op, "the edge is a self-loop (it has one vertex)");
   if (face_key(rs, d) == face_key(rs, d.rev()))
     fail(op, "the edge has the same face on both sides");
   std::vector<Dart> out;
   std::vector<VertexId> third;
   for (Dart side : {d, d.rev()}) {
-    if (face_darts(rs, side).size() != 3) continue;
+    // a hole of three sides is no triangle: it stays, a 2-gon hole
+    if (face_darts(rs, side).size() != 3 || (holes.is_hole(side) && !TOPOFUZZ_MUTANT(56))) continue;
     const Dart a = rs.phi(side), b = rs.phi(a);
     const VertexId y = rs.origin(b);
     if (y == rs.origin(d) || y == rs.target(d))
@@ -188,8 +209,9 @@ std::vector<Dart> contracted_triangles(const RotationSystem& rs, const Composite
   return out;
 }
 
-Script expand_contract_edge(const RotationSystem& rs, const CompositeOp& op, Dart d) {
-  const std::vector<Dart> keep = contracted_triangles(rs, op, d);
+Script expand_contract_edge(const RotationSystem& rs, const CompositeOp& op, Dart d,
+                            const HoleFlags& holes) {
+  const std::vector<Dart> keep = contracted_triangles(rs, op, d, holes);
   Script program = expand_collapse_edge(rs, op, d);
   Recorder r(rs);
   for (const Op& o : program) {
@@ -285,6 +307,69 @@ Script expand_create_pipe(const RotationSystem& rs, const CompositeOp& op, Dart 
   return r.take();
 }
 
+/// The faces of d1 and d2 are one hole, and d1 != d2 (add_face_to_border and
+/// add_vertex_and_face_to_border).
+void require_one_hole(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes,
+                      Dart d1, Dart d2) {
+  if (d1 == d2) fail(op, "both darts are " + to_string(d1));
+  if (!holes.is_hole(d1)) fail(op, "the face of " + to_string(d1) + " is not a hole");
+  if (face_key(rs, d1) != face_key(rs, d2)) fail(op, "the darts are on different faces");
+}
+
+/// The edges remove_face deletes: those of the face of d with a hole on the other side (the
+/// face of d itself counting as one), each once, in the order of the face from d.
+std::vector<EdgeId> removed_by_remove_face(const RotationSystem& rs, const HoleFlags& holes,
+                                           Dart d) {
+  const Index key = face_key(rs, d);
+  std::vector<EdgeId> out;
+  for (Dart x : face_darts(rs, d))
+    if ((holes.is_hole(x.rev()) || face_key(rs, x.rev()) == key) &&
+        std::find(out.begin(), out.end(), x.edge()) == out.end())
+      out.push_back(x.edge());
+  return out;
+}
+
+Script expand_remove_face(const RotationSystem& rs, const HoleFlags& holes, Dart d) {
+  Recorder r(rs);
+  std::vector<VertexId> on_face;
+  for (Dart x : face_darts(rs, d))
+    if (std::find(on_face.begin(), on_face.end(), rs.origin(x)) == on_face.end())
+      on_face.push_back(rs.origin(x));
+  std::vector<EdgeId> removed = removed_by_remove_face(rs, holes, d);
+  if (TOPOFUZZ_MUTANT(48) && !removed.empty()) removed.pop_back();
+  if (TOPOFUZZ_MUTANT(49))  // every edge of the face, a face across it or not
+    for (Dart x : face_darts(rs, d))
+      if (std::find(removed.begin(), removed.end(), x.edge()) == removed.end()) {
+        removed.push_back(x.edge());
+        break;
+      }
+  for (EdgeId e : removed) r.delete_edge(e);
+  bool kept_one = false;
+  for (VertexId v : on_face)
+    if (r.rs().is_isolated(v)) {
+      if (TOPOFUZZ_MUTANT(47) && !kept_one) {
+        kept_one = true;
+        continue;
+      }
+      r.delete_vertex(v);
+    }
+  return r.take();
+}
+
+Script expand_add_vertex_and_face_to_border(const RotationSystem& rs, Dart d1, Dart d2) {
+  // x = V; a = E(after rev d1, x); E(after rev d2, after a-): the part from phi(d1) to d2
+  // closes through target(d2) -> x -> target(d1)
+  Recorder r(rs);
+  const VertexId x = r.create_vertex();
+  const EdgeId a = r.insert_edge(Corner::after(d1.rev()), Corner::at_vertex(x));
+  r.insert_edge(Corner::after(d2.rev()),
+                Corner::after(TOPOFUZZ_MUTANT(51) ? Dart::plus(a) : Dart::minus(a)));
+  return r.take();
+}
+
+/// The ops of `op`, every precondition checked (the hole ones on `holes`).
+Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes);
+
 // ---- predictions ------------------------------------------------------------------------
 
 std::vector<Index> origins(const RotationSystem& rs, const std::vector<Dart>& darts) {
@@ -335,7 +420,9 @@ std::string to_string(const CompositeOp& op) {
   return out;
 }
 
-Script expand(const RotationSystem& rs, const CompositeOp& op) {
+namespace {
+
+Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes) {
   require_operands(rs, op);
   const Operand& a = op.args[0];
   const Operand& b = op.args[1];
@@ -356,9 +443,111 @@ Script expand(const RotationSystem& rs, const CompositeOp& op) {
       return expand_remove_center_vertex(rs, op, a.as_vertex());
     case CompositeKind::triangulate_face: return expand_triangulate_face(rs, a.as_dart());
     case CompositeKind::create_pipe: return expand_create_pipe(rs, op, a.as_dart(), b.as_dart());
-    case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart());
+    case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart(), holes);
+    case CompositeKind::make_hole:
+      if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
+      return {};
+    case CompositeKind::fill_hole:
+      if (!holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is not a hole");
+      return {};
+    case CompositeKind::remove_face:
+      if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
+      return expand_remove_face(rs, holes, a.as_dart());
+    case CompositeKind::add_face_to_border:
+      require_one_hole(rs, op, holes, a.as_dart(), b.as_dart());
+      return {Op::insert_edge(Corner::after(a.as_dart().rev()),
+                              Corner::after(TOPOFUZZ_MUTANT(50) ? b.as_dart() : b.as_dart().rev()))};
+    case CompositeKind::add_vertex_and_face_to_border:
+      require_one_hole(rs, op, holes, a.as_dart(), b.as_dart());
+      return expand_add_vertex_and_face_to_border(rs, a.as_dart(), b.as_dart());
   }
   fail(op, "unknown composite");
+}
+
+bool makes_holes(CompositeKind k) {
+  return k == CompositeKind::make_hole || k == CompositeKind::fill_hole ||
+         k == CompositeKind::remove_face || k == CompositeKind::add_face_to_border ||
+         k == CompositeKind::add_vertex_and_face_to_border;
+}
+
+/// The vertex cycle of the face of d (its hole flag not set).
+VertexCycle cycle_at(const RotationSystem& rs, Dart d) {
+  std::vector<Index> v;
+  rs.for_each_dart_of_face(d, [&](Dart x) { v.push_back(rs.origin(x).value); });
+  return vertex_cycle(std::move(v));
+}
+
+}  // namespace
+
+Expansion expand(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes) {
+  Expansion x;
+  x.ops = program_of(rs, op, holes);
+  if (!holes.any() && !makes_holes(op.kind)) return x;
+  // The flags the composite defines: the faces before (renamed), less the replaced ones, plus
+  // the made ones, each with its flag.
+  std::vector<VertexCycle> expected = predicted_faces(rs, holes, predict(rs, op, holes));
+  // The program on a scratch copy, the flags carried by the kernel's rules (remove_face marks
+  // its face first, so that its deletions merge holes).
+  Mesh<ImplicitFaces> m(rs);
+  HoleFlags carried = holes;
+  if (op.kind == CompositeKind::remove_face) {
+    x.marks.push_back(HoleMark{0, op.args[0].as_dart(), true});
+    carried.set_face(rs, op.args[0].as_dart(), true);
+  }
+  for (const Op& o : x.ops) carried.apply(m, o);
+  const RotationSystem& after = m.rotations();
+  std::vector<char> seen(after.dart_id_bound(), 0);
+  for (Index i = 0; i < after.dart_id_bound(); ++i) {
+    if (!after.has_dart(Dart{i}) || seen[i]) continue;
+    after.for_each_dart_of_face(Dart{i}, [&](Dart y) { seen[y.value] = 1; });
+    VertexCycle c = cycle_at(after, Dart{i});
+    c.hole = carried.is_hole(Dart{i});
+    // the same cycle with the carried flag if expected, else with the other one
+    auto it = std::lower_bound(expected.begin(), expected.end(), c);
+    if (it == expected.end() || *it != c) {
+      VertexCycle other = c;
+      other.hole = !c.hole;
+      it = std::lower_bound(expected.begin(), expected.end(), other);
+      if (it == expected.end() || *it != other) continue;  // the check reports it
+      if (!TOPOFUZZ_MUTANT(55)) x.marks.push_back(HoleMark{x.ops.size(), Dart{i}, other.hole});
+    }
+    expected.erase(it);
+  }
+  return x;
+}
+
+std::vector<VertexCycle> predicted_faces(const RotationSystem& before, const HoleFlags& holes,
+                                         const CompositePrediction& p) {
+  std::vector<VertexCycle> expected = vertex_cycles(before, holes);
+  auto drop = [&](const VertexCycle& c) {
+    const auto it = std::lower_bound(expected.begin(), expected.end(), c);
+    if (it != expected.end() && *it == c) expected.erase(it);
+  };
+  for (Dart d : p.replaced_faces) {
+    VertexCycle c = cycle_at(before, d);
+    c.hole = holes.is_hole(d);
+    drop(c);
+  }
+  for (VertexId v : p.replaced_point_spheres) drop(VertexCycle{{v.value}, true, false});
+  if (p.renamed_from.valid())
+    for (VertexCycle& c : expected) {
+      for (Index& v : c.vertices)
+        if (v == p.renamed_from.value) v = p.renamed_to.value;
+      const bool hole = c.hole;
+      c = vertex_cycle(std::move(c.vertices), c.point_sphere);
+      c.hole = hole;
+    }
+  expected.insert(expected.end(), p.made_faces.begin(), p.made_faces.end());
+  std::sort(expected.begin(), expected.end());
+  return expected;
+}
+
+Script expand(const RotationSystem& rs, const CompositeOp& op) {
+  Expansion x = expand(rs, op, HoleFlags{});
+  if (!x.marks.empty())
+    fail(op, "it changes hole flags, which a script of minimal operators cannot hold (in .ops "
+             "version 2 they are H and U statements)");
+  return std::move(x.ops);
 }
 
 VertexCycle vertex_cycle(std::vector<Index> vertices, bool point_sphere) {
@@ -370,7 +559,7 @@ VertexCycle vertex_cycle(std::vector<Index> vertices, bool point_sphere) {
   return best;
 }
 
-std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs) {
+std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs, const HoleFlags& holes) {
   std::vector<VertexCycle> out;
   std::vector<char> seen(rs.dart_id_bound(), 0);
   for (Index i = 0; i < rs.dart_id_bound(); ++i) {
@@ -381,6 +570,7 @@ std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs) {
       cycle.push_back(rs.origin(d).value);
     });
     out.push_back(vertex_cycle(std::move(cycle)));
+    out.back().hole = holes.is_hole(Dart{i});
   }
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
     if (rs.is_isolated(VertexId{v})) out.push_back(VertexCycle{{v}, true});
@@ -388,8 +578,13 @@ std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs) {
   return out;
 }
 
-CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
+CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
+                            const HoleFlags& holes) {
   CompositePrediction p;
+  const auto hole = [&](Dart d) { return holes.is_hole(d); };
+  const auto all_made = [&](bool h) {
+    for (VertexCycle& c : p.made_faces) c.hole = h && !c.point_sphere;
+  };
   const Operand& a = op.args[0];
   const Operand& b = op.args[1];
   const Index x = rs.vertex_id_bound();  // the first new vertex
@@ -422,6 +617,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         two.push_back(rs.origin(s1).value);
       }
       p.made_faces = {vertex_cycle(one), vertex_cycle(two)};
+      all_made(hole(s1));  // both parts keep the face's flag
       break;
     }
     case CompositeKind::join_face: {
@@ -438,6 +634,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       // a self-loop between two 1-gons (alone at its vertex): a point-sphere is left
       p.made_faces = {merged.empty() ? VertexCycle{{rs.origin(plus).value}, true}
                                      : vertex_cycle(merged)};
+      all_made(hole(plus) || hole(minus));  // a hole when either was one
       break;
     }
     case CompositeKind::split_edge: {
@@ -458,6 +655,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
           if (d.edge() == e) cycle.push_back(x);
         });
         p.made_faces.push_back(vertex_cycle(cycle));
+        p.made_faces.back().hole = hole(start);
       }
       break;
     }
@@ -490,6 +688,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         });
         // a lone edge: s is left as a point-sphere
         p.made_faces.push_back(cycle.empty() ? VertexCycle{{s.value}, true} : vertex_cycle(cycle));
+        p.made_faces.back().hole = hole(start) && !cycle.empty();
       }
       break;
     }
@@ -510,6 +709,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       two.push_back(fm[1]);
       // (a 2-gon on a side: x = u, or y = w, the index 2 wraps round to 0)
       p.made_faces = {vertex_cycle(one), vertex_cycle(two)};
+      all_made(hole(plus) || hole(minus));  // both mix the two faces
       break;
     }
     case CompositeKind::add_center_vertex: {
@@ -523,6 +723,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       p.replaced_faces = {f[0]};
       for (std::size_t i = 0; i < s; ++i)
         p.made_faces.push_back(vertex_cycle({rs.origin(f[i]).value, rs.target(f[i]).value, x}));
+      all_made(hole(f[0]));
       break;
     }
     case CompositeKind::remove_center_vertex: {
@@ -551,8 +752,10 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       // then rev(z) (back to v); the run of the face after z is followed by the run of the
       // face before z
       std::vector<Index> merged;
+      bool any_hole = false;
       for (std::size_t i = star.size(); i-- > 0;) {
         p.replaced_faces.push_back(rs.next(star[i]));
+        any_hole = any_hole || hole(rs.next(star[i]));
         for (Dart w = rs.phi(rs.next(star[i])); w != star[i].rev(); w = rs.phi(w))
           merged.push_back(rs.origin(w).value);
       }
@@ -560,6 +763,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         p.made_faces = {VertexCycle{{rs.target(first).value}, true}};
       } else {
         p.made_faces = {vertex_cycle(merged)};
+        all_made(any_hole);  // merged: a hole when any of them was one
       }
       break;
     }
@@ -574,6 +778,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       const Index o = rs.origin(f[0]).value;
       for (std::size_t i = 1; i + 1 < s; ++i)
         p.made_faces.push_back(vertex_cycle({o, rs.origin(f[i]).value, rs.target(f[i]).value}));
+      all_made(hole(f[0]));
       break;
     }
     case CompositeKind::create_pipe: {
@@ -594,6 +799,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         p.made_faces.push_back(
             vertex_cycle({rs.origin(fa[i]).value, rs.origin(fa[(i + 1) % n]).value,
                           rs.origin(fb[n - 1 - i]).value, rs.origin(fb[(n - i) % n]).value}));
+      all_made(hole(fa[0]) || hole(fb[0]));  // merged first, then split
       break;
     }
     case CompositeKind::contract_edge: {
@@ -601,11 +807,11 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
       // is merged away with the edge collapse_edge made for it.
       CompositeOp collapse = op;
       collapse.kind = CompositeKind::collapse_edge;
-      p = predict(rs, collapse);
+      p = predict(rs, collapse, holes);
       const Dart d = a.as_dart();
       for (Dart side : {d, d.rev()}) {
         const std::vector<Dart> f = face_darts(rs, side);
-        if (f.size() != 3) continue;
+        if (f.size() != 3 || hole(side)) continue;
         const VertexCycle two = vertex_cycle({rs.origin(d).value, rs.origin(f[2]).value});
         if (const auto it = std::find(p.made_faces.begin(), p.made_faces.end(), two);
             it != p.made_faces.end())
@@ -614,6 +820,124 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op) {
         --p.df;
         --p.new_edges;
       }
+      break;
+    }
+    case CompositeKind::make_hole:
+    case CompositeKind::fill_hole: {
+      const Dart d = a.as_dart();
+      p.replaced_faces = {d};
+      p.made_faces = {cycle_at(rs, d)};
+      all_made(op.kind == CompositeKind::make_hole);
+      break;
+    }
+    case CompositeKind::remove_face: {
+      // Traced on the state before, independently of the program: the edges with a hole on
+      // both sides (the face of d counting as one) are masked out of every rotation, and the
+      // faces they bounded are traced again with phi'(z) = next'(rev z).
+      const Dart d = a.as_dart();
+      const Index key = face_key(rs, d);
+      std::vector<char> gone(rs.dart_id_bound(), 0);
+      const std::vector<Dart> f = face_darts(rs, d);
+      for (Dart y : f)
+        if (hole(y.rev()) || face_key(rs, y.rev()) == key) gone[y.value] = gone[y.rev().value] = 1;
+      for (Index e = 0; e < rs.edge_id_bound(); ++e)
+        if (rs.has_edge(EdgeId{e}) && gone[Dart::plus(EdgeId{e}).value])
+          p.removed_edges.push_back(EdgeId{e});
+      for (Dart y : f) {
+        const VertexId v = rs.origin(y);
+        if (std::find(p.removed_vertices.begin(), p.removed_vertices.end(), v) !=
+            p.removed_vertices.end())
+          continue;
+        bool alone = true;
+        Dart z = y;
+        do {
+          alone = alone && gone[z.value];
+          z = rs.next(z);
+        } while (z != y);
+        if (alone) p.removed_vertices.push_back(v);
+      }
+      std::vector<Index> keys{key};
+      p.replaced_faces = {d};
+      for (Dart y : f)
+        if (gone[y.value] && std::find(keys.begin(), keys.end(), face_key(rs, y.rev())) == keys.end()) {
+          keys.push_back(face_key(rs, y.rev()));
+          p.replaced_faces.push_back(y.rev());
+        }
+      const auto next_kept = [&](Dart y) {
+        Dart z = rs.next(y);
+        while (gone[z.value] && !TOPOFUZZ_MUTANT(52)) z = rs.next(z);
+        return z;
+      };
+      std::vector<char> traced(rs.dart_id_bound(), 0);
+      for (Dart r : p.replaced_faces)
+        for (Dart y : face_darts(rs, r)) {
+          if (gone[y.value] || traced[y.value]) continue;
+          std::vector<Index> cycle;
+          Dart z = y;
+          do {
+            traced[z.value] = 1;
+            cycle.push_back(rs.origin(z).value);
+            z = next_kept(z.rev());
+          } while (z != y);
+          p.made_faces.push_back(vertex_cycle(std::move(cycle)));
+        }
+      all_made(true);
+      // components by union-find on what is left; the genus from Euler's formula
+      std::vector<Index> parent(rs.vertex_id_bound());
+      for (Index v = 0; v < rs.vertex_id_bound(); ++v) parent[v] = v;
+      const auto root = [&](Index v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+      };
+      for (Index e = 0; e < rs.edge_id_bound(); ++e)
+        if (rs.has_edge(EdgeId{e}) && !gone[Dart::plus(EdgeId{e}).value])
+          parent[root(rs.origin(Dart::plus(EdgeId{e})).value)] =
+              root(rs.origin(Dart::minus(EdgeId{e})).value);
+      long c_after = 0;
+      for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+        if (rs.has_vertex(VertexId{v}) &&
+            std::find(p.removed_vertices.begin(), p.removed_vertices.end(), VertexId{v}) ==
+                p.removed_vertices.end() &&
+            root(v) == v)
+          ++c_after;
+      p.dv = -static_cast<long>(p.removed_vertices.size());
+      p.de = -static_cast<long>(p.removed_edges.size());
+      p.df = static_cast<long>(p.made_faces.size()) - static_cast<long>(p.replaced_faces.size());
+      p.dc = TOPOFUZZ_MUTANT(53) ? 0 : c_after - static_cast<long>(count_components(rs));
+      const long v_after = static_cast<long>(rs.vertex_count()) + p.dv,
+                 e_after = static_cast<long>(rs.edge_count()) + p.de,
+                 f_after = static_cast<long>(count_faces(rs)) + p.df;
+      p.dg = (2 * c_after - v_after + e_after - f_after) / 2 - static_cast<long>(genus(rs));
+      break;
+    }
+    case CompositeKind::add_face_to_border:
+    case CompositeKind::add_vertex_and_face_to_border: {
+      // The hole cut at target(d1) and target(d2): the part phi(d1) .. d2 becomes a face, the
+      // part phi(d2) .. d1 stays a hole; add_vertex_and_face_to_border passes the new vertex
+      // x on both.
+      const Dart d1 = a.as_dart(), d2 = b.as_dart();
+      const bool vertex = op.kind == CompositeKind::add_vertex_and_face_to_border;
+      p.dv = vertex ? 1 : 0;
+      p.de = vertex ? 2 : 1;
+      p.df = 1;
+      p.new_vertices = vertex ? 1 : 0;
+      p.new_edges = vertex ? 2 : 1;
+      p.replaced_faces = {d1};
+      std::vector<Index> face, rest;
+      if (vertex) face.push_back(x);
+      for (Dart y = rs.phi(d1);; y = rs.phi(y)) {
+        face.push_back(rs.origin(y).value);
+        if (y == d2) break;
+      }
+      if (!TOPOFUZZ_MUTANT(54)) face.push_back(rs.target(d2).value);
+      for (Dart y = rs.phi(d2);; y = rs.phi(y)) {
+        rest.push_back(rs.origin(y).value);
+        if (y == d1) break;
+      }
+      rest.push_back(rs.target(d1).value);
+      if (vertex) rest.push_back(x);
+      p.made_faces = {vertex_cycle(face), vertex_cycle(rest)};
+      p.made_faces[1].hole = true;
       break;
     }
   }

@@ -85,7 +85,7 @@ Counts counts_of(const RotationSystem& rs) {
 
 }  // namespace
 
-HalfEdgeView reference_view(const RotationSystem& rs) {
+HalfEdgeView reference_view(const RotationSystem& rs, const HoleFlags& holes) {
   HalfEdgeView v;
   v.dart_halfedge.assign(rs.dart_id_bound(), HalfEdgeView::kNone);
   v.vertex_index.assign(rs.vertex_id_bound(), HalfEdgeView::kNone);
@@ -112,12 +112,22 @@ HalfEdgeView reference_view(const RotationSystem& rs) {
     v.next[h] = v.dart_halfedge[rs.phi(d).value];
     v.twin[h] = v.dart_halfedge[d.rev().value];
   }
+  std::vector<char> placed(n, 0);  // kBorder and kNone are both -1
   for (std::size_t h = 0; h < n; ++h) {
-    if (v.face[h] != HalfEdgeView::kNone) continue;
+    if (placed[h] || !holes.is_hole(Dart{darts[h]})) continue;
+    for (int x = static_cast<int>(h); !placed[x]; x = v.next[x]) {
+      placed[x] = 1;
+      v.face[x] = HalfEdgeView::kBorder;  // a hole: a border loop, no face
+    }
+  }
+  for (std::size_t h = 0; h < n; ++h) {
+    if (placed[h]) continue;
     const int f = static_cast<int>(v.face_halfedge.size());
     v.face_halfedge.push_back(static_cast<int>(h));
-    for (int x = static_cast<int>(h); v.face[x] == HalfEdgeView::kNone; x = v.next[x])
+    for (int x = static_cast<int>(h); !placed[x]; x = v.next[x]) {
+      placed[x] = 1;
       v.face[x] = f;
+    }
   }
   v.reported_vertices = static_cast<long>(rs.vertex_count());
   v.reported_edges = static_cast<long>(rs.edge_count());
@@ -159,7 +169,8 @@ HalfEdgeStructure to_structure(const HalfEdgeView& v) {
   return s;
 }
 
-std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& lib) {
+std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& lib,
+                                const HoleFlags& holes) {
   const std::size_t nh = lib.next.size();
   if (lib.origin.size() != nh || lib.twin.size() != nh || lib.face.size() != nh)
     return Mismatch{"structure", "sizes", "origin, next, twin and face of one length each",
@@ -212,10 +223,11 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
   }
   if (auto bad = validate_half_edge(to_structure(lib)))
     return Mismatch{"structure", bad->rule, "a valid half-edge structure", bad->to_string()};
-  for (std::size_t h = 0; h < nh; ++h)
-    if (lib.face[h] == HalfEdgeView::kBorder)
-      return Mismatch{"structure", "closed", "a closed surface (no border half-edges)",
-                      fmt::format("half-edge {} is a border half-edge", h)};
+  if (!holes.any())
+    for (std::size_t h = 0; h < nh; ++h)
+      if (lib.face[h] == HalfEdgeView::kBorder)
+        return Mismatch{"structure", "closed", "a closed surface (no border half-edges)",
+                        fmt::format("half-edge {} is a border half-edge", h)};
   const Counts want = counts_of(rs), got = counts_of(lib);
   if (want != got) {
     const char* which = want.v != got.v   ? "V"
@@ -276,6 +288,14 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const HalfEdgeView& li
                       fmt::format("the twin of dart {} is {}", dart_name(static_cast<int>(d)),
                                   dart_name(static_cast<int>(Dart{d}.rev().value))),
                       dart_name(dart_of[lib.twin[h]])};
+    // a dart on a hole is a border half-edge, every other one lies on a face
+    if (holes.is_hole(Dart{d}) != (lib.face[h] == HalfEdgeView::kBorder))
+      return Mismatch{"mapping", "border",
+                      fmt::format("dart {} lies on {}", dart_name(static_cast<int>(d)),
+                                  holes.is_hole(Dart{d}) ? "a hole (a border half-edge)" : "a face"),
+                      fmt::format("its half-edge {} is {}", h,
+                                  lib.face[h] == HalfEdgeView::kBorder ? "a border half-edge"
+                                                                       : "on a face")};
   }
 
   // ---- faces as cyclic vertex sequences ------------------------------------------------
@@ -415,7 +435,8 @@ HalfEdgeView half_edge_view(const CornerView& v) {
   return h;
 }
 
-std::optional<Mismatch> compare(const RotationSystem& rs, const CornerView& v) {
+std::optional<Mismatch> compare(const RotationSystem& rs, const CornerView& v,
+                                const HoleFlags& holes) {
   auto bad = [](const char* rule, std::string expected, std::string actual) {
     return Mismatch{"corners", rule, std::move(expected), std::move(actual)};
   };
@@ -500,7 +521,7 @@ std::optional<Mismatch> compare(const RotationSystem& rs, const CornerView& v) {
                    fmt::format("corner {}", v.corner_next[c]));
     }
   }
-  return compare(rs, h);
+  return compare(rs, h, holes);
 }
 
 CornerView reference_corner_view(const RotationSystem& rs) {

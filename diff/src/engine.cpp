@@ -261,21 +261,22 @@ std::optional<Op> op_at(const Source& src, std::size_t i, const LinearMesh& ref,
   return op;
 }
 
-std::optional<Mismatch> compare_with(const RotationSystem& rs, const Adapter& adapter) {
-  if (auto cv = adapter.corner_view()) return compare(rs, *cv);
-  return compare(rs, adapter.view());
+std::optional<Mismatch> compare_with(const RotationSystem& rs, const Adapter& adapter,
+                                     const HoleFlags& holes) {
+  if (auto cv = adapter.corner_view()) return compare(rs, *cv, holes);
+  return compare(rs, adapter.view(), holes);
 }
 
 }  // namespace
 
 std::vector<Event> check_state(const RotationSystem& rs, const Adapter& adapter,
-                               const Event& base, bool library_verdicts) {
+                               const Event& base, bool library_verdicts, const HoleFlags& holes) {
   std::vector<Event> out;
   std::optional<Mismatch> mm;
   std::vector<LibraryVerdict> verdicts;
   try {
     set_phase(1);
-    mm = compare_with(rs, adapter);
+    mm = compare_with(rs, adapter, holes);
     set_phase(2);
     if (library_verdicts) verdicts = adapter.verdicts();
   } catch (const std::exception& ex) {
@@ -312,7 +313,8 @@ std::vector<Event> check_state(const RotationSystem& rs, const Adapter& adapter,
       Event e = base;
       e.kind = "validator_rejects_valid";
       e.check = v.check;
-      e.expected = "valid: the state equals the reference, a valid closed surface";
+      e.expected = holes.any() ? "valid: the state equals the reference, a valid surface with holes"
+                               : "valid: the state equals the reference, a valid closed surface";
       e.actual = v.message.empty() ? std::string("invalid") : v.message;
       out.push_back(std::move(e));
     }
@@ -593,6 +595,12 @@ LockstepResult run_lockstep_choices_isolated(const AdapterFactory& make,
   Source src;
   src.choices = &choices;
   return isolated(make, src, o);
+}
+
+void Adapter::load_with_holes(const RotationSystem& rs, const HoleFlags& holes) {
+  if (holes.count(rs) != 0)
+    throw std::invalid_argument(name() + ": this adapter loads closed surfaces only (no holes)");
+  load(rs);
 }
 
 HalfEdgeView Adapter::view() const {

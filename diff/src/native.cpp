@@ -46,7 +46,7 @@ std::vector<Index> face_labels(const RotationSystem& rs) {
 
 }  // namespace
 
-std::string polygon_mesh_problem(const RotationSystem& rs) {
+std::string polygon_mesh_problem(const RotationSystem& rs, const HoleFlags& holes) {
   std::map<std::pair<Index, Index>, Index> between;
   for (Index e = 0; e < rs.edge_id_bound(); ++e) {
     if (!rs.has_edge(EdgeId{e})) continue;
@@ -64,8 +64,21 @@ std::string polygon_mesh_problem(const RotationSystem& rs) {
   std::set<std::pair<Index, Index>> face_vertex;
   for (Index d = 0; d < rs.dart_id_bound(); ++d)
     if (rs.has_dart(Dart{d}) && !face_vertex.emplace(label[d], rs.origin(Dart{d}).value).second)
-      return fmt::format("a face that is not a simple polygon: it passes v{} twice (through {})",
-                         rs.origin(Dart{d}).value, to_string(Dart{label[d]}));
+      return fmt::format("a {} that is not a simple polygon: it passes v{} twice (through {})",
+                         holes.is_hole(Dart{d}) ? "hole" : "face", rs.origin(Dart{d}).value,
+                         to_string(Dart{label[d]}));
+  if (!holes.any()) return "";
+  for (Index e = 0; e < rs.edge_id_bound(); ++e)
+    if (rs.has_edge(EdgeId{e}) && holes.is_hole(Dart::plus(EdgeId{e})) &&
+        holes.is_hole(Dart::minus(EdgeId{e})))
+      return fmt::format("edge {} with a border on both sides (a dangling edge)", e);
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v) {
+    if (!rs.has_vertex(VertexId{v}) || rs.is_isolated(VertexId{v})) continue;
+    int on_holes = 0;
+    rs.for_each_dart_at(VertexId{v}, [&](Dart x) { on_holes += holes.is_hole(x); });
+    if (on_holes > 1)
+      return fmt::format("v{} on two border loops (a pinched, non-manifold vertex)", v);
+  }
   return "";
 }
 
@@ -97,9 +110,11 @@ std::size_t faces_beyond_star(const RotationSystem& rs, VertexId v) {
 
 namespace {
 
-std::vector<std::vector<Index>> quad_torus(Index n, bool triangulate) {
+/// The n × n quadrilaterals (v(i,j), v(i+1,j), v(i+1,j+1), v(i,j+1)) of a grid whose vertex
+/// (i, j) is v(i, j), each split into two triangles with `triangulate`.
+template <class VertexOf>
+std::vector<std::vector<Index>> quads(Index n, bool triangulate, VertexOf v) {
   std::vector<std::vector<Index>> faces;
-  auto v = [n](Index i, Index j) { return (i % n) * n + (j % n); };
   for (Index i = 0; i < n; ++i)
     for (Index j = 0; j < n; ++j) {
       const Index a = v(i, j), b = v(i + 1, j), c = v(i + 1, j + 1), d = v(i, j + 1);
@@ -113,20 +128,64 @@ std::vector<std::vector<Index>> quad_torus(Index n, bool triangulate) {
   return faces;
 }
 
+std::vector<std::vector<Index>> quad_torus(Index n, bool triangulate) {
+  return quads(n, triangulate, [n](Index i, Index j) { return (i % n) * n + (j % n); });
+}
+
+/// An open mesh: the faces, and its border loops as hole polygons (each boundary edge taken
+/// the other way round, chained at its vertices; every boundary vertex on one loop).
+StartMesh open_mesh(std::string name, Index vertices, std::vector<std::vector<Index>> faces) {
+  std::set<std::pair<Index, Index>> directed;
+  for (const auto& f : faces)
+    for (std::size_t i = 0; i < f.size(); ++i) directed.emplace(f[i], f[(i + 1) % f.size()]);
+  std::map<Index, Index> hole_next;  // the border edges reversed: a -> b
+  for (const auto& [a, b] : directed)
+    if (!directed.count({b, a})) hole_next[b] = a;
+  std::vector<std::vector<Index>> holes;
+  while (!hole_next.empty()) {
+    std::vector<Index> loop;
+    Index v = hole_next.begin()->first;
+    while (hole_next.count(v)) {
+      loop.push_back(v);
+      const Index w = hole_next[v];
+      hole_next.erase(v);
+      v = w;
+    }
+    holes.push_back(std::move(loop));
+  }
+  return StartMesh{std::move(name), vertices, std::move(faces), std::move(holes)};
+}
+
+std::vector<std::vector<Index>> quad_grid(Index n, bool triangulate) {
+  return quads(n, triangulate, [n](Index i, Index j) { return i * (n + 1) + j; });
+}
+
 }  // namespace
 
 const std::vector<StartMesh>& native_start_meshes() {
   static const std::vector<StartMesh> meshes = {
-      {"tetrahedron", 4, {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}},
+      {"tetrahedron", 4, {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}, {}},
       {"cube",
        8,
-       {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
+       {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}},
+       {}},
       {"octahedron",
        6,
-       {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {5, 2, 1}, {5, 3, 2}, {5, 4, 3}, {5, 1, 4}}},
-      {"triangular prism", 6, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}},
-      {"3x3 quadrilateral torus", 9, quad_torus(3, false)},
-      {"3x3 triangulated torus", 9, quad_torus(3, true)},
+       {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {5, 2, 1}, {5, 3, 2}, {5, 4, 3}, {5, 1, 4}},
+       {}},
+      {"triangular prism", 6, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}, {}},
+      {"3x3 quadrilateral torus", 9, quad_torus(3, false), {}},
+      {"3x3 triangulated torus", 9, quad_torus(3, true), {}},
+      // open ones: a border loop is a hole of the reference, border half-edges in the library
+      open_mesh("two triangles (a disk)", 4, {{0, 1, 2}, {0, 2, 3}}),
+      open_mesh("triangulated hexagon (a disk)", 7,
+                {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 6}, {0, 6, 1}}),
+      open_mesh("3x3 quadrilateral grid (a disk)", 16, quad_grid(3, false)),
+      open_mesh("2x2 triangulated grid (a disk)", 9, quad_grid(2, true)),
+      open_mesh("open cube (one face removed)", 8,
+                {{4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}),
+      open_mesh("open prism (a tube: two border loops)", 6,
+                {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}),
   };
   return meshes;
 }
@@ -142,10 +201,14 @@ Index pick(Rng& rng, std::size_t n) {
 /// The live darts and vertices of a state, which the draws of one step pick from.
 struct LiveElements {
   std::vector<Dart> darts;
+  std::vector<Dart> hole_darts;  ///< the darts on holes
   std::vector<VertexId> vertices;
-  explicit LiveElements(const RotationSystem& rs) {
+  LiveElements(const RotationSystem& rs, const HoleFlags& holes) {
     for (Index d = 0; d < rs.dart_id_bound(); ++d)
-      if (rs.has_dart(Dart{d})) darts.push_back(Dart{d});
+      if (rs.has_dart(Dart{d})) {
+        darts.push_back(Dart{d});
+        if (holes.is_hole(Dart{d})) hole_darts.push_back(Dart{d});
+      }
     for (Index v = 0; v < rs.vertex_id_bound(); ++v)
       if (rs.has_vertex(VertexId{v})) vertices.push_back(VertexId{v});
   }
@@ -160,6 +223,18 @@ std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveEl
   CompositeOp op;
   op.kind = kind;
   const CompositeSpec& spec = spec_of(kind);
+  if (kind == CompositeKind::fill_hole ||
+      kind == CompositeKind::add_face_to_border ||
+      kind == CompositeKind::add_vertex_and_face_to_border) {
+    // on a hole: d1 there, d2 a few steps further along it
+    if (live.hole_darts.empty()) return std::nullopt;
+    const Dart d1 = live.hole_darts[pick(rng, live.hole_darts.size())];
+    Dart d2 = d1;
+    for (Index k = 1 + pick(rng, 5); k > 0; --k) d2 = rs.phi(d2);
+    op.args[0] = Operand::dart(d1);
+    op.args[1] = Operand::dart(d2);
+    return op;
+  }
   if (kind == CompositeKind::split_face) {
     if (darts.empty()) return std::nullopt;
     // The corner after x lies on the face of rev(x): two corners on the face of f.
@@ -207,7 +282,30 @@ std::string reason_class(const std::string& why) {
 }
 
 Script start_script(const StartMesh& m) {
-  return script_from_rotations(rotations_from_polygons(m.vertices, m.faces));
+  std::vector<std::vector<Index>> polygons = m.faces;
+  polygons.insert(polygons.end(), m.holes.begin(), m.holes.end());
+  return script_from_rotations(rotations_from_polygons(m.vertices, polygons));
+}
+
+/// A dart on each hole of `m` once its start script has run: the one from its first vertex
+/// to its second.
+std::vector<Dart> start_holes(const StartMesh& m) {
+  if (m.holes.empty()) return {};
+  ImplicitMesh scratch;
+  apply_script(scratch, start_script(m));
+  const RotationSystem& rs = scratch.rotations();
+  std::vector<Dart> out;
+  for (const auto& h : m.holes) {
+    Dart found;
+    for (Index d = 0; d < rs.dart_id_bound() && !found.valid(); ++d)
+      if (rs.has_dart(Dart{d}) && rs.origin(Dart{d}).value == h[0] &&
+          rs.target(Dart{d}).value == h[1] && rs.phi(Dart{d}) != Dart{d} &&
+          rs.origin(rs.phi(Dart{d})).value == h[1] && rs.target(rs.phi(Dart{d})).value == h[2 % h.size()])
+        found = Dart{d};
+    if (!found.valid()) throw std::logic_error(m.name + ": a border loop has no dart");
+    out.push_back(found);
+  }
+  return out;
 }
 
 /// Where a run's steps come from: drawn from a seed, or given.
@@ -219,15 +317,29 @@ struct StepSource {
 /// Told each step before the library applies it, and again (declined true) if it declines it.
 using StepHook = std::function<void(const CompositeOp&, bool declined)>;
 
-NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
-                          const NativeOptions& o, const StepHook& before_step) {
+NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> holes_at_start,
+                          const StepSource& src, const NativeOptions& o,
+                          const StepHook& before_step) {
   NativeRun r;
   r.start = std::move(start);
+  r.start_holes = std::move(holes_at_start);
   const std::vector<NativeOperator> natives = adapter.native_operators();
   std::map<CompositeKind, std::string> route_of;
   for (const NativeOperator& n : natives) route_of[n.kind] = n.route;
   LinearMesh ref;
+  HoleFlags holes;
   apply_script(ref, r.start);
+  for (Dart d : r.start_holes) {
+    if (!ref.rotations().has_dart(d)) {
+      r.stopped = fmt::format("the start marks {} as a hole, which is no dart", to_string(d));
+      return r;
+    }
+    holes.set_face(ref.rotations(), d, true);
+  }
+  if (holes.any() && !adapter.capabilities().borders) {
+    r.stopped = "the start has holes and the adapter holds closed surfaces only";
+    return r;
+  }
   adapter.clear();
   std::set<std::string> seen;
   const std::string lib = adapter.name();
@@ -240,7 +352,7 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
   base.op = "(the start mesh)";
   base.route = "load";
   try {
-    adapter.load(ref.rotations());
+    adapter.load_with_holes(ref.rotations(), holes);
   } catch (const std::exception& ex) {
     base.kind = "exception";
     base.check = "load";
@@ -249,14 +361,15 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
     r.events.push_back(base);
     return r;
   }
-  if (emit_all(check_state(ref.rotations(), adapter, base, o.library_verdicts))) return r;
+  if (emit_all(check_state(ref.rotations(), adapter, base, o.library_verdicts, holes))) return r;
   if (natives.empty() && !src.given) return r;
   const std::size_t steps = src.given ? src.given->size() : o.steps;
   for (std::size_t step = 0; step < steps; ++step) {
     const RotationSystem& rs = ref.rotations();
     std::optional<CompositeOp> chosen;
     LinearMesh next;
-    const LiveElements live(rs);  // once per step, for every draw of it
+    HoleFlags next_holes;
+    const LiveElements live(rs, holes);  // once per step, for every draw of it
     for (unsigned attempt = 0; attempt < (src.given ? 1u : o.draws_per_step); ++attempt) {
       std::optional<CompositeOp> op =
           src.given ? std::optional<CompositeOp>((*src.given)[step])
@@ -265,8 +378,9 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
       NativeOperatorStats& st = r.stats[std::string(spec_of(op->kind).name)];
       if (st.route.empty()) st.route = route_of.count(op->kind) ? route_of[op->kind] : "";
       next = ref;
+      next_holes = holes;
       try {
-        apply_composite(next, *op);
+        apply_composite(next, *op, next_holes);
       } catch (const TopologyError& e) {
         ++st.outside_reference;
         if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), e.what());
@@ -284,7 +398,8 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
         r.events.push_back(ev);
         return r;
       }
-      const std::string why = adapter.native_precondition(rs, *op, next.rotations());
+      const std::string why = adapter.native_precondition(Surface{rs, holes}, *op,
+                                                          Surface{next.rotations(), next_holes});
       if (!why.empty()) {
         ++st.outside_library;
         ++st.outside_reasons[reason_class(why)];
@@ -306,7 +421,8 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
     at.route = st.route;
     Applied done;
     try {
-      done = adapter.apply_native(*chosen, rs, next.rotations());
+      done = adapter.apply_native(*chosen, Surface{rs, holes},
+                                  Surface{next.rotations(), next_holes});
     } catch (const std::exception& ex) {
       r.steps.push_back(*chosen);
       ++st.applied;
@@ -329,9 +445,10 @@ NativeRun native_lockstep(Adapter& adapter, Script start, const StepSource& src,
     }
     at.route = done.route;
     ref = std::move(next);
+    holes = std::move(next_holes);
     r.steps.push_back(*chosen);
     ++st.applied;
-    if (emit_all(check_state(ref.rotations(), adapter, at, o.library_verdicts))) {
+    if (emit_all(check_state(ref.rotations(), adapter, at, o.library_verdicts, holes))) {
       ++st.failures;
       return r;
     }
@@ -376,6 +493,7 @@ CompositeOp parse_step(const std::string& text) {
 
 /// `work(adapter, hook)` in a forked worker (or in-process without o.isolate).
 NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Script& start,
+                   const std::vector<Dart>& holes_at_start,
                    const std::function<NativeRun(Adapter&, const StepHook&)>& work) {
   if (!o.isolate) {
     std::unique_ptr<Adapter> a = make();
@@ -401,6 +519,7 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
       o.timeout_seconds);
   NativeRun r;
   r.start = start;
+  r.start_holes = holes_at_start;
   std::vector<CompositeOp> reached;
   bool finished = false;
   std::size_t applied = 0;
@@ -443,38 +562,44 @@ namespace {
 /// Sequence `index`'s random stream and its start mesh, drawn first from that stream.
 std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const NativeOptions& o) {
   Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
-  const auto& meshes = native_start_meshes();
-  const StartMesh* m = &meshes[pick(rng, meshes.size())];
+  std::vector<const StartMesh*> meshes;
+  for (const StartMesh& m : native_start_meshes())
+    if (o.open_meshes || m.holes.empty()) meshes.push_back(&m);
+  const StartMesh* m = meshes[pick(rng, meshes.size())];
   return {rng, m};
 }
 
 }  // namespace
+
+Script start_mesh_script(const StartMesh& m) { return start_script(m); }
+std::vector<Dart> start_mesh_holes(const StartMesh& m) { return start_holes(m); }
 
 NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
   auto [rng, start] = sequence_start(index, o);
   const StartMesh& m = *start;
   StepSource src;
   src.rng = &rng;
-  NativeRun r = native_lockstep(adapter, start_script(m), src, o, {});
+  NativeRun r = native_lockstep(adapter, start_script(m), start_holes(m), src, o, {});
   r.start_name = m.name;
   return r;
 }
 
 NativeRun replay_native(Adapter& adapter, const Script& start,
+                        const std::vector<Dart>& holes_at_start,
                         const std::vector<CompositeOp>& steps, const NativeOptions& o) {
   StepSource src;
   src.given = &steps;
-  return native_lockstep(adapter, start, src, o, {});
+  return native_lockstep(adapter, start, holes_at_start, src, o, {});
 }
 
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
                                        const NativeOptions& o) {
   const StartMesh& m = *sequence_start(index, o).second;
-  NativeRun r = isolated(make, o, start_script(m), [&](Adapter& a, const StepHook& hook) {
+  NativeRun r = isolated(make, o, start_script(m), start_holes(m), [&](Adapter& a, const StepHook& hook) {
     Rng inner = sequence_start(index, o).first;
     StepSource src;
     src.rng = &inner;
-    NativeRun x = native_lockstep(a, start_script(m), src, o, hook);
+    NativeRun x = native_lockstep(a, start_script(m), start_holes(m), src, o, hook);
     x.start_name = m.name;
     return x;
   });
@@ -483,20 +608,28 @@ NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t
 }
 
 NativeRun replay_native_isolated(const AdapterFactory& make, const Script& start,
+                                 const std::vector<Dart>& holes_at_start,
                                  const std::vector<CompositeOp>& steps, const NativeOptions& o) {
-  return isolated(make, o, start, [&](Adapter& a, const StepHook& hook) {
+  return isolated(make, o, start, holes_at_start, [&](Adapter& a, const StepHook& hook) {
     StepSource src;
     src.given = &steps;
-    return native_lockstep(a, start, src, o, hook);
+    return native_lockstep(a, start, holes_at_start, src, o, hook);
   });
 }
 
-std::string native_ops(const Script& start, const std::vector<CompositeOp>& steps) {
+std::string native_ops(const Script& start, const std::vector<Dart>& holes_at_start,
+                       const std::vector<CompositeOp>& steps) {
   OpsProgram p;
   p.version = 2;
   for (const Op& op : start) {
     OpsStatement s;
     s.op = op;
+    p.statements.push_back(s);
+  }
+  for (Dart d : holes_at_start) {
+    OpsStatement s;
+    s.hole = HoleStatement::mark;
+    s.hole_dart = d;
     p.statements.push_back(s);
   }
   for (const CompositeOp& c : steps) {
@@ -509,13 +642,23 @@ std::string native_ops(const Script& start, const std::vector<CompositeOp>& step
 }
 
 void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
-                          std::vector<CompositeOp>& steps) {
+                          std::vector<Dart>& holes_at_start, std::vector<CompositeOp>& steps) {
   start.clear();
+  holes_at_start.clear();
   steps.clear();
   for (const OpsStatement& s : p.statements) {
     if (s.is_expectation) continue;
-    if (s.hole != HoleStatement::none)
-      throw FormatError(file, s.line, "a native program has no hole statements (H, U)");
+    if (s.hole == HoleStatement::unmark)
+      throw FormatError(file, s.line,
+                        "a native program marks its start's holes with H; U (fill_hole) is a step");
+    if (s.hole == HoleStatement::mark) {
+      if (!steps.empty())
+        throw FormatError(file, s.line,
+                          "a native program's hole statements (its start mesh's holes) come before "
+                          "its first composite statement (make_hole is a step)");
+      holes_at_start.push_back(s.hole_dart);
+      continue;
+    }
     if (s.is_composite) {
       steps.push_back(s.composite);
     } else if (!steps.empty()) {
@@ -528,17 +671,19 @@ void split_native_program(const OpsProgram& p, const std::string& file, Script& 
   }
 }
 
-NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& o,
+NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& options,
                                    std::uint64_t sequences, double max_seconds,
                                    const std::vector<FindingRule>& policy) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   NativeCampaign c;
+  NativeOptions o = options;
   {
     std::unique_ptr<Adapter> a = make();
     c.adapter = a->name();
     c.version = a->version();
+    o.open_meshes = options.open_meshes && a->capabilities().borders;
   }
   std::set<std::string> signatures;
   for (std::uint64_t seq = 0; sequences == 0 || seq < sequences; ++seq) {
@@ -557,7 +702,7 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
                                    r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1));
     Event event = *fatal;
     auto fails = [&](const std::vector<CompositeOp>& candidate) -> std::optional<Event> {
-      const NativeRun x = replay_native_isolated(make, r.start, candidate, o);
+      const NativeRun x = replay_native_isolated(make, r.start, r.start_holes, candidate, o);
       if (const Event* e = x.fatal(); e && e->signature(c.adapter) == sig) return *e;
       return std::nullopt;
     };
@@ -584,7 +729,7 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - shrink_start).count();
     f.ops = fmt::format("# {}: {} {} {}\n# start: {}, then {} native steps\n", f.id, f.event.kind,
                         f.event.check, f.event.rule, r.start_name, steps.size()) +
-            native_ops(r.start, steps);
+            native_ops(r.start, r.start_holes, steps);
     f.replay = "topofuzz native --against " + c.adapter + " --replay THIS_FILE";
     classify_finding(f, policy);
     c.findings.push_back(std::move(f));

@@ -2,6 +2,7 @@
 
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/text.hpp"
+#include "topofuzz/kernel/holes.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -160,6 +161,7 @@ Script OpsProgram::script(std::vector<int>* lines) const {
     return s;
   }
   ImplicitMesh scratch;
+  HoleFlags holes;  // carried, as composites read them (fill_hole), but not part of a script
   bool rejected = false;
   for (const auto& st : statements) {
     if (st.is_op()) {
@@ -167,20 +169,29 @@ Script OpsProgram::script(std::vector<int>* lines) const {
       if (lines) lines->push_back(st.line);
       if (!rejected) {
         try {
-          apply_op(scratch, st.op);
+          holes.apply(scratch, st.op);
         } catch (const TopologyError&) {
           rejected = true;
         }
       }
+    } else if (st.hole != HoleStatement::none) {
+      if (!rejected && scratch.rotations().has_edge(st.hole_dart.edge()))
+        holes.set_face(scratch.rotations(), st.hole_dart, st.hole == HoleStatement::mark);
     } else if (st.is_composite) {
       if (rejected) break;
-      Script program;
+      Expansion x;
       try {
-        program = expand(scratch.rotations(), st.composite);
+        x = expand(scratch.rotations(), st.composite, holes);
       } catch (const TopologyError& e) {
         throw TopologyError(e.code(), "line " + std::to_string(st.line) + ": " + e.what());
       }
-      apply_script(scratch, program);
+      const Script& program = x.ops;
+      std::size_t mark = 0;
+      for (std::size_t i = 0; i <= program.size(); ++i) {
+        for (; mark < x.marks.size() && x.marks[mark].at == i; ++mark)
+          holes.set_face(scratch.rotations(), x.marks[mark].dart, x.marks[mark].hole);
+        if (i < program.size()) holes.apply(scratch, program[i]);
+      }
       s.insert(s.end(), program.begin(), program.end());
       if (lines) lines->insert(lines->end(), program.size(), st.line);
     }

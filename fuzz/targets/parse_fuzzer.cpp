@@ -55,7 +55,7 @@ void fuzz_ops(std::string_view bytes) {
     }
     try {
       if (st.is_composite)  // the program under every oracle, then the postcondition
-        apply_composite(m, st.composite, [&](const Op& o) { holes.apply(m, o); });
+        apply_composite(m, st.composite, holes);
       else
         holes.apply(m, st.op);
     } catch (const TopologyError&) {

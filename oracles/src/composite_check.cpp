@@ -12,23 +12,17 @@ namespace {
 
 std::string cycle_text(const VertexCycle& c) {
   if (c.point_sphere) return "point-sphere of v" + std::to_string(c.vertices.front());
-  std::string out = "(";
+  std::string out = c.hole ? "hole (" : "(";
   for (std::size_t i = 0; i < c.vertices.size(); ++i)
     out += (i ? " v" : "v") + std::to_string(c.vertices[i]);
   return out + ")";
 }
 
-/// The vertex cycle of the face of d.
-VertexCycle cycle_of(const RotationSystem& rs, Dart d) {
-  std::vector<Index> v;
-  rs.for_each_dart_of_face(d, [&](Dart x) { v.push_back(rs.origin(x).value); });
-  return vertex_cycle(std::move(v));
-}
-
 }  // namespace
 
 Verdict check_composite(const RotationSystem& before, const RotationSystem& after,
-                        const CompositeOp& op, const CompositePrediction& p) {
+                        const CompositeOp& op, const CompositePrediction& p,
+                        const HoleFlags& holes_before, const HoleFlags& holes_after) {
   const std::string what = to_string(op);
   auto fail = [&](const char* rule, const std::string& msg) {
     return violated("composite", rule, what + ": " + msg);
@@ -80,22 +74,8 @@ Verdict check_composite(const RotationSystem& before, const RotationSystem& afte
                             std::to_string(p.new_vertices) + " and " + std::to_string(p.new_edges)))
       return v;
   // faces as vertex cycles: the faces before, less the replaced ones, renamed, plus the made
-  std::vector<VertexCycle> expected = vertex_cycles(before);
-  auto drop = [&](const VertexCycle& c) {
-    const auto it = std::lower_bound(expected.begin(), expected.end(), c);
-    if (it != expected.end() && *it == c) expected.erase(it);
-  };
-  for (Dart d : p.replaced_faces) drop(cycle_of(before, d));
-  for (VertexId x : p.replaced_point_spheres) drop(VertexCycle{{x.value}, true});
-  if (p.renamed_from.valid())
-    for (VertexCycle& c : expected) {
-      for (Index& x : c.vertices)
-        if (x == p.renamed_from.value) x = p.renamed_to.value;
-      c = vertex_cycle(std::move(c.vertices), c.point_sphere);
-    }
-  expected.insert(expected.end(), p.made_faces.begin(), p.made_faces.end());
-  std::sort(expected.begin(), expected.end());
-  const std::vector<VertexCycle> got = vertex_cycles(after);
+  const std::vector<VertexCycle> expected = predicted_faces(before, holes_before, p);
+  const std::vector<VertexCycle> got = vertex_cycles(after, holes_after);
   if (got != expected) {
     std::vector<VertexCycle> missing, extra;
     std::set_difference(expected.begin(), expected.end(), got.begin(), got.end(),

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/rotation_system.hpp"
 #include "topofuzz/kernel/script.hpp"
 
@@ -33,9 +34,15 @@ enum class CompositeKind : std::uint8_t {
   triangulate_face,      ///< d: a fan of chords from origin(d) across d's face
   create_pipe,           ///< d1 d2: a tube of quadrilaterals between two faces of one degree
   contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
+  // ---- holes (borders): faces flagged as holes, kernel/holes.hpp ----
+  make_hole,                      ///< d: the face of d becomes a hole
+  fill_hole,                      ///< d: the hole of d becomes a face
+  remove_face,                    ///< d: make_hole, then edges with a hole on both sides go
+  add_face_to_border,             ///< d1 d2: an edge across a hole; the part of d2 a face
+  add_vertex_and_face_to_border,  ///< d1 d2: a vertex in a hole joined to two corners
 };
 
-inline constexpr std::size_t kCompositeKinds = 10;
+inline constexpr std::size_t kCompositeKinds = 15;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.
@@ -92,7 +99,35 @@ struct CompositeSpec {
 /// The .ops statement, e.g. `split_edge 3`, `split_face 0+ v2`.
 [[nodiscard]] std::string to_string(const CompositeOp& op);
 
-/// The minimal-operator program of `op` on `rs`. Throws TopologyError when an operand names
+/// A change of hole flags inside a composite's program: before operator `at` of the program
+/// (at == its size: after the last one), the face of `dart` is marked (hole) or unmarked. In
+/// .ops version 2 it reads `H dart` / `U dart`.
+struct HoleMark {
+  std::size_t at = 0;
+  Dart dart;
+  bool hole = true;
+  bool operator==(const HoleMark&) const = default;
+};
+
+/// A composite's program on a surface with holes: its minimal operators and the hole marks
+/// between them. The operators carry the flags by the kernel's rules (kernel/holes.hpp); the
+/// marks then give every face the flag the composite defines (its prediction: a face it makes
+/// takes the flag of the faces it comes from, or the one the operator sets, as make_hole's),
+/// where the rules alone would give another.
+struct Expansion {
+  Script ops;
+  std::vector<HoleMark> marks;
+};
+
+/// The program of `op` on `rs` whose hole flags are `holes`. Throws as expand() below; the
+/// preconditions that name holes (fill_hole: the face is a hole) read `holes`.
+/// Cost: as expand(), plus O(size of the mesh) to place the marks when some face is a hole.
+[[nodiscard]] Expansion expand(const RotationSystem& rs, const CompositeOp& op,
+                               const HoleFlags& holes);
+
+/// The minimal-operator program of `op` on `rs`, which has no holes; a composite that makes
+/// one (make_hole, remove_face, …) throws `precondition_failed`, as a script of minimal
+/// operators cannot hold a hole flag. Throws TopologyError when an operand names
 /// no live element (the kernel's codes) or a precondition fails (`precondition_failed`, the
 /// message naming the composite and the reason; the caller names the statement, as for a
 /// kernel error); nothing is applied here.
@@ -104,12 +139,14 @@ struct CompositeSpec {
 struct VertexCycle {
   std::vector<Index> vertices;
   bool point_sphere = false;
+  bool hole = false;  ///< the face is a hole (kernel/holes.hpp); never for a point-sphere
   auto operator<=>(const VertexCycle&) const = default;
 };
 /// The canonical form of the cycle `vertices` (any rotation of it gives the same).
 [[nodiscard]] VertexCycle vertex_cycle(std::vector<Index> vertices, bool point_sphere = false);
-/// Every face of `rs` as a vertex cycle, sorted (a multiset).
-[[nodiscard]] std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs);
+/// Every face of `rs` as a vertex cycle, sorted (a multiset), with its hole flag from `holes`.
+[[nodiscard]] std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs,
+                                                     const HoleFlags& holes = HoleFlags{});
 
 /// What a composite does, computed from the state before it and independently of its program:
 /// the change of every count, the ids it removes, how many live vertices and edges it adds,
@@ -127,7 +164,17 @@ struct CompositePrediction {
   /// The new vertices' ids, in order, are old vertex_id_bound(), +1, …: made_faces name them so.
 };
 
-/// The prediction for `op` on `rs` (whose preconditions hold: call after expand succeeded).
-[[nodiscard]] CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op);
+/// Every face after a composite as its prediction `p` (made on `before`, whose hole flags are
+/// `holes`) says: the faces before with their flags, less the replaced ones, renamed, plus
+/// the made ones; sorted (a multiset, as vertex_cycles() gives).
+[[nodiscard]] std::vector<VertexCycle> predicted_faces(const RotationSystem& before,
+                                                       const HoleFlags& holes,
+                                                       const CompositePrediction& p);
+
+/// The prediction for `op` on `rs` (whose preconditions hold: call after expand succeeded),
+/// the made faces with the hole flags the composite gives them on a surface whose flags are
+/// `holes`.
+[[nodiscard]] CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
+                                          const HoleFlags& holes = HoleFlags{});
 
 }  // namespace topofuzz

@@ -54,6 +54,10 @@ struct Capabilities {
   bool delete_to_point_sphere = true;  ///< that leaves an end without edges (a point-sphere)
   // DELETEVERTEX
   bool delete_vertex = true;  ///< DELETEVERTEX
+  // Borders: the library holds border half-edges and implements load_with_holes(). Not an
+  // operator feature: the native lockstep starts sequences from open meshes only for such an
+  // adapter (off by default, so an adapter of closed surfaces needs no change).
+  bool borders = false;
   // CREATEVERTEX makes a point-sphere (an isolated vertex with one face). Nothing can be
   // built with the minimal operators without it, so every adapter must represent one.
 };
@@ -137,6 +141,15 @@ struct RawJudgement {
   std::vector<LibraryVerdict> verdicts;
 };
 
+/// A reference state as the native lockstep shows it to an adapter: the rotation system and its
+/// hole flags. A hole is a border loop of the library (docs/conventions.md, "Holes"): its darts
+/// are border half-edges, and the library stores no face for it.
+struct Surface {
+  const RotationSystem& rs;
+  const HoleFlags& holes;
+  [[nodiscard]] bool hole(Dart d) const { return holes.is_hole(d); }
+};
+
 /// A composite operator (composite/composite.hpp) that the library implements with a function
 /// of its own, which the native lockstep (native.hpp) calls instead of the four operators.
 struct NativeOperator {
@@ -160,6 +173,10 @@ class Adapter {
   /// Conversion topofuzz → library: replaces the mesh by `rs` (point-spheres become isolated
   /// vertices, every face a face); dart d maps to a half-edge, vertex v to a vertex.
   virtual void load(const RotationSystem& rs) = 0;
+  /// The same for a surface with holes: every dart on a hole face becomes a border half-edge
+  /// and the hole no face. The default loads a surface without holes and throws
+  /// std::invalid_argument for one with holes.
+  virtual void load_with_holes(const RotationSystem& rs, const HoleFlags& holes);
 
   // ---- the four operators, named by topofuzz ids ---------------------------------------
   /// CREATEVERTEX; `v` is the id the reference gave the new vertex.
@@ -192,11 +209,11 @@ class Adapter {
   /// Whether `op`, whose reference preconditions hold on `before` and which takes the
   /// reference to `after`, is inside the library's documented domain: its function's
   /// preconditions on `before`, and the kind of mesh the library holds for `after` (no
-  /// parallel edges in a CGAL HalfedgeGraph, say). "" when it is, else the documented rule it
+  /// parallel edges in a CGAL HalfedgeGraph, say), holes being the library's borders. "" when it is, else the documented rule it
   /// breaks (the adapter quotes the documentation). apply_native() is called only inside.
-  [[nodiscard]] virtual std::string native_precondition(const RotationSystem& before,
+  [[nodiscard]] virtual std::string native_precondition(const Surface& before,
                                                         const CompositeOp& op,
-                                                        const RotationSystem& after) const {
+                                                        const Surface& after) const {
     (void)before;
     (void)op;
     (void)after;
@@ -204,8 +221,8 @@ class Adapter {
   }
   /// Applies `op` with the library's own function. `before` and `after` are the reference
   /// around it; the adapter then maps the ids the operator made and renamed (IdMaps::rebind).
-  virtual Applied apply_native(const CompositeOp& op, const RotationSystem& before,
-                               const RotationSystem& after) {
+  virtual Applied apply_native(const CompositeOp& op, const Surface& before,
+                               const Surface& after) {
     (void)op;
     (void)before;
     (void)after;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "topofuzz/diff/adapter.hpp"
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/rotation_system.hpp"
 #include "topofuzz/oracles/validity.hpp"
 
@@ -27,8 +28,9 @@ struct Mismatch {
 
 /// The reference rotation system in neutral form: half-edge i is the i-th live dart in id
 /// order, faces numbered as Facing finds them, vertices dense in id order; the id maps are
-/// filled in.
-HalfEdgeView reference_view(const RotationSystem& rs);
+/// filled in. The darts on the faces `holes` marks are border half-edges (face kBorder), and
+/// those faces are not listed.
+HalfEdgeView reference_view(const RotationSystem& rs, const HoleFlags& holes = HoleFlags{});
 
 /// The view as the structure topofuzz's half-edge validator reads (prev computed from next;
 /// an index out of range becomes -1 and is reported by the validator).
@@ -37,13 +39,18 @@ HalfEdgeStructure to_structure(const HalfEdgeView& v);
 /// Compares everything, in this order: the library's structure is a valid half-edge
 /// structure; V, E, F, C and genus; the library's own counts; the dart and vertex maps;
 /// every face as a cyclic vertex sequence; every vertex's rotation. nullopt when all agree.
-std::optional<Mismatch> compare(const RotationSystem& reference, const HalfEdgeView& library);
+/// Without holes a border half-edge is a mismatch (rule "closed"); with `holes`, a dart is a
+/// border half-edge exactly when it lies on a hole (rule "border"), a border loop counting as
+/// a face of the surface and not among the library's own faces.
+std::optional<Mismatch> compare(const RotationSystem& reference, const HalfEdgeView& library,
+                                const HoleFlags& holes = HoleFlags{});
 
 /// The same for a corner-based library: first the corner lists themselves (check
 /// "corners": every corner in exactly one vertex list, its own vertex's; every edge-end at
 /// exactly one corner; a point-sphere's corner alone at its vertex; corner_next and
 /// face_corner consistent with the lists), then their half-edge form as above.
-std::optional<Mismatch> compare(const RotationSystem& reference, const CornerView& library);
+std::optional<Mismatch> compare(const RotationSystem& reference, const CornerView& library,
+                                const HoleFlags& holes = HoleFlags{});
 
 /// The half-edge form of a corner view (half-edge 2e + end leaves the corner at that end of
 /// edge e; rotations from the vertex lists). Indices the lists do not make sense of become

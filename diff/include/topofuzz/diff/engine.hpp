@@ -163,7 +163,8 @@ LockstepResult run_lockstep_choices_isolated(const AdapterFactory& make,
 /// operator, its statement and route) with its kind and details: validator_rejects_valid ones,
 /// or validator_accepts_invalid ones followed by the fatal disagreement (or exception) last.
 std::vector<Event> check_state(const RotationSystem& rs, const Adapter& adapter,
-                               const Event& base, bool library_verdicts);
+                               const Event& base, bool library_verdicts,
+                               const HoleFlags& holes = HoleFlags{});
 
 /// Shapes of the final reference state worth naming in a finding ("self-loop", "2-gon",
 /// "point-sphere", "vertex of degree 1", "edge with one face on both sides", "genus 1", …).

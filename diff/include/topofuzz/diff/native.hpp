@@ -26,6 +26,9 @@ struct NativeOptions {
   unsigned draws_per_step = 24;  ///< draws for one step until one is inside both domains
   bool library_verdicts = true;  ///< run the library's own checkers after every step
   bool isolate = true;           ///< run each sequence in a forked worker
+  /// Start sequences from open meshes too (run_native_campaign clears it for an adapter
+  /// without Capabilities::borders).
+  bool open_meshes = true;
   unsigned timeout_seconds = 20;
 };
 
@@ -48,7 +51,10 @@ struct NativeOperatorStats {
 /// faces have at least three sides, and a face is a simple polygon: no vertex twice on it, so
 /// no edge with one face on both sides): "a self-loop (edge 3)", "parallel edges 2 and 5", "a
 /// face of 2 sides (through 4+)", "a face that is not a simple polygon …"; "" when none.
-std::string polygon_mesh_problem(const RotationSystem& rs);
+/// With holes (the libraries' borders), also: "edge 4 with a border on both sides (a dangling
+/// edge)", "v3 on two border loops (a pinched, non-manifold vertex)"; a hole is a simple
+/// polygon as a face is. So the domain is a 2-manifold with boundary.
+std::string polygon_mesh_problem(const RotationSystem& rs, const HoleFlags& holes = HoleFlags{});
 /// The number of darts on the face of `d`.
 std::size_t face_degree(const RotationSystem& rs, Dart d);
 /// How many distinct faces outside the faces around `v` share an edge with one of them.
@@ -60,11 +66,19 @@ struct StartMesh {
   std::string name;
   Index vertices = 0;
   std::vector<std::vector<Index>> faces;
+  /// Border loops, as polygons that close the surface: the reference marks them as holes and
+  /// the library holds border half-edges there (empty: a closed mesh).
+  std::vector<std::vector<Index>> holes;
 };
 const std::vector<StartMesh>& native_start_meshes();
+/// The minimal operators that build `m` (its holes as faces), and after them a dart on each of
+/// its holes.
+Script start_mesh_script(const StartMesh& m);
+std::vector<Dart> start_mesh_holes(const StartMesh& m);
 
 struct NativeRun {
   Script start;                    ///< the start mesh's program
+  std::vector<Dart> start_holes;   ///< after it, a dart on each hole (`H d` in .ops)
   std::string start_name;          ///< which start mesh (empty for a replayed program)
   std::vector<CompositeOp> steps;  ///< the composite operators applied, in order
   std::vector<Event> events;       ///< non-fatal ones first, at most one fatal event, last
@@ -81,22 +95,26 @@ NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const Nativ
 /// A given program: the start, then each step as written; a step outside a domain (or whose
 /// operands are gone) ends the run, and `stopped` says why.
 NativeRun replay_native(Adapter& adapter, const Script& start,
+                        const std::vector<Dart>& start_holes,
                         const std::vector<CompositeOp>& steps, const NativeOptions& o);
 /// The same two in a forked worker (with o.isolate): a crash, an abort, a sanitizer report or
 /// a timeout becomes the fatal event of the step it happened in.
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
                                        const NativeOptions& o);
 NativeRun replay_native_isolated(const AdapterFactory& make, const Script& start,
+                                 const std::vector<Dart>& start_holes,
                                  const std::vector<CompositeOp>& steps, const NativeOptions& o);
 
-/// The .ops version 2 program of a run: the start's minimal operators, then one composite
-/// statement per step.
-std::string native_ops(const Script& start, const std::vector<CompositeOp>& steps);
-/// Reads such a program back: the minimal operators before the first composite statement are
-/// the start, the composite statements after it the steps. Throws FormatError (naming `file`
-/// and the line) on a minimal operator after a composite, or on a hole statement.
+/// The .ops version 2 program of a run: the start's minimal operators, an `H` statement per
+/// start hole, then one composite statement per step.
+std::string native_ops(const Script& start, const std::vector<Dart>& start_holes,
+                       const std::vector<CompositeOp>& steps);
+/// Reads such a program back: the minimal operators and `H` statements before the first
+/// composite statement are the start, the composite statements after it the steps. Throws
+/// FormatError (naming `file` and the line) on a minimal operator or a hole statement after a
+/// composite, or on a `U` statement.
 void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
-                          std::vector<CompositeOp>& steps);
+                          std::vector<Dart>& start_holes, std::vector<CompositeOp>& steps);
 
 /// A native campaign on one adapter.
 struct NativeCampaign {

@@ -53,7 +53,9 @@ struct OpsProgram {
   /// mesh size)); a composite whose precondition fails there throws TopologyError naming its
   /// line. After a minimal operator that the kernel rejects, the minimal operators that
   /// follow are kept as written and the first composite after it ends the script: a run
-  /// stops at the rejected operator anyway.
+  /// stops at the rejected operator anyway. Hole flags (H and U statements, and the marks of
+  /// composites such as make_hole) are carried on the scratch copy, as composites read them,
+  /// but a script holds none.
   [[nodiscard]] Script script() const { return script(nullptr); }
   /// The same, and per operator of the script the line of the statement it comes from.
   [[nodiscard]] Script script(std::vector<int>* lines) const;

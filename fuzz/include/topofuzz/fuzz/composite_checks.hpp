@@ -22,13 +22,34 @@
 
 namespace topofuzz::composite_checks {
 
-/// The fixtures: every known mesh, and configurations the known meshes lack.
-inline std::vector<std::pair<std::string, Script>> fixtures() {
-  std::vector<std::pair<std::string, Script>> out;
-  for (const KnownMesh& km : known_meshes()) out.emplace_back(km.name, km.script);
-  auto add = [&](const char* name, const char* body) {
-    out.emplace_back(name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script());
+/// A fixture: a mesh, and a dart on each of its holes (kernel/holes.hpp).
+struct Fixture {
+  std::string name;
+  Script script;
+  std::vector<Dart> holes;
+};
+
+/// The fixtures: every known mesh, configurations the known meshes lack, and surfaces with
+/// holes (a hole next to a 1-gon, a 2-gon, a face on both sides of an edge, a tube, …).
+inline std::vector<Fixture> fixtures() {
+  std::vector<Fixture> out;
+  for (const KnownMesh& km : known_meshes()) out.push_back({km.name, km.script, {}});
+  auto add = [&](const char* name, const char* body, std::vector<Dart> holes = {}) {
+    out.push_back({name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script(),
+                   std::move(holes)});
   };
+  auto script_of = [](const std::string& known) {
+    for (const KnownMesh& km : known_meshes())
+      if (km.name == known) return write_ops(km.script).substr(std::string("topofuzz-ops 1\n").size());
+    return std::string();
+  };
+  const std::string tet = script_of("tetrahedron"), cube = script_of("cube");
+  add("tetrahedron with a hole", tet.c_str(), {Dart{0}});
+  add("cube with holes on both sides of an edge", cube.c_str(), {Dart{0}, Dart{1}});
+  add("2-gon with a hole on one side", "V\nV\nE v0 v1\nE 0+ 0-\n", {Dart{0}});
+  add("bouquet of two loops, one 1-gon a hole", "V\nE v0 v0\nE 0+ 0+\n", {Dart{0}});
+  add("torus from a square, its face a hole", "V\nE v0 v0\nE 0+ 0-\n", {Dart{0}});
+  add("pendant edge in a hole", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\nE 0+ v3\n", {Dart{0}});
   add("bouquet of two loops", "V\nE v0 v0\nE 0+ 0+\n");
   add("two loops on two faces", "V\nE v0 v0\nE 0- 0-\n");
   add("2-gon between two vertices", "V\nV\nE v0 v1\nE 0+ 0-\n");
@@ -88,20 +109,25 @@ using Tally = std::map<CompositeKind, std::pair<int, int>>;
 /// them in `tally`. Returns the first problem (an oracle failure, a rejection that is not a
 /// failed precondition or that changed the mesh), empty when there is none.
 template <class P>
-std::string every_instance(const std::string& name, const Script& script, Tally& tally,
-                           std::size_t max_pairs) {
+std::string every_instance(const Fixture& fixture, Tally& tally, std::size_t max_pairs) {
   CheckedMesh<P> base(CheckOptions{true, false});
-  apply_script(base, script);
+  apply_script(base, fixture.script);
+  HoleFlags base_holes;
+  for (Dart d : fixture.holes) base_holes.set_face(base.mesh().rotations(), d, true);
   for (const CompositeSpec& spec : composite_catalog())
     for (const CompositeOp& op : instances(base.mesh().rotations(), spec.kind, max_pairs)) {
       CheckedMesh<P> m = base;
-      const std::string where = name + " (" + std::string(P::name) + "): " + to_string(op) + ": ";
+      HoleFlags holes = base_holes;
+      const std::string where =
+          fixture.name + " (" + std::string(P::name) + "): " + to_string(op) + ": ";
       try {
-        apply_composite(m, op);
+        apply_composite(m, op, holes);
         ++tally[spec.kind].first;
       } catch (const TopologyError& e) {
         if (e.code() != ErrorCode::precondition_failed) return where + "rejected: " + e.what();
         if (!(m.mesh() == base.mesh())) return where + "a rejection changed the mesh";
+        if (holes.per_dart() != base_holes.per_dart())
+          return where + "a rejection changed the hole flags";
         ++tally[spec.kind].second;
       } catch (const OracleFailure& e) {
         return where + e.what();
@@ -113,16 +139,17 @@ std::string every_instance(const std::string& name, const Script& script, Tally&
 /// every_instance on every fixture (pairs spread to at most `max_pairs` per composite).
 template <class P>
 std::string sweep(Tally& tally, std::size_t max_pairs, std::size_t max_statements = SIZE_MAX) {
-  for (const auto& [name, script] : fixtures()) {
-    if (script.size() > max_statements) continue;
-    if (std::string problem = every_instance<P>(name, script, tally, max_pairs); !problem.empty())
+  for (const Fixture& f : fixtures()) {
+    if (f.script.size() > max_statements) continue;
+    if (std::string problem = every_instance<P>(f, tally, max_pairs); !problem.empty())
       return problem;
   }
   return {};
 }
 
 /// The RapidCheck property: a random mesh from (seed, length), then a composite instance
-/// per pick, each under every oracle and its postcondition.
+/// per pick, each under every oracle and its postcondition; the hole flags are carried, so
+/// make_hole and remove_face make holes for fill_hole and add_face_to_border.
 template <class P>
 void random_instances(std::uint64_t seed, std::uint8_t length,
                       const std::vector<std::uint16_t>& picks) {
@@ -133,13 +160,14 @@ void random_instances(std::uint64_t seed, std::uint8_t length,
     const Op op = ops.next(m.mesh().rotations(), &invalid);
     if (!invalid) apply_op(m, op);
   }
+  HoleFlags holes;
   for (std::uint16_t pick : picks) {
     const CompositeSpec& s = composite_catalog()[pick % kCompositeKinds];
     const std::vector<CompositeOp> all = instances(m.mesh().rotations(), s.kind, 400);
     if (all.empty()) continue;
     const CompositeOp& op = all[(pick / kCompositeKinds) % all.size()];
     try {
-      apply_composite(m, op);
+      apply_composite(m, op, holes);
     } catch (const TopologyError& e) {
       RC_ASSERT(e.code() == ErrorCode::precondition_failed);
     } catch (const OracleFailure& e) {

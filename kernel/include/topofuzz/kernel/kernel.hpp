@@ -6,6 +6,7 @@
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/face_policy.hpp"
 #include "topofuzz/kernel/handles.hpp"
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/implicit_faces.hpp"
 #include "topofuzz/kernel/linear_faces.hpp"
 #include "topofuzz/kernel/mesh.hpp"

@@ -63,6 +63,16 @@ inline constexpr Mutant kMutants[] = {
     {44, "collapse_predicts_no_rename", "collapse_edge prediction: the removed vertex is not renamed to its survivor"},
     {45, "pipe_predicts_a_handle", "create_pipe prediction: a join of two components is predicted as a handle"},
     {46, "center_removal_keeps_an_edge", "remove_center_vertex: the last edge at v is not deleted"},
+    {47, "remove_face_keeps_a_vertex", "remove_face: the first vertex left without edges is not deleted"},
+    {48, "remove_face_keeps_an_edge", "remove_face: the last edge with a hole on its other side is not deleted"},
+    {49, "remove_face_deletes_a_face_edge", "remove_face: an edge with a face on its other side is deleted too"},
+    {50, "border_face_wrong_corner", "add_face_to_border: the new edge ends after d2 instead of after rev(d2)"},
+    {51, "border_vertex_wrong_corner", "add_vertex_and_face_to_border: the second edge ends after a+ at target(d1), not after a- at the new vertex"},
+    {52, "remove_face_predicts_unmasked", "remove_face prediction: the merged holes are traced without masking the removed edges"},
+    {53, "remove_face_predicts_no_split", "remove_face prediction: the number of components never changes"},
+    {54, "border_face_predicts_a_short_face", "add_face_to_border prediction: the new face misses target(d2)"},
+    {55, "hole_marks_dropped", "expand: the marks that give each face the composite's hole flag are left out"},
+    {56, "contract_edge_contracts_a_hole", "contract_edge: a hole of three sides on the edge is merged away like a triangle"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.

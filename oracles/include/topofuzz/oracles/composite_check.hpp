@@ -6,14 +6,18 @@
 #pragma once
 
 #include "topofuzz/composite/composite.hpp"
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/kernel.hpp"
 #include "topofuzz/oracles/violation.hpp"
 
 namespace topofuzz {
 
-/// Checks `after` against the prediction `p` made on `before` for `op`.
+/// Checks `after` against the prediction `p` made on `before` for `op`; with hole flags, each
+/// face's flag is part of what is compared (a hole and a face with one cycle differ).
 Verdict check_composite(const RotationSystem& before, const RotationSystem& after,
-                        const CompositeOp& op, const CompositePrediction& p);
+                        const CompositeOp& op, const CompositePrediction& p,
+                        const HoleFlags& holes_before = HoleFlags{},
+                        const HoleFlags& holes_after = HoleFlags{});
 
 /// The rotation system of a Mesh or a CheckedMesh.
 template <class M>
@@ -25,34 +29,52 @@ const RotationSystem& rotations_of_mesh(const M& mesh) {
 }
 
 /// Applies `op` to `mesh` (a Mesh<P> or CheckedMesh<P>, whose own oracles run after every
-/// minimal operator of the program) and checks the postcondition, throwing OracleFailure when
-/// it does not hold. A failed precondition throws TopologyError before anything is applied.
-/// `apply_one(op)` applies one minimal operator (to carry hole flags along, say). Returns the
-/// program that was applied.
+/// minimal operator of the program) with the hole flags `holes`, and checks the
+/// postcondition, throwing OracleFailure when it does not hold. A failed precondition throws
+/// TopologyError before anything is applied. `apply_one(op)` applies one minimal operator and
+/// carries the flags (fault injection replaces it). Returns the program that was applied.
 template <class M, class ApplyOne>
-Script apply_composite(M& mesh, const CompositeOp& op, ApplyOne&& apply_one) {
+Expansion apply_composite(M& mesh, const CompositeOp& op, HoleFlags& holes, ApplyOne&& apply_one) {
   const RotationSystem& rs = rotations_of_mesh(mesh);
-  Script program = expand(rs, op);
-  const CompositePrediction p = predict(rs, op);
+  Expansion program = expand(rs, op, holes);
+  const CompositePrediction p = predict(rs, op, holes);
   const RotationSystem before = rs;
-  for (std::size_t i = 0; i < program.size(); ++i) {
+  const HoleFlags holes_before = holes;
+  std::size_t mark = 0;
+  const auto marks_before = [&](std::size_t i) {
+    for (; mark < program.marks.size() && program.marks[mark].at == i; ++mark)
+      holes.set_face(rotations_of_mesh(mesh), program.marks[mark].dart, program.marks[mark].hole);
+  };
+  for (std::size_t i = 0; i < program.ops.size(); ++i) {
+    marks_before(i);
     try {
-      apply_one(program[i]);
+      apply_one(program.ops[i]);
     } catch (const TopologyError& e) {  // the program itself is wrong: never a user error
       if (rule_disabled("composite", "program_runs")) throw;
       throw OracleFailure(Violation{"composite", "program_runs",
                                     to_string(op) + ": operator " + std::to_string(i + 1) + " (" +
-                                        to_string(program[i]) +
+                                        to_string(program.ops[i]) +
                                         ") of its program was rejected: " + e.what()});
     }
   }
-  if (Verdict v = check_composite(before, rotations_of_mesh(mesh), op, p)) throw OracleFailure(*v);
+  marks_before(program.ops.size());
+  if (Verdict v = check_composite(before, rotations_of_mesh(mesh), op, p, holes_before, holes))
+    throw OracleFailure(*v);
   return program;
 }
 
+/// The same, each operator applied by holes.apply (which carries the flags).
 template <class M>
-Script apply_composite(M& mesh, const CompositeOp& op) {
-  return apply_composite(mesh, op, [&](const Op& o) { apply_op(mesh, o); });
+Expansion apply_composite(M& mesh, const CompositeOp& op, HoleFlags& holes) {
+  return apply_composite(mesh, op, holes, [&](const Op& o) { holes.apply(mesh, o); });
+}
+
+/// The same on a mesh without holes (a composite that makes one marks a flag that is then
+/// dropped: use the overload with HoleFlags to keep it).
+template <class M>
+Expansion apply_composite(M& mesh, const CompositeOp& op) {
+  HoleFlags holes;
+  return apply_composite(mesh, op, holes);
 }
 
 }  // namespace topofuzz
