@@ -34,10 +34,13 @@ diff-quick: build-release
 # deterministic run in `make test`, and the committed report (reports/native/, 10 minutes per
 # adapter) with `make native`.
 native-quick: build-release
-	./build/release/cli/topofuzz native --against all --seed 1 --sequences 2000 --out build/native
+	./build/release/cli/topofuzz native --against all --seed 1 --sequences 2000 \
+	  --baseline reports/native/index.json --out build/native
 
 native: build-release
-	./build/release/cli/topofuzz native --against all --seed 1 --seconds 600 --out reports/native
+	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
+	./build/release/cli/topofuzz native --against all --seed 1 --seconds 600 --out reports/native \
+	  || test $$? -eq 1
 
 # The committed findings report (reports/findings/): a longer campaign. Only this target
 # (and `make report`) writes into the tracked reports/; every default output is under build/.

@@ -2,8 +2,11 @@
 // (diff/native.hpp, docs/native-operators.md).
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "adapters.hpp"
 #include "commands.hpp"
@@ -27,6 +30,7 @@ struct NativeCommand {
   double seconds = 0;
   std::string out = "build/reports/native";
   std::vector<std::string> replay;
+  std::string baseline;  ///< a previous run's index.json: its findings are expected
   bool no_isolate = false, no_verdicts = false;
 };
 
@@ -110,6 +114,13 @@ int run_native(NativeCommand& c) {
     std::cerr << "native: " << e.what() << "\n";
     return 2;
   }
+  std::set<std::string> baseline;
+  try {
+    if (!c.baseline.empty()) baseline = diff::read_baseline(c.baseline);
+  } catch (const std::exception& e) {
+    std::cerr << "native: " << e.what() << "\n";
+    return 2;
+  }
   std::vector<diff::NativeCampaign> runs;
   for (const auto& [name, make] : chosen) {
     runs.push_back(diff::run_native_campaign(make, c.options, c.sequences, c.seconds));
@@ -122,15 +133,24 @@ int run_native(NativeCommand& c) {
       std::cout << fmt::format("  {:22} {:>7} applied {:>7} outside the library's domain  ({})\n",
                                op, s.applied, s.outside_library, s.route);
   }
-  std::size_t findings = 0;
+  std::size_t findings = 0, fresh = 0;
   try {
     prepare_output_dir(c.out);
+    nlohmann::json index = {{"findings", nlohmann::json::array()}};
     for (diff::NativeCampaign& r : runs)
       for (diff::Finding& f : r.findings) {
         f.reproducer = f.id + ".ops";
+        f.known = baseline.count(f.signature) > 0;
+        fresh += !f.known;
         write_file_atomically((fs::path(c.out) / f.reproducer).string(), f.ops);
+        index["findings"].push_back({{"id", f.id},
+                                     {"library", f.library},
+                                     {"signature", f.signature},
+                                     {"classification", f.classification},
+                                     {"reproducer", f.reproducer}});
         ++findings;
       }
+    write_file_atomically((fs::path(c.out) / "index.json").string(), index.dump(2) + "\n");
     write_file_atomically((fs::path(c.out) / "native.md").string(),
                           diff::native_report_md(runs, c.options));
   } catch (const std::exception& e) {
@@ -143,6 +163,11 @@ int run_native(NativeCommand& c) {
       std::cout << fmt::format("  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {} --replay {}/{}\n",
                                f.id, f.classification, f.event.kind, f.event.check, f.event.op,
                                f.library, c.out, f.reproducer);
+  if (!c.baseline.empty()) {
+    std::cout << fmt::format("native: {} finding{}, {} new (not in {})\n", findings,
+                             findings == 1 ? "" : "s", fresh, c.baseline);
+    return fresh ? 1 : 0;
+  }
   return findings ? 1 : 0;
 }
 
@@ -177,6 +202,9 @@ void add_native(CLI::App& app, int& exit_code) {
                   "replay .ops v2 programs (a start of minimal operators, then composite "
                   "statements) natively instead of a campaign")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--baseline", o->baseline,
+                  "a previous run's index.json: exit 0 when every finding's signature is in it "
+                  "(a known library bug), 1 only for a new one");
   cmd->add_flag("--no-isolate", o->no_isolate, "run in-process instead of in forked workers");
   cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
   cmd->footer("Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "

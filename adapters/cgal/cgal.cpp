@@ -288,14 +288,20 @@ class CgalAdapter final : public diff::Adapter {
   }
   std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
                                   const diff::Surface& after) const override {
-    const RotationSystem& rs = before.rs;
+    // The function's documented preconditions first, then the kind of mesh the result is.
+    if (std::string why = function_precondition(before, op); !why.empty()) return why;
     // The HalfedgeGraph concept: "A HalfedgeGraph is undirected and does not allow parallel
     // edges"; is_valid_polygon_mesh asks every face to have at least three sides. The Euler
     // operations are written for "an oriented 2-manifold with or without boundaries" (flip_edge,
     // collapse_edge): no dangling edge, no vertex on two border loops.
     if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
       return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have three sides or "
-             "more, a 2-manifold with or without boundary: the result would have " + p;
+             "more, an oriented manifold with or without boundary: the result would have " + p;
+    return "";
+  }
+  /// The function's own documented preconditions on `before` ("" when they hold).
+  std::string function_precondition(const diff::Surface& before, const CompositeOp& op) const {
+    const RotationSystem& rs = before.rs;
     const Dart d = op.args[0].as_dart();
     // the functions that speak of "the faces incident to h": a border half-edge has none
     auto on_border = [&](std::initializer_list<Dart> ds) {

@@ -273,14 +273,20 @@ class OpenMeshAdapter final : public diff::Adapter {
   }
   std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
                                   const diff::Surface& after) const override {
-    const RotationSystem& rs = before.rs;
+    // The function's documented preconditions first, then the kind of mesh the result is.
+    if (std::string why = function_precondition(before, op); !why.empty()) return why;
     // Faces of three sides or more without parallel edges: what add_face builds and
     // MeshChecker accepts (a self-loop is a "complex" edge to it); add_face refuses a
     // "complex vertex" (one on two boundary loops) and delete_face removes an edge left with
-    // the boundary on both sides: a 2-manifold with boundary.
+    // the boundary on both sides: a manifold with boundary.
     if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
       return "a polygon mesh (faces of three sides or more, no self-loops or parallel edges, a "
              "manifold with boundary): the result would have " + p;
+    return "";
+  }
+  /// The function's own documented preconditions on `before` ("" when they hold).
+  std::string function_precondition(const diff::Surface& before, const CompositeOp& op) const {
+    const RotationSystem& rs = before.rs;
     const Dart d = op.args[0].as_dart();
     switch (op.kind) {
       case CompositeKind::join_face:

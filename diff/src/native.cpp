@@ -742,10 +742,15 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
   std::string md = fmt::format(
       "# Native operators\n\nEach library's own composite operators against the catalog's "
       "minimal-operator programs (`topofuzz native`, seed {}, {} steps a sequence, library "
-      "checkers {}). A sequence starts from one of {} closed polygon meshes; an instance is "
-      "applied only inside both the catalog's preconditions and the library's documented "
-      "domain, and compared after every step.\n",
-      o.seed, o.steps, o.library_verdicts ? "on" : "off", native_start_meshes().size());
+      "checkers {}). A sequence starts from one of {} closed and {} open polygon meshes (an "
+      "open one's border loops are holes of the reference and border half-edges of the "
+      "library); an instance is applied only inside both the catalog's preconditions and the "
+      "library's documented domain, and compared after every step.\n",
+      o.seed, o.steps, o.library_verdicts ? "on" : "off",
+      std::count_if(native_start_meshes().begin(), native_start_meshes().end(),
+                    [](const StartMesh& m) { return m.holes.empty(); }),
+      std::count_if(native_start_meshes().begin(), native_start_meshes().end(),
+                    [](const StartMesh& m) { return !m.holes.empty(); }));
   for (const NativeCampaign& c : runs) {
     std::uint64_t applied = 0;
     for (const auto& [name, s] : c.stats) applied += s.applied;
