@@ -190,6 +190,33 @@ const std::vector<StartMesh>& native_start_meshes() {
   return meshes;
 }
 
+Script start_mesh_script(const StartMesh& m) {
+  std::vector<std::vector<Index>> polygons = m.faces;
+  polygons.insert(polygons.end(), m.holes.begin(), m.holes.end());
+  return script_from_rotations(rotations_from_polygons(m.vertices, polygons));
+}
+
+/// A dart on each hole of `m` once its start script has run: the one from its first vertex
+/// to its second.
+std::vector<Dart> start_mesh_holes(const StartMesh& m) {
+  if (m.holes.empty()) return {};
+  ImplicitMesh scratch;
+  apply_script(scratch, start_mesh_script(m));
+  const RotationSystem& rs = scratch.rotations();
+  std::vector<Dart> out;
+  for (const auto& h : m.holes) {
+    Dart found;
+    for (Index d = 0; d < rs.dart_id_bound() && !found.valid(); ++d)
+      if (rs.has_dart(Dart{d}) && rs.origin(Dart{d}).value == h[0] &&
+          rs.target(Dart{d}).value == h[1] && rs.phi(Dart{d}) != Dart{d} &&
+          rs.origin(rs.phi(Dart{d})).value == h[1] && rs.target(rs.phi(Dart{d})).value == h[2 % h.size()])
+        found = Dart{d};
+    if (!found.valid()) throw std::logic_error(m.name + ": a border loop has no dart");
+    out.push_back(found);
+  }
+  return out;
+}
+
 namespace {
 
 using Rng = std::mt19937_64;
@@ -281,32 +308,6 @@ std::string reason_class(const std::string& why) {
   return out;
 }
 
-Script start_script(const StartMesh& m) {
-  std::vector<std::vector<Index>> polygons = m.faces;
-  polygons.insert(polygons.end(), m.holes.begin(), m.holes.end());
-  return script_from_rotations(rotations_from_polygons(m.vertices, polygons));
-}
-
-/// A dart on each hole of `m` once its start script has run: the one from its first vertex
-/// to its second.
-std::vector<Dart> start_holes(const StartMesh& m) {
-  if (m.holes.empty()) return {};
-  ImplicitMesh scratch;
-  apply_script(scratch, start_script(m));
-  const RotationSystem& rs = scratch.rotations();
-  std::vector<Dart> out;
-  for (const auto& h : m.holes) {
-    Dart found;
-    for (Index d = 0; d < rs.dart_id_bound() && !found.valid(); ++d)
-      if (rs.has_dart(Dart{d}) && rs.origin(Dart{d}).value == h[0] &&
-          rs.target(Dart{d}).value == h[1] && rs.phi(Dart{d}) != Dart{d} &&
-          rs.origin(rs.phi(Dart{d})).value == h[1] && rs.target(rs.phi(Dart{d})).value == h[2 % h.size()])
-        found = Dart{d};
-    if (!found.valid()) throw std::logic_error(m.name + ": a border loop has no dart");
-    out.push_back(found);
-  }
-  return out;
-}
 
 /// Where a run's steps come from: drawn from a seed, or given.
 struct StepSource {
@@ -571,15 +572,12 @@ std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const Nativ
 
 }  // namespace
 
-Script start_mesh_script(const StartMesh& m) { return start_script(m); }
-std::vector<Dart> start_mesh_holes(const StartMesh& m) { return start_holes(m); }
-
 NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
   auto [rng, start] = sequence_start(index, o);
   const StartMesh& m = *start;
   StepSource src;
   src.rng = &rng;
-  NativeRun r = native_lockstep(adapter, start_script(m), start_holes(m), src, o, {});
+  NativeRun r = native_lockstep(adapter, start_mesh_script(m), start_mesh_holes(m), src, o, {});
   r.start_name = m.name;
   return r;
 }
@@ -595,11 +593,13 @@ NativeRun replay_native(Adapter& adapter, const Script& start,
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
                                        const NativeOptions& o) {
   const StartMesh& m = *sequence_start(index, o).second;
-  NativeRun r = isolated(make, o, start_script(m), start_holes(m), [&](Adapter& a, const StepHook& hook) {
+  const Script start = start_mesh_script(m);  // once, for the parent and the worker
+  const std::vector<Dart> holes = start_mesh_holes(m);
+  NativeRun r = isolated(make, o, start, holes, [&](Adapter& a, const StepHook& hook) {
     Rng inner = sequence_start(index, o).first;
     StepSource src;
     src.rng = &inner;
-    NativeRun x = native_lockstep(a, start_script(m), start_holes(m), src, o, hook);
+    NativeRun x = native_lockstep(a, start, holes, src, o, hook);
     x.start_name = m.name;
     return x;
   });
