@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -29,6 +29,29 @@ demo: deps
 diff-quick: build-release
 	./build/release/cli/topofuzz diff --against all --seed 1 --operators 20000 \
 	  --baseline reports/findings/index.json --out build/findings
+
+# Bounded-exhaustive verification (docs/exhaust.md): every map with at most 5 edges, every
+# operator instance on each under every face policy; every map with at most 4 edges against
+# every library, with the committed findings as the baseline. `make exhaust` writes the
+# committed report (reports/exhaust/, N = 1 … 6).
+exhaust-quick: build-release
+	mkdir -p build/reports/exhaust
+	./build/release/cli/topofuzz exhaust --max-edges 5 --json build/reports/exhaust/reference.json
+	./build/release/cli/topofuzz exhaust --max-edges 4 --against all \
+	  --baseline reports/findings/index.json --out build/reports/exhaust/findings \
+	  --json build/reports/exhaust/against.json
+
+exhaust: build-release
+	mkdir -p reports/exhaust
+	for n in 1 2 3 4 5 6; do \
+	  ./build/release/cli/topofuzz exhaust --max-edges $$n --jobs 2 --json reports/exhaust/reference-$$n.json \
+	    > reports/exhaust/reference-$$n.txt || exit 1; done
+	./build/release/cli/topofuzz exhaust --max-edges 4 --against all --out reports/exhaust/findings \
+	  --baseline reports/findings/index.json --json reports/exhaust/against-4.json \
+	  > reports/exhaust/against-4.txt
+	./build/release/cli/topofuzz exhaust --max-edges 4 --against all --workarounds \
+	  --baseline reports/findings/index.json --out reports/exhaust/findings-workarounds \
+	  --json reports/exhaust/against-4-workarounds.json > reports/exhaust/against-4-workarounds.txt
 
 # The libraries' own composite operators against the catalog (topofuzz native): a quick
 # deterministic run in `make test`, and the committed report (reports/native/, 10 minutes per
@@ -127,7 +150,7 @@ mutants-source-sample: build-release
 fuzz-smoke-cfl: fuzz-cfl
 	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 
-test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick
+test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick exhaust-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "load.hpp"
+#include "topofuzz/oracles/canonical.hpp"
 
 namespace topofuzz::cli {
 
@@ -23,6 +24,21 @@ struct CheckOptions {
 /// survives (the path "as given" stays recognizable).
 std::string json_text(const std::string& s) { return printable(s, std::string::npos); }
 
+/// The canonical form's digest (oracles/canonical.hpp), hole faces included.
+std::string canonical_digest(const LinearMesh& mesh, const std::vector<bool>& hole_dart) {
+  const RotationSystem& rs = mesh.rotations();
+  HoleFlags holes;
+  std::vector<bool> marked(hole_dart.size(), false);
+  for (Index d = 0; d < hole_dart.size() && d < rs.dart_id_bound(); ++d)
+    if (hole_dart[d] && !marked[d] && rs.has_dart(Dart{d})) {
+      rs.for_each_dart_of_face(Dart{d}, [&](Dart x) {
+        if (x.value < marked.size()) marked[x.value] = true;
+      });
+      holes.set_face(rs, Dart{d}, true);
+    }
+  return canonical_form(rs, holes).digest();
+}
+
 nlohmann::json to_json(const Loaded& l) {
   nlohmann::json j;
   j["file"] = json_text(l.file);
@@ -37,6 +53,7 @@ nlohmann::json to_json(const Loaded& l) {
     j["components"] = c.components;
     j["euler_characteristic"] = c.chi;
     j["genus"] = c.genus;
+    j["canonical"] = canonical_digest(*l.mesh, l.extra.hole_dart);
   }
   j["problems"] = nlohmann::json::array();
   for (const auto& p : l.problems)

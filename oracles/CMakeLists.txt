@@ -1,11 +1,13 @@
 # Oracles: depend on the kernel (and composite/, whose postcondition lives here).
 add_library(topofuzz_oracles STATIC
   src/adjacency_model.cpp
+  src/canonical.cpp
   src/composite_check.cpp
   src/euler.cpp
   src/exports.cpp
   src/facing.cpp
   src/known_meshes.cpp
+  src/map_counts.cpp
   src/postconditions.cpp
   src/snapshot.cpp
   src/validity.cpp)

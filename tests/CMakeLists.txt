@@ -12,6 +12,7 @@ add_executable(topofuzz_tests
   test_complexity.cpp
   test_composite.cpp
   test_errors.cpp
+  test_exhaust.cpp
   test_formats.cpp
   test_kernel.cpp
   test_known_meshes.cpp

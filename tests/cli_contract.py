@@ -99,6 +99,45 @@ check("fuzz rejects a bad --mix (exit 2)", r.returncode == 2, r.returncode)
 r = run("mutants")
 check("mutants needs a mutants build (exit 2)", r.returncode == 2 and "mutants preset" in r.stderr, r.stderr)
 
+# exhaust (contracts §5): bounds, the JSON, and every written map replays to its claimed counts,
+# no two with the same canonical form.
+r = run("exhaust", "--max-edges", "0")
+check("exhaust --max-edges 0 is a usage error (exit 2)", r.returncode == 2 and "at least 1" in r.stderr, r.stderr)
+for bad_n in ("9", "1000"):
+    r = run("exhaust", "--max-edges", bad_n)
+    check(f"exhaust --max-edges {bad_n} is a usage error naming the cost (exit 2)",
+          r.returncode == 2 and "would take" in r.stderr and ("GB" in r.stderr or "any machine" in r.stderr), r.stderr)
+r = run("exhaust", "--max-edges", "2", "--policies", "nonsense")
+check("exhaust rejects an unknown policy (exit 2)", r.returncode == 2 and "nonsense" in r.stderr, r.stderr)
+maps_dir = os.path.join(work, "maps")
+exhaust_json = os.path.join(work, "exhaust.json")
+r = run("exhaust", "--max-edges", "3", "--jobs", "2", "--json", exhaust_json, "--write-maps", maps_dir)
+check("exhaust --max-edges 3 holds (exit 0)", r.returncode == 0, r.stdout + r.stderr)
+summary = json.load(open(exhaust_json))
+check("exhaust JSON has the contract's keys",
+      {"max_edges", "maps", "instances", "findings"} <= set(summary), sorted(summary))
+check("exhaust counts 2 + 10 + 74 rooted maps",
+      [sum(m["rooted"] for m in summary["maps"] if m["edges"] == n) for n in (1, 2, 3)] == [2, 10, 74],
+      summary["maps"])
+check("exhaust counts every instance kind",
+      all(summary["instances"][k] > 0 for k in ("create_vertex", "delete_vertex", "insert_edge", "delete_edge")),
+      summary["instances"])
+written = []
+for n in ("1", "2", "3"):
+    folder = os.path.join(maps_dir, n)
+    written += [os.path.join(folder, f) for f in sorted(os.listdir(folder))]
+unrooted = sum(m["unrooted"] for m in summary["maps"])
+check("exhaust --write-maps writes every map once", len(written) == unrooted, (len(written), unrooted))
+r = run("check", "--json", *written)
+rows = [json.loads(line) for line in r.stdout.splitlines()]
+check("every written map replays to its claimed counts", r.returncode == 0 and all(x["valid"] for x in rows), r.stderr)
+digests = [x["canonical"] for x in rows]
+check("no two written maps are isomorphic", len(set(digests)) == len(digests), len(set(digests)))
+r = run("check", "--json", cube, out_ops)
+a, b = (json.loads(line) for line in r.stdout.splitlines())
+check("check --json: the same topology in two formats has one canonical digest",
+      a["canonical"] == b["canonical"] and len(a["canonical"]) == 32, (a.get("canonical"), b.get("canonical")))
+
 examples = os.path.join(PROJECT, "docs", "examples")
 names = sorted(n for n in os.listdir(examples) if n.endswith(".ops"))
 check("docs/examples holds the worked examples", len(names) >= 4, names)

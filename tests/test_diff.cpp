@@ -14,6 +14,7 @@
 #include "openmesh_adapter.hpp"
 #include "topofuzz/diff/campaign.hpp"
 #include "topofuzz/diff/compare.hpp"
+#include "topofuzz/diff/exhaust.hpp"
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/soup.hpp"
@@ -453,4 +454,77 @@ TEST(DiffValidators, SurveyRecordsEveryLibraryVerdict) {
 }
 
 }  // namespace
+}  // namespace topofuzz::diff
+
+namespace topofuzz::diff {
+
+// ---- the exhaustive differential ---------------------------------------------------------------
+
+namespace {
+
+bool has_finding(const diff::ExhaustDiffResult& r, const std::string& library, const std::string& kind,
+                 const std::string& needle) {
+  for (const diff::Finding& f : r.findings)
+    if (f.library == library && f.event.kind == kind &&
+        (f.event.route + " " + f.event.actual + " " + f.event.rule).find(needle) != std::string::npos)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(ExhaustDiff, ThreeEdgesRediscoverTheKnownLibraryBugs) {
+  // Every instance on every map with at most 3 edges, in forked workers: the three library
+  // defects found by random campaigns come back, each with a reproducer of at most 12 statements.
+  const exhaust::Enumeration e = exhaust::enumerate_maps(3);
+  const auto cases = exhaust::valid_cases(e, exhaust::CheckOptions{});
+  diff::DiffOptions o;
+  const diff::ExhaustDiffResult r =
+      diff::run_exhaustive_diff({cgal_factory(false), openmesh_factory(false)}, cases, o);
+  ASSERT_EQ(r.adapters.size(), 2u);
+  EXPECT_EQ(r.adapters[0].sequences, cases.size());  // both declare every feature
+  EXPECT_TRUE(has_finding(r, "cgal", "disagreement", "CGAL::Euler::join_face"));
+  EXPECT_TRUE(has_finding(r, "openmesh", "disagreement", "PolyConnectivity::remove_edge"));
+  EXPECT_TRUE(has_finding(r, "openmesh", "validator_rejects_valid", "do not form a cycle"));
+  for (const diff::Finding& f : r.findings) {
+    EXPECT_LE(f.statements, 12u) << f.id;
+    EXPECT_NE(f.classification, "unclassified") << f.id << ": " << f.signature;
+  }
+  // Two forked shares find the same findings, from the same instances.
+  const diff::ExhaustDiffResult shared =
+      diff::run_exhaustive_diff({cgal_factory(false), openmesh_factory(false)}, cases, o, 2);
+  ASSERT_EQ(shared.findings.size(), r.findings.size());
+  for (std::size_t i = 0; i < r.findings.size(); ++i) {
+    EXPECT_EQ(shared.findings[i].id, r.findings[i].id);
+    EXPECT_EQ(shared.findings[i].ops, r.findings[i].ops);
+  }
+  EXPECT_EQ(shared.adapters[1].operators, r.adapters[1].operators);
+  // With the workarounds the operators agree: what is left are the checkers' verdicts.
+  const diff::ExhaustDiffResult w =
+      diff::run_exhaustive_diff({cgal_factory(true), openmesh_factory(true)}, cases, o);
+  for (const diff::Finding& f : w.findings)
+    EXPECT_EQ(f.event.kind, "validator_rejects_valid") << f.id << ": " << f.signature;
+}
+
+TEST(ExhaustDiff, ACorrectLibraryIsCleanAndACrashCostsOneInstance) {
+  const exhaust::Enumeration e = exhaust::enumerate_maps(2);
+  const auto cases = exhaust::valid_cases(e, exhaust::CheckOptions{});
+  diff::DiffOptions o;
+  const diff::ExhaustDiffResult clean = diff::run_exhaustive_diff({kernel(Fault::none)}, cases, o);
+  EXPECT_TRUE(clean.findings.empty());
+  EXPECT_EQ(clean.adapters[0].sequences, cases.size());
+  // Aborting at a worker's third INSERTEDGE: every instance still runs, the crash is a finding
+  // whose reproducer aborts on its own.
+  const diff::ExhaustDiffResult crashing =
+      diff::run_exhaustive_diff({kernel(Fault::abort_on_third_insert)}, cases, o);
+  EXPECT_EQ(crashing.adapters[0].sequences, cases.size());
+  ASSERT_FALSE(crashing.findings.empty());
+  EXPECT_EQ(crashing.findings[0].event.kind, "crash");
+  // A planted rotation bug on the same gap is found at 2 edges.
+  const diff::ExhaustDiffResult swapped =
+      diff::run_exhaustive_diff({kernel(Fault::swap_same_gap)}, cases, o);
+  EXPECT_TRUE(std::any_of(swapped.findings.begin(), swapped.findings.end(),
+                          [](const diff::Finding& f) { return f.event.kind == "disagreement"; }));
+}
+
 }  // namespace topofuzz::diff

@@ -38,9 +38,18 @@ std::string replay_args(const DiffOptions& o, const std::string& library) {
   return it != o.replay_args.end() ? it->second : "--against " + library;
 }
 
+/// `s` on one comment line: a library's multi-line message would end the comment.
+std::string comment_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 std::string reproducer_text(const Finding& f, const Script& body,
                             const RotationSystem& final_state) {
-  const Event& e = f.event;
+  Event e = f.event;
+  for (std::string* field : {&e.kind, &e.check, &e.rule, &e.op, &e.route, &e.expected, &e.actual})
+    *field = comment_line(*field);
   std::string head = fmt::format(
       "# finding {} ({})\n# library: {} (adapter {})\n# kind: {}; check: {}\n# at operator {} "
       "({}){}\n"
@@ -57,6 +66,23 @@ std::string reproducer_text(const Finding& f, const Script& body,
 }  // namespace
 
 // ---- the campaign -----------------------------------------------------------------------
+
+void complete_finding(Finding& f, const Event& event, const Script& body, const AdapterStats& st,
+                      const DiffOptions& o) {
+  f.signature = event.signature(st.name);
+  f.library = st.name;
+  f.version = st.version;
+  f.event = event;
+  f.id = fmt::format("{}-{}-{}", st.name, f.event.kind, hex8(f.signature));
+  LinearMesh state;
+  apply_script(state, body);
+  f.shapes = shapes_of(state.rotations());
+  f.statements = body.size();
+  f.replay = "topofuzz diff " + replay_args(o, st.name) + " --replay THIS_FILE";
+  classify_finding(f, o.policy);
+  f.ops = reproducer_text(f, body, state.rotations());
+}
+
 
 LockstepResult replay(const AdapterFactory& make, const Script& script, const DiffOptions& o) {
   {
@@ -154,20 +180,9 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
           }
         }
         f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - t_shrink).count();
-        f.signature = sig;
-        f.library = st.name;
-        f.version = st.version;
-        f.event = event;
-        f.id = fmt::format("{}-{}-{}", st.name, f.event.kind, hex8(sig));
         f.sequence = seq;
         f.original_statements = e.statement + 1;
-        LinearMesh state;
-        apply_script(state, body);
-        f.shapes = shapes_of(state.rotations());
-        f.statements = body.size();
-        f.replay = "topofuzz diff " + replay_args(o, st.name) + " --replay THIS_FILE";
-        classify_finding(f, o.policy);
-        f.ops = reproducer_text(f, body, state.rotations());
+        complete_finding(f, event, body, st, o);
         r.findings.push_back(std::move(f));
         if (o.stop_at_first_finding) break;
       }

@@ -9,6 +9,7 @@ missing one is named in the report):
   bench/fuzz.json       statistics of a fuzzing campaign (topofuzz fuzz --stats)
   mutants.json          topofuzz mutants
   findings/index.json   topofuzz diff (the reproducers it names sit beside it)
+  exhaust/*.json        topofuzz exhaust (make exhaust: reference-N.json, N = 1 … 6, against-4*.json)
 Outputs under --out (default build/reports): index.html, summary.md, plots/*.png and *.svg.
 The committed report (reports/) is written only by an explicit `--in reports --out reports`
 (`make report`).
@@ -98,6 +99,7 @@ INPUTS = [
     ("fuzz", "bench/fuzz.json", "topofuzz bench"),
     ("mutants", "mutants.json", "build/mutants/cli/topofuzz mutants"),
     ("findings", "findings/index.json", "topofuzz diff"),
+    ("exhaust", "exhaust/reference-6.json", "make exhaust"),
 ]
 
 # One measured point: time per operator (ns), cost counter per operator, raw benchmark id.
@@ -612,7 +614,7 @@ def write_report(src, out, inputs):
         measured, text, css = verdict(g, mode)
         rows.append([g.name, g.target, Cell(measured, title="; ".join(g.sources) or None), Cell(text, css=css)])
     page.table(["goal", "target", "measured", "verdict"], rows, "goals", css="goals text")
-    write_other_results(page, mutants, findings, fuzz)
+    write_other_results(page, mutants, findings, fuzz, inputs["exhaust"].data)
     page.table(["input", "status", "data date", "date from"],
                [[Cell(i.rel, title=i.path),
                  "read" if i.data is not None else "%s (written by %s)" % (i.error, i.written_by),
@@ -642,6 +644,8 @@ def write_report(src, out, inputs):
         write_mutants(page, inputs["mutants"])
     if findings:
         write_findings(page, inputs["findings"], src, out)
+    if inputs["exhaust"].data:
+        write_exhaust(page, inputs["exhaust"], src)
     if fuzz:
         write_fuzz(page, inputs["fuzz"], mode)
 
@@ -703,9 +707,18 @@ def write_mode_banner(page, mode, inputs, no_bench):
         page.text("Note: " + w + ".", "warning")
 
 
-def write_other_results(page, mutants, findings, fuzz):
-    """Mutants, findings and fuzzing in one line each, for the summary."""
+def write_other_results(page, mutants, findings, fuzz, exhaust=None):
+    """Mutants, findings, the exhaustive check and fuzzing in one line each, for the summary."""
     rows = []
+    if exhaust:
+        inst = exhaust.get("instances", {})
+        applied = sum(inst.get(k, 0) for k in ("create_vertex", "delete_vertex", "insert_edge", "delete_edge"))
+        rows.append([Cell("bounded-exhaustive check", href="#exhaust"),
+                     "every map up to %d edges (%s rooted maps, %s with the literature); %d instances under %d "
+                     "policies, %d failures" % (
+                         exhaust.get("max_edges", 0), sum(m.get("rooted", 0) for m in exhaust.get("maps", [])),
+                         "equal" if exhaust.get("counts_agree") else "NOT equal", applied,
+                         len(exhaust.get("policies", [])), len(exhaust.get("failures", [])))])
     if mutants:
         ms = mutants if isinstance(mutants, list) else mutants.get("mutants", [])
         killed = sum(1 for m in ms if m.get("killed"))
@@ -841,6 +854,50 @@ def write_findings(page, inp, src, out):
                      f.get("classification", "?"), program])
     page.table(["id (reproducer)", "kind", "check", "classification", "standalone"], rows, "findings",
                css="text findings")
+
+
+def write_exhaust(page, inp, src):
+    """The bounded-exhaustive check: maps and instances per N, and the libraries at N = 4."""
+    folder = os.path.join(src, "exhaust")
+    page.section("Bounded-exhaustive verification", "exhaust")
+    page.dated(inp, "; made by `make exhaust` (docs/exhaust.md)")
+    rows = []
+    for n in range(1, 9):
+        path = os.path.join(folder, "reference-%d.json" % n)
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            d = json.load(f)
+        at_n = [m for m in d.get("maps", []) if m.get("edges") == n]
+        inst = d.get("instances", {})
+        applied = sum(inst.get(k, 0) for k in ("create_vertex", "delete_vertex", "insert_edge", "delete_edge"))
+        secs = d.get("seconds", {})
+        rows.append([n, sum(m.get("unrooted", 0) for m in at_n), sum(m.get("rooted", 0) for m in at_n),
+                     sum(m.get("literature", 0) for m in at_n), applied, inst.get("rejected", 0),
+                     len(d.get("failures", [])),
+                     "%.1f" % (secs.get("enumeration", 0) + secs.get("instances", 0)), d.get("jobs", 1)])
+    page.text("Every connected map up to N edges, once up to orientation-preserving isomorphism, against the "
+              "rooted counts of Carrell and Chapuy; every operator instance on the maps up to N under every face "
+              "policy with every oracle.")
+    page.table(["N", "maps with N edges", "rooted maps", "literature", "instances (up to N)", "rejected",
+                "failures", "seconds", "jobs"], rows, "maps and instances")
+    rows = []
+    for name, label in (("against-4.json", "as they are"), ("against-4-workarounds.json", "with --workarounds")):
+        path = os.path.join(folder, name)
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            d = json.load(f)
+        for a in d.get("adapters", []):
+            fs = [x for x in d.get("findings", []) if x.get("adapter") == a.get("name")]
+            by_class = {}
+            for x in fs:
+                by_class[x.get("classification", "?")] = by_class.get(x.get("classification", "?"), 0) + 1
+            rows.append([a.get("version", a.get("name")), label, a.get("instances", 0), a.get("operators", 0),
+                         "%d (%s)" % (len(fs), ", ".join("%s %d" % kv for kv in sorted(by_class.items())) or "none")])
+    if rows:
+        page.table(["library", "adapter", "instances (N = 4)", "operators", "findings"], rows,
+                   "the libraries on every instance up to 4 edges", css="text")
 
 
 def write_fuzz(page, inp, mode):

@@ -60,6 +60,11 @@ using DiffProgress = std::function<void(const DiffResult&, bool final)>;
 DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const DiffOptions& o,
                              const DiffProgress& progress = {});
 
+/// Fills a finding from the event and the reproducer body that shows it (which must be valid on
+/// the reference): signature, id, shapes, replay line, classification and the .ops text.
+void complete_finding(Finding& f, const Event& event, const Script& body, const AdapterStats& st,
+                      const DiffOptions& o);
+
 /// Re-runs a reproducer (or any valid script) on one adapter; the events it gives.
 LockstepResult replay(const AdapterFactory& make, const Script& script, const DiffOptions& o);
 
