@@ -140,9 +140,10 @@ mutants-source-sample: build-release
 # The debug preset is clang++ with ASan + UBSan: it is also the warning-free clang build
 # (test-clang, a plain clang++ build, is for local use). Under the sanitizers ctest leaves
 # out the tests whose work the release stage already does at full scale (CMakePresets.json,
-# the debug test preset's filter): the 100k-operator sequences, two campaign-isolation tests
-# that shrink through many hangs or crashes, the exhaustive composite sweeps, the rule
-# mutants, the real CGAL meshes and the report checks.
+# the debug test preset's filter): the 100k-operator sequences, three campaign-isolation tests
+# that shrink through many hangs or crashes, the exhaustive composite sweeps, the exhaustive
+# differential at 3 edges (exhaust-quick runs it at 4), the rule mutants, the real CGAL meshes
+# and the report checks.
 # The fuzzers' smoke run in CI takes the targets that fuzz-cfl built with OSS-Fuzz's own
 # build script (the six parser and operator targets; diff_fuzzer and cli_fuzzer need the
 # adapters, which that image lacks: their corpora are replayed by ctest under ASan, and

@@ -259,6 +259,43 @@ int main(int argc, char** argv) {
     for (Index f : faces) b->Arg(f);
     b->MinTime(min_time)->Unit(benchmark::kMillisecond);
   }
+  // A rejected operator (DELETEVERTEX of a vertex with darts, a corner v<i> on a vertex with
+  // darts): the throwing API builds an exception and its message, try_ returns the code.
+  const auto line = [] {
+    LinearMesh m;
+    m.create_vertex();
+    m.create_vertex();
+    m.insert_edge(Corner::at_vertex(VertexId{0}), Corner::at_vertex(VertexId{1}));
+    return m;
+  };
+  auto* r1 = benchmark::RegisterBenchmark("reject/throwing", [line](benchmark::State& st) {
+    LinearMesh m = line();
+    for (auto _ : st) {
+      try {
+        m.delete_vertex(VertexId{0});
+      } catch (const TopologyError& e) {
+        benchmark::DoNotOptimize(e.code());
+      }
+      try {
+        m.insert_edge(Corner::at_vertex(VertexId{1}), Corner::at_vertex(VertexId{0}));
+      } catch (const TopologyError& e) {
+        benchmark::DoNotOptimize(e.code());
+      }
+    }
+    st.counters["rejections"] =
+        benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate);
+  });
+  auto* r2 = benchmark::RegisterBenchmark("reject/try", [line](benchmark::State& st) {
+    LinearMesh m = line();
+    for (auto _ : st) {
+      benchmark::DoNotOptimize(m.try_delete_vertex(VertexId{0}));
+      benchmark::DoNotOptimize(
+          m.try_insert_edge(Corner::at_vertex(VertexId{1}), Corner::at_vertex(VertexId{0})));
+    }
+    st.counters["rejections"] =
+        benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate);
+  });
+  for (auto* b : {r1, r2}) b->MinTime(min_time)->Unit(benchmark::kNanosecond);
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();

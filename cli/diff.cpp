@@ -8,11 +8,11 @@
 
 #include "adapters.hpp"
 #include "commands.hpp"
-#include "validators.hpp"
 #include "topofuzz/diff/campaign.hpp"
 #include "topofuzz/diff/plugin.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/output.hpp"
+#include "validators.hpp"
 #include "weights.hpp"
 
 namespace topofuzz::cli {
@@ -172,6 +172,10 @@ int run_diff(DiffCommand& c) {
       return 2;
     }
   c.options.isolate = !c.no_isolate;
+  if (c.options.jobs > 1 && c.no_isolate) {
+    std::cerr << "diff: --jobs needs forked processes: it cannot be combined with --no-isolate\n";
+    return 2;
+  }
   c.options.library_verdicts = !c.no_verdicts;
   if (!c.replay.empty()) return run_replay(c, chosen);
   if (c.options.max_seconds <= 0 && c.options.max_operators == 0) c.options.max_seconds = 10;
@@ -229,8 +233,10 @@ int run_diff(DiffCommand& c) {
     fmt::print("diff: {} {} [{}] {}: {}\n  {}/{}\n", f.known ? "known" : "NEW", f.id,
                f.classification, f.event.kind, f.event.check, c.out, f.reproducer);
   if (!c.baseline.empty() && fresh == 0 && !r.findings.empty())
-    fmt::print("diff: {} finding{}, all known from the baseline (expected), 0 new; report in {}/findings.md\n",
-               r.findings.size(), r.findings.size() == 1 ? "" : "s", c.out);
+    fmt::print(
+        "diff: {} finding{}, all known from the baseline (expected), 0 new; report in "
+        "{}/findings.md\n",
+        r.findings.size(), r.findings.size() == 1 ? "" : "s", c.out);
   else
     fmt::print("diff: {} finding{} ({} new), report in {}/findings.md\n", r.findings.size(),
                r.findings.size() == 1 ? "" : "s", fresh, c.out);
@@ -286,6 +292,11 @@ void add_diff(CLI::App& app, int& exit_code) {
                   "a findings index.json: findings with its signatures are known, not new")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--fail-on-any", o->fail_on_any, "exit 1 on any finding, known or not");
+  cmd->add_option("-j,--jobs", o->options.jobs,
+                  "processes to split the sequences over (sequence i to process i mod J, the "
+                  "operator budget shared, one merged report)")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 256));
   cmd->add_option("--mix", o->mix, "operator weights, V X E D")->capture_default_str();
   cmd->add_option("--corners", o->corners,
                   "how INSERTEDGE draws its second corner: the same gap, on the same face, any")

@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "validators.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
 #include "topofuzz/kernel/mutation.hpp"
+#include "validators.hpp"
 #include "weights.hpp"
 
 namespace topofuzz::cli {
@@ -52,6 +52,10 @@ int run_fuzz(FuzzOptions& o) {
     mutation::active = o.mutant;
   }
   o.campaign.isolate = !o.in_process;
+  if (o.campaign.jobs > 1 && o.in_process) {
+    std::cerr << "fuzz: --jobs needs forked processes: it cannot be combined with --in-process\n";
+    return 2;
+  }
   // outputs are checked before the campaign runs
   try {
     check_output_dir(o.out);
@@ -74,25 +78,29 @@ int run_fuzz(FuzzOptions& o) {
   const auto r = gen::run_campaign(o.campaign, progress);
   try {
     if (!o.stats.empty())
-      write_file_atomically(o.stats, nlohmann::json{{"seed", o.campaign.seed},
-                                                    {"policies", o.campaign.policies},
-                                                    {"operators", r.operators},
-                                                    {"sequences", r.sequences},
-                                                    {"seconds", r.seconds},
-                                                    {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
-                                                    {"failures", r.failures},
-                                                    {"crashes", r.crashes},
-                                                    {"hangs", r.hangs}}
-                                             .dump(2) +
-                                         "\n");
+      write_file_atomically(
+          o.stats, nlohmann::json{{"seed", o.campaign.seed},
+                                  {"policies", o.campaign.policies},
+                                  {"operators", r.operators},
+                                  {"sequences", r.sequences},
+                                  {"seconds", r.seconds},
+                                  {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
+                                  {"failures", r.failures},
+                                  {"crashes", r.crashes},
+                                  {"hangs", r.hangs},
+                                  {"jobs", o.campaign.jobs}}
+                           .dump(2) +
+                       "\n");
   } catch (const OutputError& e) {
     std::cerr << "fuzz: " << e.what() << "\n";
     return 2;
   }
   if (r.findings.empty()) {
-    fmt::print("fuzz: seed {}, policies {}: {} operators in {} sequences, every oracle held\n",
-               o.campaign.seed, fmt::format("{}", fmt::join(o.campaign.policies, ",")), r.operators,
-               r.sequences);
+    fmt::print(
+        "fuzz: seed {}, policies {}: {} operators in {} sequences{}, every oracle held\n",
+        o.campaign.seed, fmt::format("{}", fmt::join(o.campaign.policies, ",")), r.operators,
+        r.sequences,
+        o.campaign.jobs > 1 ? fmt::format(" ({} processes)", o.campaign.jobs) : std::string());
     return 0;
   }
   bool folder_ok = true;
@@ -145,13 +153,20 @@ void add_fuzz(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-vertices", o->campaign.max_vertices, "vertex limit")
       ->capture_default_str()
       ->check(whole_number_in(1, 1 << 20));
-  cmd->add_option("--max-edges", o->campaign.max_edges, "edge limit")->capture_default_str()->check(whole_number_in(1, 1 << 20));
+  cmd->add_option("--max-edges", o->campaign.max_edges, "edge limit")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 1 << 20));
   cmd->add_option("--length", o->campaign.sequence_length, "statements per sequence")
       ->capture_default_str()
       ->check(whole_number_in(1, 1 << 20));
   cmd->add_option("-o,--out", o->out, "folder for reproducers")->capture_default_str();
   cmd->add_option("--stats", o->stats, "write the campaign's statistics as JSON to this file");
   cmd->add_flag("--keep-going", o->keep_going, "do not stop at the first failure");
+  cmd->add_option("-j,--jobs", o->campaign.jobs,
+                  "processes to split the sequences over (sequence i to process i mod J, the "
+                  "operator budget shared, one merged result; each stops at its own first failure)")
+      ->capture_default_str()
+      ->check(whole_number_in(1, 256));
   cmd->add_option("--timeout", o->campaign.timeout_seconds,
                   "seconds after which a sequence is a hang (at most half the time budget)")
       ->capture_default_str()

@@ -173,5 +173,33 @@ TEST(CampaignIsolation, AnOracleFailureIsShrunkAsBefore) {
   EXPECT_EQ(isolated.findings[0].ops, in_process.findings[0].ops);
 }
 
+TEST(CampaignIsolation, ParallelSharesSplitTheSequencesAndMerge) {
+  // Two processes: the operator budget is shared, nothing fails on the kernel, and the run is
+  // deterministic for a seed.
+  CampaignOptions o = options();
+  o.max_operators = 4000;
+  o.jobs = 2;
+  const CampaignResult a = run_campaign(o), b = run_campaign(o);
+  EXPECT_EQ(a.failures, 0u);
+  EXPECT_GE(a.operators, o.max_operators);
+  EXPECT_EQ(a.operators, b.operators);
+  EXPECT_EQ(a.sequences, b.sequences);
+  // A planted crash: each process stops at its first failure; the earliest sequence that fails
+  // is the one a single process finds, with the same reproducer.
+  o.max_operators = 20000;
+  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+    if (planted_state(rs)) std::raise(SIGSEGV);
+  };
+  const CampaignResult parallel = run_campaign(o);
+  o.jobs = 1;
+  const CampaignResult single = run_campaign(o);
+  ASSERT_EQ(single.findings.size(), 1u);
+  ASSERT_GE(parallel.findings.size(), 1u);
+  ASSERT_LE(parallel.findings.size(), 2u);
+  EXPECT_EQ(parallel.findings[0].sequence, single.findings[0].sequence);
+  EXPECT_EQ(parallel.findings[0].ops, single.findings[0].ops);
+  EXPECT_EQ(parallel.findings[0].failure.kind, FailureKind::crash);
+}
+
 }  // namespace
 }  // namespace topofuzz::gen

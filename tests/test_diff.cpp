@@ -381,6 +381,28 @@ TEST(DiffCampaign, AnInjectedBugIsFoundAndShrunk) {
   EXPECT_EQ(again.events.back().signature("kernel"), f.signature);
 }
 
+TEST(DiffCampaign, ParallelSharesFindTheSameBug) {
+  // Two processes split the sequences and the operator budget: a correct library is clean
+  // (the operators add up), and the planted bug of the earliest failing sequence is found with
+  // the reproducer a single process gives.
+  DiffOptions o;
+  o.max_operators = 6000;
+  o.jobs = 2;
+  const auto clean = run_diff_campaign({kernel(Fault::none)}, o);
+  EXPECT_TRUE(clean.findings.empty());
+  EXPECT_GE(clean.adapters.at(0).operators, o.max_operators);
+  o.max_operators = 20000;
+  o.stop_at_first_finding = true;
+  const auto parallel = run_diff_campaign({kernel(Fault::swap_same_gap)}, o);
+  o.jobs = 1;
+  const auto single = run_diff_campaign({kernel(Fault::swap_same_gap)}, o);
+  ASSERT_FALSE(single.findings.empty());
+  ASSERT_FALSE(parallel.findings.empty());
+  EXPECT_EQ(parallel.findings.front().signature, single.findings.front().signature);
+  EXPECT_EQ(parallel.findings.front().sequence, single.findings.front().sequence);
+  EXPECT_EQ(parallel.findings.front().ops, single.findings.front().ops);
+}
+
 TEST(DiffCampaign, UndeclaredFeaturesAreNeverGenerated) {
   DiffOptions o;
   Capabilities no_loops, no_merges;
@@ -462,11 +484,12 @@ namespace topofuzz::diff {
 
 namespace {
 
-bool has_finding(const diff::ExhaustDiffResult& r, const std::string& library, const std::string& kind,
-                 const std::string& needle) {
+bool has_finding(const diff::ExhaustDiffResult& r, const std::string& library,
+                 const std::string& kind, const std::string& needle) {
   for (const diff::Finding& f : r.findings)
     if (f.library == library && f.event.kind == kind &&
-        (f.event.route + " " + f.event.actual + " " + f.event.rule).find(needle) != std::string::npos)
+        (f.event.route + " " + f.event.actual + " " + f.event.rule).find(needle) !=
+            std::string::npos)
       return true;
   return false;
 }
@@ -490,15 +513,20 @@ TEST(ExhaustDiff, ThreeEdgesRediscoverTheKnownLibraryBugs) {
     EXPECT_LE(f.statements, 12u) << f.id;
     EXPECT_NE(f.classification, "unclassified") << f.id << ": " << f.signature;
   }
-  // Two forked shares find the same findings, from the same instances.
+  // Two forked shares find the same findings, from the same instances (on the maps up to 2
+  // edges, to keep the sanitizer build quick).
+  const auto small = exhaust::valid_cases(exhaust::enumerate_maps(2), exhaust::CheckOptions{});
+  const diff::ExhaustDiffResult one =
+      diff::run_exhaustive_diff({cgal_factory(false), openmesh_factory(false)}, small, o, 1);
   const diff::ExhaustDiffResult shared =
-      diff::run_exhaustive_diff({cgal_factory(false), openmesh_factory(false)}, cases, o, 2);
-  ASSERT_EQ(shared.findings.size(), r.findings.size());
-  for (std::size_t i = 0; i < r.findings.size(); ++i) {
-    EXPECT_EQ(shared.findings[i].id, r.findings[i].id);
-    EXPECT_EQ(shared.findings[i].ops, r.findings[i].ops);
+      diff::run_exhaustive_diff({cgal_factory(false), openmesh_factory(false)}, small, o, 2);
+  ASSERT_FALSE(one.findings.empty());
+  ASSERT_EQ(shared.findings.size(), one.findings.size());
+  for (std::size_t i = 0; i < one.findings.size(); ++i) {
+    EXPECT_EQ(shared.findings[i].id, one.findings[i].id);
+    EXPECT_EQ(shared.findings[i].ops, one.findings[i].ops);
   }
-  EXPECT_EQ(shared.adapters[1].operators, r.adapters[1].operators);
+  EXPECT_EQ(shared.adapters[1].operators, one.adapters[1].operators);
   // With the workarounds the operators agree: what is left are the checkers' verdicts.
   const diff::ExhaustDiffResult w =
       diff::run_exhaustive_diff({cgal_factory(true), openmesh_factory(true)}, cases, o);

@@ -1,4 +1,3 @@
-#include "topofuzz/formats/output.hpp"
 #include "topofuzz/diff/campaign.hpp"
 
 #include <fmt/format.h>
@@ -11,12 +10,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
+#include "internal.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/formats/ops.hpp"
+#include "topofuzz/formats/output.hpp"
+#include "topofuzz/fuzz/shares.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
-#include "internal.hpp"
 #include "worker.hpp"
 
 namespace topofuzz::diff {
@@ -24,7 +27,6 @@ namespace topofuzz::diff {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
 
 const Event* find_event(const LockstepResult& r, const std::string& library,
                         const std::string& signature) {
@@ -83,7 +85,6 @@ void complete_finding(Finding& f, const Event& event, const Script& body, const 
   f.ops = reproducer_text(f, body, state.rotations());
 }
 
-
 LockstepResult replay(const AdapterFactory& make, const Script& script, const DiffOptions& o) {
   {
     LinearMesh check;  // an invalid script is an input error, not a finding
@@ -103,8 +104,64 @@ bool AdapterStats::declines_dominate() const {
   return d > 0 && 4 * d > operators + d;
 }
 
+namespace {
+
+DiffResult run_parallel(const std::vector<AdapterFactory>& adapters, const DiffOptions& o,
+                        const DiffProgress& progress) {
+  const auto start = Clock::now();
+  const unsigned jobs = o.jobs;
+  DiffResult r;
+  r.seed = o.seed;
+  ShareResults merged(adapters.size(), jobs);
+  std::vector<std::vector<std::uint64_t>> live(jobs,
+                                               std::vector<std::uint64_t>(adapters.size(), 0));
+  auto last = start;
+  const std::vector<int> status = shares::run_shares(
+      jobs,
+      [&](unsigned w, int fd) {
+        DiffOptions mine = o;
+        mine.jobs = 1;
+        mine.share = w;
+        mine.shares = jobs;
+        mine.max_operators = shares::part_of(o.max_operators, jobs, w);
+        DiffResult mr;
+        if (!o.max_operators || mine.max_operators > 0)
+          mr = run_diff_campaign(adapters, mine, [&](const DiffResult& x, bool) {
+            nlohmann::json ops = nlohmann::json::array();
+            for (const AdapterStats& a : x.adapters) ops.push_back(a.operators);
+            shares::write_line(fd, nlohmann::json{{"progress", ops}}.dump() + "\n");
+          });
+        send_share_result(fd, mr.adapters, mr.findings);
+      },
+      [&](unsigned w, const std::string& line) {
+        const auto j = nlohmann::json::parse(line);
+        if (merged.take(w, j) || !j.contains("progress")) return;
+        live[w] = j["progress"].get<std::vector<std::uint64_t>>();
+        live[w].resize(adapters.size(), 0);
+        if (progress && std::chrono::duration<double>(Clock::now() - last).count() >= 0.25) {
+          last = Clock::now();
+          DiffResult now = r;
+          now.adapters = merged.adapters;
+          for (std::size_t a = 0; a < adapters.size(); ++a)
+            for (const auto& l : live) now.adapters[a].operators += l[a];
+          now.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+          for (auto& a : now.adapters) a.seconds = now.seconds;
+          progress(now, false);
+        }
+      });
+  merged.check(status, "diff: campaign process");
+  r.adapters = merged.adapters;
+  r.findings = merged.findings();
+  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (progress) progress(r, true);
+  return r;
+}
+
+}  // namespace
+
 DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const DiffOptions& o,
                              const DiffProgress& progress) {
+  if (o.jobs > 1 && o.isolate && o.shares == 1) return run_parallel(adapters, o, progress);
   DiffResult r;
   r.seed = o.seed;
   for (const auto& make : adapters) {
@@ -124,8 +181,9 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
         std::all_of(r.adapters.begin(), r.adapters.end(),
                     [&](const AdapterStats& s) { return s.operators >= o.max_operators; }))
       break;
-    const auto choices = gen::random_choices(
-        gen::sequence_seed(o.seed, seq), o.sequence_length * DiffOptions::kDrawsPerOperator, false);
+    const auto choices =
+        gen::random_choices(gen::sequence_seed(o.seed, seq * o.shares + o.share),
+                            o.sequence_length * DiffOptions::kDrawsPerOperator, false);
     for (std::size_t a = 0; a < adapters.size(); ++a) {
       AdapterStats& st = r.adapters[a];
       if (o.max_operators && st.operators >= o.max_operators) continue;
@@ -180,7 +238,7 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
           }
         }
         f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - t_shrink).count();
-        f.sequence = seq;
+        f.sequence = seq * o.shares + o.share;
         f.original_statements = e.statement + 1;
         complete_finding(f, event, body, st, o);
         r.findings.push_back(std::move(f));
@@ -197,6 +255,121 @@ DiffResult run_diff_campaign(const std::vector<AdapterFactory>& adapters, const 
   r.seconds = elapsed();
   if (progress) progress(r, true);
   return r;
+}
+
+nlohmann::json finding_json(const Finding& f) {
+  return {{"id", f.id},
+          {"signature", f.signature},
+          {"library", f.library},
+          {"version", f.version},
+          {"event", to_json(f.event)},
+          {"log", f.event.log},
+          {"shapes", f.shapes},
+          {"ops", f.ops},
+          {"statements", f.statements},
+          {"original_statements", f.original_statements},
+          {"sequence", f.sequence},
+          {"seconds_to_find", f.seconds_to_find},
+          {"sequences_to_find", f.sequences_to_find},
+          {"seconds_to_shrink", f.seconds_to_shrink},
+          {"replay", f.replay},
+          {"classification", f.classification},
+          {"explanation", f.explanation}};
+}
+
+Finding finding_of(const nlohmann::json& j) {
+  Finding f;
+  f.id = j.at("id");
+  f.signature = j.at("signature");
+  f.library = j.at("library");
+  f.version = j.at("version");
+  f.event = event_of(j.at("event"));
+  f.event.log = j.at("log");
+  f.shapes = j.at("shapes").get<std::vector<std::string>>();
+  f.ops = j.at("ops");
+  f.statements = j.at("statements");
+  f.original_statements = j.at("original_statements");
+  f.sequence = j.at("sequence");
+  f.seconds_to_find = j.at("seconds_to_find");
+  f.sequences_to_find = j.at("sequences_to_find");
+  f.seconds_to_shrink = j.at("seconds_to_shrink");
+  f.replay = j.at("replay");
+  f.classification = j.at("classification");
+  f.explanation = j.at("explanation");
+  return f;
+}
+
+nlohmann::json stats_json(const AdapterStats& a) {
+  return {{"name", a.name},           {"version", a.version}, {"operators", a.operators},
+          {"sequences", a.sequences}, {"seconds", a.seconds}, {"unsupported", a.unsupported},
+          {"declined", a.declined},   {"routes", a.routes}};
+}
+
+void add_stats(AdapterStats& into, const nlohmann::json& j) {
+  into.name = j.at("name");
+  into.version = j.at("version");
+  into.operators += j.at("operators").get<std::uint64_t>();
+  into.sequences += j.at("sequences").get<std::uint64_t>();
+  into.seconds += j.at("seconds").get<double>();
+  for (const auto* key : {"unsupported", "declined", "routes"}) {
+    auto& m = std::string(key) == "unsupported" ? into.unsupported
+              : std::string(key) == "declined"  ? into.declined
+                                                : into.routes;
+    for (const auto& [k, n] : j.at(key).get<std::map<std::string, std::uint64_t>>()) m[k] += n;
+  }
+}
+
+bool ShareResults::take(unsigned share, const nlohmann::json& j) {
+  if (j.contains("stats")) {
+    add_stats(adapters.at(stats_seen.at(share)++), j["stats"]);
+  } else if (j.contains("finding")) {
+    Finding f = finding_of(j["finding"]);
+    auto it = by_signature.find(f.signature);
+    if (it == by_signature.end())
+      by_signature.emplace(f.signature, std::move(f));
+    else if (f.sequence < it->second.sequence)
+      it->second = std::move(f);
+  } else if (j.contains("done")) {
+    finished.at(share) = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void ShareResults::check(const std::vector<int>& status, const std::string& what) const {
+  for (std::size_t w = 0; w < finished.size(); ++w)
+    if (!finished[w] || status.at(w) != 0)
+      throw std::runtime_error(what + " " + std::to_string(w) + " of " +
+                               std::to_string(finished.size()) + " died (status " +
+                               std::to_string(status.at(w)) + ")");
+}
+
+std::vector<Finding> ShareResults::findings() const {
+  std::vector<Finding> out;
+  for (const auto& [sig, f] : by_signature) out.push_back(f);
+  order_findings(out, adapters);
+  return out;
+}
+
+void send_share_result(int fd, const std::vector<AdapterStats>& adapters,
+                       const std::vector<Finding>& findings) {
+  for (const AdapterStats& a : adapters)
+    shares::write_line(fd, nlohmann::json{{"stats", stats_json(a)}}.dump() + "\n");
+  for (const Finding& f : findings)
+    shares::write_line(fd, nlohmann::json{{"finding", finding_json(f)}}.dump() + "\n");
+  shares::write_line(fd, "{\"done\":true}\n");
+}
+
+void order_findings(std::vector<Finding>& findings, const std::vector<AdapterStats>& adapters) {
+  std::vector<std::string> order;
+  for (const AdapterStats& a : adapters) order.push_back(a.name);
+  auto rank = [&](const Finding& f) {
+    return std::find(order.begin(), order.end(), f.library) - order.begin();
+  };
+  std::stable_sort(findings.begin(), findings.end(), [&](const Finding& a, const Finding& b) {
+    return std::make_tuple(rank(a), a.sequence, a.id) < std::make_tuple(rank(b), b.sequence, b.id);
+  });
 }
 
 // ---- what is known about the libraries ----------------------------------------------------

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "internal.hpp"
+#include "topofuzz/fuzz/shares.hpp"
 
 namespace topofuzz::diff {
 
@@ -283,81 +284,6 @@ ExhaustDiffResult run_share(
   return r;
 }
 
-/// Findings by adapter, then by the case that found them, then by id: the same order for any
-/// number of shares.
-void order_findings(ExhaustDiffResult& r) {
-  std::vector<std::string> order;
-  for (const AdapterStats& a : r.adapters) order.push_back(a.name);
-  auto rank = [&](const Finding& f) {
-    return std::find(order.begin(), order.end(), f.library) - order.begin();
-  };
-  std::stable_sort(r.findings.begin(), r.findings.end(), [&](const Finding& a, const Finding& b) {
-    return std::make_tuple(rank(a), a.sequence, a.id) < std::make_tuple(rank(b), b.sequence, b.id);
-  });
-}
-
-nlohmann::json finding_json(const Finding& f) {
-  return {{"id", f.id},
-          {"signature", f.signature},
-          {"library", f.library},
-          {"version", f.version},
-          {"event", to_json(f.event)},
-          {"log", f.event.log},
-          {"shapes", f.shapes},
-          {"ops", f.ops},
-          {"statements", f.statements},
-          {"original_statements", f.original_statements},
-          {"sequence", f.sequence},
-          {"seconds_to_find", f.seconds_to_find},
-          {"sequences_to_find", f.sequences_to_find},
-          {"seconds_to_shrink", f.seconds_to_shrink},
-          {"replay", f.replay},
-          {"classification", f.classification},
-          {"explanation", f.explanation}};
-}
-
-Finding finding_of(const nlohmann::json& j) {
-  Finding f;
-  f.id = j.at("id");
-  f.signature = j.at("signature");
-  f.library = j.at("library");
-  f.version = j.at("version");
-  f.event = event_of(j.at("event"));
-  f.event.log = j.at("log");
-  f.shapes = j.at("shapes").get<std::vector<std::string>>();
-  f.ops = j.at("ops");
-  f.statements = j.at("statements");
-  f.original_statements = j.at("original_statements");
-  f.sequence = j.at("sequence");
-  f.seconds_to_find = j.at("seconds_to_find");
-  f.sequences_to_find = j.at("sequences_to_find");
-  f.seconds_to_shrink = j.at("seconds_to_shrink");
-  f.replay = j.at("replay");
-  f.classification = j.at("classification");
-  f.explanation = j.at("explanation");
-  return f;
-}
-
-nlohmann::json stats_json(const AdapterStats& a) {
-  return {{"name", a.name},           {"version", a.version}, {"operators", a.operators},
-          {"sequences", a.sequences}, {"seconds", a.seconds}, {"unsupported", a.unsupported},
-          {"declined", a.declined},   {"routes", a.routes}};
-}
-
-void add_stats(AdapterStats& into, const nlohmann::json& j) {
-  into.name = j.at("name");
-  into.version = j.at("version");
-  into.operators += j.at("operators").get<std::uint64_t>();
-  into.sequences += j.at("sequences").get<std::uint64_t>();
-  into.seconds += j.at("seconds").get<double>();
-  for (const auto* key : {"unsupported", "declined", "routes"}) {
-    auto& m = std::string(key) == "unsupported" ? into.unsupported
-              : std::string(key) == "declined"  ? into.declined
-                                                : into.routes;
-    for (const auto& [k, n] : j.at(key).get<std::map<std::string, std::uint64_t>>()) m[k] += n;
-  }
-}
-
 }  // namespace
 
 ExhaustDiffResult run_exhaustive_diff(
@@ -366,7 +292,7 @@ ExhaustDiffResult run_exhaustive_diff(
     const std::function<void(std::size_t, std::size_t, std::size_t)>& progress) {
   if (jobs <= 1 || !o.isolate) {
     ExhaustDiffResult r = run_share(adapters, cases, o, progress, 0, 1);
-    order_findings(r);
+    order_findings(r.findings, r.adapters);
     return r;
   }
   // Forked shares, map m to share m mod jobs: each sends its statistics and findings as JSON
@@ -374,54 +300,31 @@ ExhaustDiffResult run_exhaustive_diff(
   // maps come first), so the result does not depend on the number of jobs.
   const auto start = Clock::now();
   ExhaustDiffResult r;
-  r.adapters.resize(adapters.size());
-  std::map<std::string, Finding> by_signature;
+  ShareResults merged(adapters.size(), jobs);
   std::vector<std::size_t> maps_done(adapters.size(), 0);
   std::size_t map_count = 0;
   for (std::size_t i = 0; i < cases.size(); ++i)
     map_count += i == 0 || cases[i].map != cases[i - 1].map;
-  std::vector<bool> finished(jobs, false);
-  std::vector<std::size_t> stats_seen(jobs, 0);
-  const std::vector<int> status = exhaust::run_shares(
+  const std::vector<int> status = shares::run_shares(
       jobs,
       [&](unsigned w, int fd) {
         const ExhaustDiffResult mine = run_share(
             adapters, cases, o,
             [&](std::size_t a, std::size_t, std::size_t) {
-              exhaust::write_line(fd, nlohmann::json{{"progress", a}}.dump() + "\n");
+              shares::write_line(fd, nlohmann::json{{"progress", a}}.dump() + "\n");
             },
             w, jobs);
-        for (const AdapterStats& a : mine.adapters)
-          exhaust::write_line(fd, nlohmann::json{{"stats", stats_json(a)}}.dump() + "\n");
-        for (const Finding& f : mine.findings)
-          exhaust::write_line(fd, nlohmann::json{{"finding", finding_json(f)}}.dump() + "\n");
-        exhaust::write_line(fd, "{\"done\":true}\n");
+        send_share_result(fd, mine.adapters, mine.findings);
       },
       [&](unsigned w, const std::string& line) {
         const auto j = nlohmann::json::parse(line);
-        if (j.contains("progress")) {
-          const std::size_t a = j["progress"];
-          if (progress) progress(a, ++maps_done[a], map_count);
-        } else if (j.contains("stats")) {
-          add_stats(r.adapters[stats_seen[w]++], j["stats"]);
-        } else if (j.contains("finding")) {
-          Finding f = finding_of(j["finding"]);
-          auto it = by_signature.find(f.signature);
-          if (it == by_signature.end())
-            by_signature.emplace(f.signature, std::move(f));
-          else if (f.sequence < it->second.sequence)
-            it->second = std::move(f);
-        } else if (j.contains("done")) {
-          finished[w] = true;
-        }
+        if (merged.take(w, j) || !j.contains("progress")) return;
+        const std::size_t a = j["progress"];
+        if (progress) progress(a, ++maps_done[a], map_count);
       });
-  for (unsigned w = 0; w < jobs; ++w)
-    if (!finished[w] || status[w] != 0)
-      throw std::runtime_error("exhaust: share " + std::to_string(w) +
-                               " of the libraries' run died (status " + std::to_string(status[w]) +
-                               ")");
-  for (auto& [sig, f] : by_signature) r.findings.push_back(std::move(f));
-  order_findings(r);
+  merged.check(status, "exhaust: libraries' share");
+  r.adapters = merged.adapters;
+  r.findings = merged.findings();
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }

@@ -19,10 +19,12 @@
 #include <cstring>
 #include <iterator>
 #include <new>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 
 #include "topofuzz/fuzz/crash_names.hpp"
+#include "topofuzz/fuzz/shares.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 
 namespace topofuzz::gen {
@@ -609,7 +611,8 @@ class Worker {
       shared_->sequence.store(seq);
       shared_->statement.store(0);
       shared_->started.store(now_ticks());
-      const auto choices = random_choices(sequence_seed(o_.seed, seq), o_.sequence_length);
+      const auto choices =
+          random_choices(sequence_seed(o_.seed, o_.sequence_index(seq)), o_.sequence_length);
       auto f = run_checked(choices, o_, &shared_->statement);
       shared_->operators.fetch_add(f ? f->statement + 1 : choices.size());
       shared_->sequences.fetch_add(1);
@@ -680,8 +683,9 @@ class Worker {
     const crash::SanitizerReport report = crash::sanitizer_report(out.log, campaign_frame);
     // the stack the signal handler recorded, else the one the sanitizer printed
     std::string frames;
-    for (const std::string& f : shared_->trace.frames > 0 ? crash::name_frames(shared_->trace, campaign_frame)
-                                                      : report.frames)
+    for (const std::string& f : shared_->trace.frames > 0
+                                    ? crash::name_frames(shared_->trace, campaign_frame)
+                                    : report.frames)
       frames += (frames.empty() ? "" : " < ") + f;
     Failure f;
     f.kind = FailureKind::crash;
@@ -733,7 +737,8 @@ class Runner {
     for (std::uint64_t seq = first;; ++seq) {
       if (o_.max_operators && operators + out.operators >= o_.max_operators) break;
       if (Clock::now() >= deadline) break;
-      const auto choices = random_choices(sequence_seed(o_.seed, seq), o_.sequence_length);
+      const auto choices =
+          random_choices(sequence_seed(o_.seed, o_.sequence_index(seq)), o_.sequence_length);
       out.failure = run_checked(choices, o_, nullptr);
       out.sequence = seq;
       ++out.sequences;
@@ -834,6 +839,7 @@ CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq
   if (!note.empty()) ops += "# " + note + "\n";
   for (const Op& op : script) ops += to_string(op) + "\n";
   CampaignResult::Finding out;
+  out.sequence = seq;
   out.sequence_seed = seed;
   out.choices = f.choices;
   out.failure = f.failure;
@@ -846,7 +852,123 @@ CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq
 
 }  // namespace
 
+namespace {
+
+nlohmann::json finding_json(const CampaignResult::Finding& f) {
+  nlohmann::json choices = nlohmann::json::array();
+  for (const Choice& c : f.choices)
+    choices.push_back({c.kind, c.first, c.how, c.steps, c.second, c.invalid});
+  return {{"sequence", f.sequence},
+          {"sequence_seed", f.sequence_seed},
+          {"choices", choices},
+          {"statement", f.failure.statement},
+          {"oracle", f.failure.oracle},
+          {"message", f.failure.message},
+          {"kind", static_cast<int>(f.failure.kind)},
+          {"ops", f.ops},
+          {"statements", f.statements},
+          {"shrunk", f.shrunk},
+          {"log", f.log}};
+}
+
+CampaignResult::Finding finding_of(const nlohmann::json& j) {
+  CampaignResult::Finding f;
+  f.sequence = j.at("sequence");
+  f.sequence_seed = j.at("sequence_seed");
+  for (const auto& c : j.at("choices"))
+    f.choices.push_back(Choice{c.at(0).get<std::uint8_t>(), c.at(1).get<std::uint16_t>(),
+                               c.at(2).get<std::uint8_t>(), c.at(3).get<std::uint8_t>(),
+                               c.at(4).get<std::uint16_t>(), c.at(5).get<std::uint8_t>()});
+  f.failure.statement = j.at("statement");
+  f.failure.oracle = j.at("oracle");
+  f.failure.message = j.at("message");
+  f.failure.kind = static_cast<FailureKind>(j.at("kind").get<int>());
+  f.ops = j.at("ops");
+  f.statements = j.at("statements");
+  f.shrunk = j.at("shrunk");
+  f.log = j.at("log");
+  return f;
+}
+
+/// `jobs` campaigns in forked processes, sequence i to process i mod jobs, merged.
+CampaignResult run_parallel(const CampaignOptions& o, const Progress& progress) {
+  const auto start = Clock::now();
+  const unsigned jobs = o.jobs;
+  struct Live {
+    std::uint64_t sequences = 0, operators = 0, failures = 0;
+  };
+  std::vector<Live> live(jobs);
+  std::vector<bool> finished(jobs, false);
+  CampaignResult r;
+  auto last = start;
+  const std::vector<int> status = shares::run_shares(
+      jobs,
+      [&](unsigned w, int fd) {
+        CampaignOptions mine = o;
+        mine.jobs = 1;
+        mine.share = w;
+        mine.shares = jobs;
+        mine.max_operators = shares::part_of(o.max_operators, jobs, w);
+        CampaignResult mr;
+        if (!o.max_operators || mine.max_operators > 0)
+          mr = run_campaign(mine, [&](const CampaignResult& x, bool) {
+            shares::write_line(
+                fd, nlohmann::json{{"p", {x.sequences, x.operators, x.failures}}}.dump() + "\n");
+          });
+        nlohmann::json findings = nlohmann::json::array();
+        for (const auto& f : mr.findings) findings.push_back(finding_json(f));
+        shares::write_line(fd, nlohmann::json{{"r",
+                                               {{"operators", mr.operators},
+                                                {"sequences", mr.sequences},
+                                                {"failures", mr.failures},
+                                                {"crashes", mr.crashes},
+                                                {"hangs", mr.hangs},
+                                                {"findings", findings}}}}
+                                       .dump() +
+                                   "\n");
+      },
+      [&](unsigned w, const std::string& line) {
+        const auto j = nlohmann::json::parse(line);
+        if (j.contains("p")) {
+          live[w] = Live{j["p"][0], j["p"][1], j["p"][2]};
+          if (progress && since(last) >= 0.2) {
+            last = Clock::now();
+            CampaignResult now;
+            for (const Live& l : live) {
+              now.sequences += l.sequences;
+              now.operators += l.operators;
+              now.failures += l.failures;
+            }
+            now.seconds = since(start);
+            progress(now, false);
+          }
+        } else if (j.contains("r")) {
+          const auto& x = j["r"];
+          r.operators += x["operators"].get<std::uint64_t>();
+          r.sequences += x["sequences"].get<std::uint64_t>();
+          r.failures += x["failures"].get<std::uint64_t>();
+          r.crashes += x["crashes"].get<std::uint64_t>();
+          r.hangs += x["hangs"].get<std::uint64_t>();
+          for (const auto& f : x["findings"]) r.findings.push_back(finding_of(f));
+          finished[w] = true;
+        }
+      });
+  for (unsigned w = 0; w < jobs; ++w)
+    if (!finished[w] || status[w] != 0)
+      throw std::runtime_error("fuzz: campaign process " + std::to_string(w) + " of " +
+                               std::to_string(jobs) + " died (status " + std::to_string(status[w]) +
+                               ")");
+  std::stable_sort(r.findings.begin(), r.findings.end(),
+                   [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
+  r.seconds = since(start);
+  if (progress) progress(r, true);
+  return r;
+}
+
+}  // namespace
+
 CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) {
+  if (o.jobs > 1 && o.isolate && o.shares == 1) return run_parallel(o, progress);
   const auto start = Clock::now();
   auto last = start;
   CampaignResult r;
@@ -878,8 +1000,8 @@ CampaignResult run_campaign(const CampaignOptions& o, const Progress& progress) 
     r.sequences += out.sequences;
     r.operators += out.operators;
     if (!out.failure) break;  // the operator budget is spent, or the time budget
-    const std::uint64_t seq = out.sequence, seed = sequence_seed(o.seed, seq);
-    next = seq + 1;
+    const std::uint64_t seq = o.sequence_index(out.sequence), seed = sequence_seed(o.seed, seq);
+    next = out.sequence + 1;
     auto record = [&](const Found& f, bool shrunk, const std::string& note) {
       ++r.failures;
       r.crashes += f.failure.kind == FailureKind::crash;

@@ -41,29 +41,53 @@ std::string_view error_code_name(ErrorCode code) {
   return "unknown_error";
 }
 
+std::optional<ErrorCode> RotationSystem::check_vertex(VertexId v) const noexcept {
+  if (!v.valid() || v.value >= first_.size()) return ErrorCode::no_such_vertex;
+  if (first_[v.value] == kDeadVertex) return ErrorCode::vertex_deleted;
+  return std::nullopt;
+}
+
+std::optional<ErrorCode> RotationSystem::check_edge(EdgeId e) const noexcept {
+  if (!e.valid() || e.value >= edge_id_bound()) return ErrorCode::no_such_edge;
+  if (origin_[2 * std::size_t{e.value}] == kNoIndex) return ErrorCode::edge_deleted;
+  return std::nullopt;
+}
+
+std::optional<ErrorCode> RotationSystem::check_dart(Dart d) const noexcept {
+  if (!d.valid() || d.value >= next_.size()) return ErrorCode::no_such_edge;
+  if (origin_[d.value] == kNoIndex) return ErrorCode::edge_deleted;
+  return std::nullopt;
+}
+
+std::optional<ErrorCode> RotationSystem::check_corner(Corner c) const noexcept {
+  if (!c.is_vertex()) return check_dart(c.dart());
+  if (auto bad = check_vertex(c.vertex())) return bad;
+  if (!is_isolated(c.vertex()) && !TOPOFUZZ_MUTANT(14)) return ErrorCode::corner_not_isolated;
+  return std::nullopt;
+}
+
 void RotationSystem::require_vertex(VertexId v) const {
-  if (!v.valid() || v.value >= first_.size())
-    throw TopologyError(ErrorCode::no_such_vertex, "vertex " + to_string(v) + " does not exist");
-  if (first_[v.value] == kDeadVertex)
-    throw TopologyError(ErrorCode::vertex_deleted, "vertex " + to_string(v) + " was deleted");
+  const auto bad = check_vertex(v);
+  if (!bad) return;
+  throw TopologyError(*bad, *bad == ErrorCode::no_such_vertex
+                                ? "vertex " + to_string(v) + " does not exist"
+                                : "vertex " + to_string(v) + " was deleted");
 }
 
 void RotationSystem::require_edge(EdgeId e) const {
-  if (!e.valid() || e.value >= edge_id_bound())
-    throw TopologyError(ErrorCode::no_such_edge, "edge " + std::to_string(e.value) +
-                                                     " does not exist");
-  if (origin_[2 * std::size_t{e.value}] == kNoIndex)
-    throw TopologyError(ErrorCode::edge_deleted,
-                        "edge " + std::to_string(e.value) + " was deleted");
+  const auto bad = check_edge(e);
+  if (!bad) return;
+  throw TopologyError(*bad, *bad == ErrorCode::no_such_edge
+                                ? "edge " + std::to_string(e.value) + " does not exist"
+                                : "edge " + std::to_string(e.value) + " was deleted");
 }
 
 void RotationSystem::require_dart(Dart d) const {
-  if (!d.valid() || d.value >= next_.size())
-    throw TopologyError(ErrorCode::no_such_edge,
-                        "dart " + to_string(d) + " does not exist (no such edge)");
-  if (origin_[d.value] == kNoIndex)
-    throw TopologyError(ErrorCode::edge_deleted,
-                        "dart " + to_string(d) + " belongs to a deleted edge");
+  const auto bad = check_dart(d);
+  if (!bad) return;
+  throw TopologyError(*bad, *bad == ErrorCode::no_such_edge
+                                ? "dart " + to_string(d) + " does not exist (no such edge)"
+                                : "dart " + to_string(d) + " belongs to a deleted edge");
 }
 
 void RotationSystem::require_corner(Corner c) const {
@@ -72,14 +96,15 @@ void RotationSystem::require_corner(Corner c) const {
     return;
   }
   require_vertex(c.vertex());
-  if (!is_isolated(c.vertex()) && !TOPOFUZZ_MUTANT(14))
+  if (check_corner(c))
     throw TopologyError(ErrorCode::corner_not_isolated,
-                        "corner " + to_string(c.vertex()) + " names a vertex that has darts; "
-                        "name the corner by the dart before it instead");
+                        "corner " + to_string(c.vertex()) +
+                            " names a vertex that has darts; "
+                            "name the corner by the dart before it instead");
 }
 
 RotationSystem RotationSystem::from_arrays(Index vertex_count, std::vector<Index> origin,
-                                          std::vector<Index> next) {
+                                           std::vector<Index> next) {
   const std::size_t n = next.size();
   auto bad = [](const std::string& msg) { throw std::invalid_argument("bulk build: " + msg); };
   if (origin.size() != n || n % 2 != 0) bad("origin and next must cover both darts of every edge");
@@ -93,7 +118,8 @@ RotationSystem RotationSystem::from_arrays(Index vertex_count, std::vector<Index
   const auto& org = rs.origin_;
   rs.prev_.assign(n, kNoIndex);
   for (std::size_t d = 0; d < n; ++d) {
-    if (org[d] >= vertex_count) bad("dart " + to_string(Dart{static_cast<Index>(d)}) + " leaves a missing vertex");
+    if (org[d] >= vertex_count)
+      bad("dart " + to_string(Dart{static_cast<Index>(d)}) + " leaves a missing vertex");
     if (nx[d] >= n || rs.prev_[nx[d]] != kNoIndex)
       bad("next is not a permutation at dart " + to_string(Dart{static_cast<Index>(d)}));
     if (org[nx[d]] != org[d])
@@ -116,8 +142,8 @@ RotationSystem RotationSystem::from_arrays(Index vertex_count, std::vector<Index
   }
   rs.live_vertices_ = vertex_count;
   rs.live_edges_ = n / 2;
-  rs.isolated_vertices_ = static_cast<std::size_t>(
-      std::count(rs.first_.begin(), rs.first_.end(), kNoDartAtVertex));
+  rs.isolated_vertices_ =
+      static_cast<std::size_t>(std::count(rs.first_.begin(), rs.first_.end(), kNoDartAtVertex));
   return rs;
 }
 
@@ -149,10 +175,12 @@ void RotationSystem::remove_vertex(VertexId v) noexcept {
   --isolated_vertices_;
 }
 
+bool RotationSystem::edge_ids_exhausted() const noexcept {
+  return next_.size() + 2 >= std::numeric_limits<Index>::max();
+}
+
 void RotationSystem::reserve_edge() {
-  // Dart ids 2k+1 must stay below kNoIndex.
-  if (next_.size() + 2 >= std::numeric_limits<Index>::max())
-    throw TopologyError(ErrorCode::id_space_exhausted, "no more edge ids");
+  if (edge_ids_exhausted()) throw TopologyError(ErrorCode::id_space_exhausted, "no more edge ids");
   detail::reserve_more(next_, 2);
   detail::reserve_more(prev_, 2);
   detail::reserve_more(origin_, 2);

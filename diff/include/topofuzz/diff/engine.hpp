@@ -80,6 +80,13 @@ struct DiffOptions {
   /// Classification rules tried before the built-in table (a findings policy file).
   std::vector<FindingRule> policy;
   bool shrink_operators = true;  ///< after shrinking choices, shrink the operator script
+  /// Forked processes the campaign's sequences are split over (sequence i to process i mod
+  /// jobs, each with an equal share of the operator budget and the same time budget), merged
+  /// into one result: a signature found by several keeps the earliest sequence's finding.
+  /// Needs `isolate`.
+  unsigned jobs = 1;
+  /// Set by the parallel campaign: this process runs the sequences i with i % shares == share.
+  unsigned share = 0, shares = 1;
   /// In a sanitizer build, run LeakSanitizer in every worker once its sequence is done (a
   /// leak becomes a finding). It scans the whole heap: about 0.1 s a sequence.
   bool leak_check = false;

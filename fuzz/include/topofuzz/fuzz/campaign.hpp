@@ -74,6 +74,16 @@ struct CampaignOptions {
   /// Shrinking one finding stops after this long (seconds, 0: no limit), keeping the smallest
   /// failing list found so far.
   double max_shrink_seconds = 60;
+  /// Forked processes the campaign is split over (sequence i to process i mod jobs, each with
+  /// its own worker and an equal share of the operator budget; the same time budget), merged
+  /// into one result. Each stops at its own first failure. Needs `isolate`.
+  unsigned jobs = 1;
+  /// Set by the parallel campaign: this process runs the sequences i with i % shares == share.
+  unsigned share = 0, shares = 1;
+  /// The campaign's index of this process's sequence `local`.
+  [[nodiscard]] std::uint64_t sequence_index(std::uint64_t local) const {
+    return local * shares + share;
+  }
   /// Test hook (planted faults): called after every statement of every run, in the worker
   /// when isolated, with the statement's index, its operator and the mesh after it. An
   /// OracleFailure it throws is a failure of that statement, as an oracle's would be.
@@ -121,6 +131,7 @@ struct CampaignResult {
   double seconds = 0;
   /// For each failure: the shrunk reproducer (.ops text with comments) and what failed.
   struct Finding {
+    std::uint64_t sequence = 0;  ///< the campaign's index of the sequence that failed
     std::uint64_t sequence_seed = 0;
     std::vector<Choice> choices;  ///< the reproducer's choice list (run_choices replays it)
     Failure failure;

@@ -106,14 +106,6 @@ std::vector<Case> valid_cases(const Enumeration& e, const CheckOptions& o);
 /// All maps of `e` in order (by edges, then discovery).
 std::vector<const Map*> all_maps(const Enumeration& e);
 
-/// Runs `work(share, fd)` in `shares` forked processes at once; the parent calls
-/// `on_line(share, line)` for every line a share writes to its `fd`, as they arrive, until every
-/// share has closed. Returns each share's wait status (0: it finished and exited 0).
-std::vector<int> run_shares(unsigned shares, const std::function<void(unsigned, int)>& work,
-                            const std::function<void(unsigned, const std::string&)>& on_line);
-/// Writes all of `s` to `fd` (a share's pipe).
-void write_line(int fd, const std::string& s);
-
 /// `script` with its vertex and edge ids shifted (a second map built beside a first).
 Script shifted(const Script& script, Index vertices, Index edges);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -15,8 +16,8 @@ namespace topofuzz {
 
 /// Result of INSERTEDGE.
 struct InsertResult {
-  EdgeId edge;       ///< the new edge; its dart k+ leaves c1's vertex, k- leaves c2's
-  InsertCase kind;   ///< what happened to the faces, as far as the policy knows
+  EdgeId edge;      ///< the new edge; its dart k+ leaves c1's vertex, k- leaves c2's
+  InsertCase kind;  ///< what happened to the faces, as far as the policy knows
 };
 
 /// Result of DELETEEDGE.
@@ -53,11 +54,10 @@ class Mesh {
   /// DELETEVERTEX: removes an isolated vertex and its point-sphere.
   void delete_vertex(VertexId v) {
     rot_.require_vertex(v);
-    if (!rot_.is_isolated(v) && !TOPOFUZZ_MUTANT(13))
+    if (delete_vertex_refused(v))
       throw TopologyError(ErrorCode::vertex_not_isolated,
                           "cannot delete vertex " + to_string(v) + ": it has " +
-                              std::to_string(rot_.valence(v)) +
-                              " darts (delete its edges first)");
+                              std::to_string(rot_.valence(v)) + " darts (delete its edges first)");
     faces_.before_delete_vertex(rot_, v);
     rot_.remove_vertex(v);
   }
@@ -87,6 +87,35 @@ class Mesh {
     return {kind, ctx.left_plus, ctx.left_minus};
   }
 
+  // ---- the same operators without exceptions --------------------------------------------
+  // A rejected call returns its error code and leaves the mesh bit for bit unchanged; no
+  // message is built (the throwing forms above say which element and why). Running out of
+  // ids is id_space_exhausted; running out of memory still throws std::bad_alloc.
+
+  [[nodiscard]] std::optional<ErrorCode> try_delete_vertex(VertexId v) {
+    if (auto bad = rot_.check_vertex(v)) return bad;
+    if (delete_vertex_refused(v)) return ErrorCode::vertex_not_isolated;
+    faces_.before_delete_vertex(rot_, v);
+    rot_.remove_vertex(v);
+    return std::nullopt;
+  }
+  /// `*out` (when given) receives the result of an accepted call.
+  [[nodiscard]] std::optional<ErrorCode> try_insert_edge(Corner c1, Corner c2,
+                                                         InsertResult* out = nullptr) {
+    if (auto bad = rot_.check_corner(c1)) return bad;
+    if (auto bad = rot_.check_corner(c2)) return bad;
+    if (rot_.edge_ids_exhausted()) return ErrorCode::id_space_exhausted;
+    const InsertResult r = insert_edge(c1, c2);
+    if (out) *out = r;
+    return std::nullopt;
+  }
+  [[nodiscard]] std::optional<ErrorCode> try_delete_edge(EdgeId e, DeleteResult* out = nullptr) {
+    if (auto bad = rot_.check_edge(e)) return bad;
+    const DeleteResult r = delete_edge(e);
+    if (out) *out = r;
+    return std::nullopt;
+  }
+
   // ---- queries ------------------------------------------------------------------------
   [[nodiscard]] const RotationSystem& rotations() const { return rot_; }
   [[nodiscard]] const Faces& faces() const { return faces_; }
@@ -104,11 +133,8 @@ class Mesh {
   [[nodiscard]] std::size_t component_count() const { return count_components(rot_); }
 
   /// Zeroes the policy's deterministic cost counters (policies that keep them).
-  void reset_cost_counters()
-    requires requires(Faces f) { f.reset_counters(); }
-  {
-    faces_.reset_counters();
-  }
+  void reset_cost_counters() requires requires(Faces f) { f.reset_counters(); }
+  { faces_.reset_counters(); }
 
   /// Zeroes the cost counters if the policy keeps any (a no-op otherwise).
   void reset_cost_counters_if_any() {
@@ -119,6 +145,11 @@ class Mesh {
   bool operator==(const Mesh&) const = default;
 
  private:
+  /// DELETEVERTEX's own precondition (after the vertex is known to be live).
+  [[nodiscard]] bool delete_vertex_refused(VertexId v) const {
+    return !rot_.is_isolated(v) && !TOPOFUZZ_MUTANT(13);
+  }
+
   /// The corner that dart `d` leaves behind when its edge is deleted.
   [[nodiscard]] Corner left_corner(Dart d) const {
     const Dart other = d.rev();

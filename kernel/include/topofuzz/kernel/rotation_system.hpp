@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "topofuzz/kernel/error.hpp"
@@ -79,15 +80,28 @@ class RotationSystem {
     const Index d = at(first_, v.value);
     return d == kDeadVertex ? Dart{} : Dart{d};
   }
+  /// No further edge id fits (dart ids 2k + 1 must stay below kNoIndex).
+  [[nodiscard]] bool edge_ids_exhausted() const noexcept;
   /// A live vertex without darts (a point-sphere).
-  [[nodiscard]] bool is_isolated(VertexId v) const { return at(first_, v.value) == kNoDartAtVertex && has_vertex(v); }
+  [[nodiscard]] bool is_isolated(VertexId v) const {
+    return at(first_, v.value) == kNoDartAtVertex && has_vertex(v);
+  }
   /// Number of darts leaving `v` (a self-loop counts twice); 0 for a dead vertex.
-  [[nodiscard]] std::size_t valence(VertexId v) const { return has_vertex(v) ? valence_[v.value] : 0; }
+  [[nodiscard]] std::size_t valence(VertexId v) const {
+    return has_vertex(v) ? valence_[v.value] : 0;
+  }
 
   /// The vertex a corner lies at.
   [[nodiscard]] VertexId corner_vertex(Corner c) const {
     return c.is_vertex() ? c.vertex() : origin(c.dart());
   }
+
+  // ---- argument checks without a message: the error code, or nullopt when valid --------
+  [[nodiscard]] std::optional<ErrorCode> check_vertex(VertexId v) const noexcept;
+  [[nodiscard]] std::optional<ErrorCode> check_edge(EdgeId e) const noexcept;
+  [[nodiscard]] std::optional<ErrorCode> check_dart(Dart d) const noexcept;
+  /// A corner must name an isolated live vertex or a live dart.
+  [[nodiscard]] std::optional<ErrorCode> check_corner(Corner c) const noexcept;
 
   // ---- argument checks: throw TopologyError naming the element --------------------------
   void require_vertex(VertexId v) const;
@@ -144,9 +158,7 @@ class RotationSystem {
   static constexpr Index kNoDartAtVertex = kNoIndex;
 
   /// `v[i]`, or kNoIndex when `i` is out of range.
-  static Index at(const std::vector<Index>& v, Index i) {
-    return i < v.size() ? v[i] : kNoIndex;
-  }
+  static Index at(const std::vector<Index>& v, Index i) { return i < v.size() ? v[i] : kNoIndex; }
 
   // Unchecked mutations, called by Mesh after validation. Each either throws before
   // changing anything (allocation) or cannot fail.
