@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,8 @@ void write_maps(const exhaust::Enumeration& e, const std::string& dir) {
 }
 
 int run_exhaust(ExhaustCommand& c) {
+  // With --json - the JSON is standard output, so the readable summary goes to stderr.
+  std::FILE* const out = c.json == "-" ? stderr : stdout;
   if (c.max_edges < 1) {
     std::cerr << fmt::format("exhaust: --max-edges {}: a map has at least 1 edge (1 … {})\n",
                              c.max_edges, exhaust::kMaxEdges);
@@ -117,10 +120,12 @@ int run_exhaust(ExhaustCommand& c) {
   const std::vector<exhaust::CountRow> rows = exhaust::count_rows(e);
   bool counts_agree = true;
   fmt::print(
+      out,
       "exhaust: maps with 1 … {} edges, up to orientation-preserving isomorphism ({:.2f} s, {} "
       "grown maps coded)\n",
       c.max_edges, e.seconds, e.candidates);
-  fmt::print("  {:>5} {:>10} {:>12} {:>12}  {}\n", "edges", "maps", "rooted", "literature", "");
+  fmt::print(out, "  {:>5} {:>10} {:>12} {:>12}  {}\n", "edges", "maps", "rooted", "literature",
+             "");
   for (int n = 1; n <= c.max_edges; ++n) {
     std::uint64_t u = 0, r = 0, x = 0;
     bool agree = true;
@@ -132,15 +137,15 @@ int run_exhaust(ExhaustCommand& c) {
         agree = agree && row.rooted == row.expected;
       }
     counts_agree = counts_agree && agree;
-    fmt::print("  {:>5} {:>10} {:>12} {:>12}  {}\n", n, u, r, x,
+    fmt::print(out, "  {:>5} {:>10} {:>12} {:>12}  {}\n", n, u, r, x,
                agree ? "equal for every (faces, genus)" : "DIFFERENT");
   }
   for (const auto& row : rows)
     if (row.rooted != row.expected)
-      fmt::print(
-          "exhaust: FAILED: {} edges, {} faces, genus {}: {} rooted maps enumerated, the "
-          "recurrence of Carrell and Chapuy counts {}\n",
-          row.edges, row.faces, row.genus, row.rooted, row.expected);
+      fmt::print(out,
+                 "exhaust: FAILED: {} edges, {} faces, genus {}: {} rooted maps enumerated, the "
+                 "recurrence of Carrell and Chapuy counts {}\n",
+                 row.edges, row.faces, row.genus, row.rooted, row.expected);
 
   // 2. Every instance under every policy.
   auto progress = [&](const char* what) {
@@ -152,6 +157,7 @@ int run_exhaust(ExhaustCommand& c) {
   if (tty) std::cerr << "\r\033[K";
   const exhaust::Instances& t = checked.instances;
   fmt::print(
+      out,
       "exhaust: {} operator instances applied (V {}, X {}, E {}, D {}) and {} rejected, "
       "each under {} ({}) with every oracle: {} failure{} ({:.1f} s, {} job{})\n",
       t.applied(), t.create_vertex, t.delete_vertex, t.insert_edge, t.delete_edge, t.rejected,
@@ -159,7 +165,7 @@ int run_exhaust(ExhaustCommand& c) {
       fmt::join(co.policies, ", "), checked.failures.size(),
       checked.failures.size() == 1 ? "" : "s", checked.seconds, co.jobs, co.jobs == 1 ? "" : "s");
   for (const auto& f : checked.failures)
-    fmt::print("exhaust: FAILED under {}: {}\n{}", f.policy, f.message, write_ops(f.script));
+    fmt::print(out, "exhaust: FAILED under {}: {}\n{}", f.policy, f.message, write_ops(f.script));
 
   // 3. The libraries.
   diff::ExhaustDiffResult dr;
@@ -183,10 +189,11 @@ int run_exhaust(ExhaustCommand& c) {
     for (const auto& a : dr.adapters) {
       std::uint64_t unsupported = 0;
       for (const auto& [k, n] : a.unsupported) unsupported += n;
-      fmt::print(
-          "exhaust: {} ({}): {} instances run ({} operators), {} outside its declared "
-          "capabilities, {} declined ({:.1f} s)\n",
-          a.name, a.version, a.sequences, a.operators, unsupported, a.declined_total(), a.seconds);
+      fmt::print(out,
+                 "exhaust: {} ({}): {} instances run ({} operators), {} outside its declared "
+                 "capabilities, {} declined ({:.1f} s)\n",
+                 a.name, a.version, a.sequences, a.operators, unsupported, a.declined_total(),
+                 a.seconds);
     }
     diff::DiffResult as_diff;
     as_diff.adapters = dr.adapters;
@@ -204,17 +211,17 @@ int run_exhaust(ExhaustCommand& c) {
     }
     dr.findings = as_diff.findings;
     for (const auto& f : dr.findings)
-      fmt::print("exhaust: {} {} [{}] {}: {} ({} statements)\n  {}/{}\n", f.known ? "known" : "NEW",
-                 f.id, f.classification, f.event.kind, f.event.check, f.statements, c.out,
-                 f.reproducer);
-    fmt::print("exhaust: {} ({} new), report in {}/findings.md\n",
+      fmt::print(out, "exhaust: {} {} [{}] {}: {} ({} statements)\n  {}/{}\n",
+                 f.known ? "known" : "NEW", f.id, f.classification, f.event.kind, f.event.check,
+                 f.statements, c.out, f.reproducer);
+    fmt::print(out, "exhaust: {} ({} new), report in {}/findings.md\n",
                plural(dr.findings.size(), "finding"), fresh, c.out);
   }
 
   try {
     if (!c.write_maps.empty()) {
       write_maps(e, c.write_maps);
-      fmt::print("exhaust: maps written under {}/<edges>/<index>.ops\n", c.write_maps);
+      fmt::print(out, "exhaust: maps written under {}/<edges>/<index>.ops\n", c.write_maps);
     }
     if (!c.json.empty()) {
       nlohmann::json j;

@@ -133,6 +133,9 @@ rows = [json.loads(line) for line in r.stdout.splitlines()]
 check("every written map replays to its claimed counts", r.returncode == 0 and all(x["valid"] for x in rows), r.stderr)
 digests = [x["canonical"] for x in rows]
 check("no two written maps are isomorphic", len(set(digests)) == len(digests), len(set(digests)))
+r = run("exhaust", "--max-edges", "2", "--json", "-")
+check("exhaust --json - prints only the JSON on stdout (the summary on stderr)",
+      r.returncode == 0 and json.loads(r.stdout)["max_edges"] == 2 and "rooted" in r.stderr, r.stdout[:200])
 r = run("check", "--json", cube, out_ops)
 a, b = (json.loads(line) for line in r.stdout.splitlines())
 check("check --json: the same topology in two formats has one canonical digest",
