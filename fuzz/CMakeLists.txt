@@ -5,8 +5,7 @@ add_library(topofuzz::fuzz ALIAS topofuzz_fuzz)
 target_include_directories(topofuzz_fuzz PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 find_package(rapidcheck CONFIG)  # properties.hpp and `topofuzz mutants` need it
-find_package(nlohmann_json REQUIRED)  # the parallel campaign's reports between processes
-target_link_libraries(topofuzz_fuzz PUBLIC topofuzz::oracles topofuzz::formats PRIVATE topofuzz_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(topofuzz_fuzz PUBLIC topofuzz::oracles topofuzz::formats PRIVATE topofuzz_warnings)
 if(rapidcheck_FOUND)
   target_link_libraries(topofuzz_fuzz PUBLIC rapidcheck)
 endif()

@@ -19,8 +19,8 @@
 #include <cstring>
 #include <iterator>
 #include <new>
-#include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "topofuzz/fuzz/crash_names.hpp"
@@ -854,39 +854,62 @@ CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq
 
 namespace {
 
-nlohmann::json finding_json(const CampaignResult::Finding& f) {
-  nlohmann::json choices = nlohmann::json::array();
-  for (const Choice& c : f.choices)
-    choices.push_back({c.kind, c.first, c.how, c.steps, c.second, c.invalid});
-  return {{"sequence", f.sequence},
-          {"sequence_seed", f.sequence_seed},
-          {"choices", choices},
-          {"statement", f.failure.statement},
-          {"oracle", f.failure.oracle},
-          {"message", f.failure.message},
-          {"kind", static_cast<int>(f.failure.kind)},
-          {"ops", f.ops},
-          {"statements", f.statements},
-          {"shrunk", f.shrunk},
-          {"log", f.log}};
+// A share's report to the parent, one line per record, every text field in hex (no JSON
+// library here: the fuzz library also builds in OSS-Fuzz images, which have none).
+
+std::string hex_of(const std::string& s) {
+  static const char* const kDigits = "0123456789abcdef";
+  std::string out = "x";  // never empty, so fields stay separated
+  for (unsigned char c : s) {
+    out += kDigits[c >> 4];
+    out += kDigits[c & 15];
+  }
+  return out;
 }
 
-CampaignResult::Finding finding_of(const nlohmann::json& j) {
+std::string text_of_hex(const std::string& h) {
+  auto nibble = [](char c) { return c <= '9' ? c - '0' : c - 'a' + 10; };
+  std::string out;
+  for (std::size_t i = 1; i + 1 < h.size(); i += 2)
+    out += static_cast<char>(nibble(h[i]) * 16 + nibble(h[i + 1]));
+  return out;
+}
+
+std::string finding_line(const CampaignResult::Finding& f) {
+  std::string choices = "x";
+  for (const Choice& c : f.choices)
+    choices += std::to_string(c.kind) + ',' + std::to_string(c.first) + ',' +
+               std::to_string(c.how) + ',' + std::to_string(c.steps) + ',' +
+               std::to_string(c.second) + ',' + std::to_string(c.invalid) + ';';
+  return "F " + std::to_string(f.sequence) + ' ' + std::to_string(f.sequence_seed) + ' ' +
+         std::to_string(f.failure.statement) + ' ' +
+         std::to_string(static_cast<int>(f.failure.kind)) + ' ' + std::to_string(f.statements) +
+         ' ' + (f.shrunk ? '1' : '0') + ' ' + hex_of(f.failure.oracle) + ' ' +
+         hex_of(f.failure.message) + ' ' + hex_of(f.ops) + ' ' + hex_of(f.log) + ' ' + choices +
+         '\n';
+}
+
+CampaignResult::Finding finding_of_line(const std::string& line) {
+  std::istringstream in(line.substr(2));
   CampaignResult::Finding f;
-  f.sequence = j.at("sequence");
-  f.sequence_seed = j.at("sequence_seed");
-  for (const auto& c : j.at("choices"))
-    f.choices.push_back(Choice{c.at(0).get<std::uint8_t>(), c.at(1).get<std::uint16_t>(),
-                               c.at(2).get<std::uint8_t>(), c.at(3).get<std::uint8_t>(),
-                               c.at(4).get<std::uint16_t>(), c.at(5).get<std::uint8_t>()});
-  f.failure.statement = j.at("statement");
-  f.failure.oracle = j.at("oracle");
-  f.failure.message = j.at("message");
-  f.failure.kind = static_cast<FailureKind>(j.at("kind").get<int>());
-  f.ops = j.at("ops");
-  f.statements = j.at("statements");
-  f.shrunk = j.at("shrunk");
-  f.log = j.at("log");
+  int kind = 0, shrunk = 0;
+  std::string oracle, message, ops, log, choices;
+  in >> f.sequence >> f.sequence_seed >> f.failure.statement >> kind >> f.statements >> shrunk >>
+      oracle >> message >> ops >> log >> choices;
+  f.failure.kind = static_cast<FailureKind>(kind);
+  f.shrunk = shrunk != 0;
+  f.failure.oracle = text_of_hex(oracle);
+  f.failure.message = text_of_hex(message);
+  f.ops = text_of_hex(ops);
+  f.log = text_of_hex(log);
+  std::istringstream cs(choices.substr(1));
+  for (std::string item; std::getline(cs, item, ';');) {
+    unsigned v[6] = {0, 0, 0, 0, 0, 0};
+    std::sscanf(item.c_str(), "%u,%u,%u,%u,%u,%u", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]);
+    f.choices.push_back(Choice{static_cast<std::uint8_t>(v[0]), static_cast<std::uint16_t>(v[1]),
+                               static_cast<std::uint8_t>(v[2]), static_cast<std::uint8_t>(v[3]),
+                               static_cast<std::uint16_t>(v[4]), static_cast<std::uint8_t>(v[5])});
+  }
   return f;
 }
 
@@ -912,25 +935,20 @@ CampaignResult run_parallel(const CampaignOptions& o, const Progress& progress) 
         CampaignResult mr;
         if (!o.max_operators || mine.max_operators > 0)
           mr = run_campaign(mine, [&](const CampaignResult& x, bool) {
-            shares::write_line(
-                fd, nlohmann::json{{"p", {x.sequences, x.operators, x.failures}}}.dump() + "\n");
+            shares::write_line(fd, "P " + std::to_string(x.sequences) + ' ' +
+                                       std::to_string(x.operators) + ' ' +
+                                       std::to_string(x.failures) + '\n');
           });
-        nlohmann::json findings = nlohmann::json::array();
-        for (const auto& f : mr.findings) findings.push_back(finding_json(f));
-        shares::write_line(fd, nlohmann::json{{"r",
-                                               {{"operators", mr.operators},
-                                                {"sequences", mr.sequences},
-                                                {"failures", mr.failures},
-                                                {"crashes", mr.crashes},
-                                                {"hangs", mr.hangs},
-                                                {"findings", findings}}}}
-                                       .dump() +
-                                   "\n");
+        for (const auto& f : mr.findings) shares::write_line(fd, finding_line(f));
+        shares::write_line(fd, "R " + std::to_string(mr.operators) + ' ' +
+                                   std::to_string(mr.sequences) + ' ' +
+                                   std::to_string(mr.failures) + ' ' + std::to_string(mr.crashes) +
+                                   ' ' + std::to_string(mr.hangs) + '\n');
       },
       [&](unsigned w, const std::string& line) {
-        const auto j = nlohmann::json::parse(line);
-        if (j.contains("p")) {
-          live[w] = Live{j["p"][0], j["p"][1], j["p"][2]};
+        std::istringstream in(line.size() > 2 ? line.substr(2) : std::string());
+        if (line.rfind("P ", 0) == 0) {
+          in >> live[w].sequences >> live[w].operators >> live[w].failures;
           if (progress && since(last) >= 0.2) {
             last = Clock::now();
             CampaignResult now;
@@ -942,14 +960,16 @@ CampaignResult run_parallel(const CampaignOptions& o, const Progress& progress) 
             now.seconds = since(start);
             progress(now, false);
           }
-        } else if (j.contains("r")) {
-          const auto& x = j["r"];
-          r.operators += x["operators"].get<std::uint64_t>();
-          r.sequences += x["sequences"].get<std::uint64_t>();
-          r.failures += x["failures"].get<std::uint64_t>();
-          r.crashes += x["crashes"].get<std::uint64_t>();
-          r.hangs += x["hangs"].get<std::uint64_t>();
-          for (const auto& f : x["findings"]) r.findings.push_back(finding_of(f));
+        } else if (line.rfind("F ", 0) == 0) {
+          r.findings.push_back(finding_of_line(line));
+        } else if (line.rfind("R ", 0) == 0) {
+          CampaignResult x;
+          in >> x.operators >> x.sequences >> x.failures >> x.crashes >> x.hangs;
+          r.operators += x.operators;
+          r.sequences += x.sequences;
+          r.failures += x.failures;
+          r.crashes += x.crashes;
+          r.hangs += x.hangs;
           finished[w] = true;
         }
       });
