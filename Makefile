@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -64,6 +64,13 @@ native: build-release
 	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
 	./build/release/cli/topofuzz native --against all --seed 1 --seconds 600 --out reports/native \
 	  || test $$? -eq 1
+
+# Robustness mode (docs/native-operators.md): instances outside each library's documented
+# domain; the committed report is reports/native/robustness/.
+native-robustness: build-release
+	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
+	./build/release/cli/topofuzz native --against all --seed 1 --robustness --seconds 120 \
+	  --timeout 3 --out reports/native/robustness || test $$? -eq 1
 
 # The committed findings report (reports/findings/): a longer campaign. Only this target
 # (and `make report`) writes into the tracked reports/; every default output is under build/.

@@ -160,9 +160,10 @@ int run_native(NativeCommand& c) {
   std::cout << fmt::format("wrote {}/native.md and {} reproducers\n", c.out, findings);
   for (const diff::NativeCampaign& r : runs)
     for (const diff::Finding& f : r.findings)
-      std::cout << fmt::format("  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {} --replay {}/{}\n",
+      std::cout << fmt::format("  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {}{} --replay {}/{}\n",
                                f.id, f.classification, f.event.kind, f.event.check, f.event.op,
-                               f.library, c.out, f.reproducer);
+                               f.library, c.options.robustness ? " --robustness" : "", c.out,
+                               f.reproducer);
   if (!c.baseline.empty()) {
     std::cout << fmt::format("native: {} finding{}, {} new (not in {})\n", findings,
                              findings == 1 ? "" : "s", fresh, c.baseline);
@@ -205,6 +206,9 @@ void add_native(CLI::App& app, int& exit_code) {
   cmd->add_option("--baseline", o->baseline,
                   "a previous run's index.json: exit 0 when every finding's signature is in it "
                   "(a known library bug), 1 only for a new one");
+  cmd->add_flag("--robustness", o->options.robustness,
+                "draw instances outside each library's documented domain and give them to it: a "
+                "crash or a broken structure there is an outside_domain finding, reported apart");
   cmd->add_flag("--no-isolate", o->no_isolate, "run in-process instead of in forked workers");
   cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
   cmd->footer("Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "

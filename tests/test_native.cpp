@@ -54,12 +54,10 @@ TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
   }
 }
 
-/// A library adapter whose native operator is applied to other operands than asked, or with
-/// the operands of a split_face swapped (the same edge, its darts the other way round).
-class Twisted final : public Adapter {
+/// An adapter that passes everything to another one; the tests below change one operator.
+class Forwarding : public Adapter {
  public:
-  enum class How { other_face, swapped_corners };
-  Twisted(std::unique_ptr<Adapter> inner, How how) : in_(std::move(inner)), how_(how) {}
+  explicit Forwarding(std::unique_ptr<Adapter> inner) : in_(std::move(inner)) {}
   std::string name() const override { return in_->name(); }
   std::string version() const override { return in_->version(); }
   diff::Capabilities capabilities() const override { return in_->capabilities(); }
@@ -77,16 +75,30 @@ class Twisted final : public Adapter {
   diff::HalfEdgeView view() const override { return in_->view(); }
   std::vector<diff::LibraryVerdict> verdicts() const override { return in_->verdicts(); }
   std::vector<diff::NativeOperator> native_operators() const override {
+    return in_->native_operators();
+  }
+  std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
+                                  const diff::Surface& after) const override {
+    return in_->native_precondition(before, op, after);
+  }
+
+ protected:
+  std::unique_ptr<Adapter> in_;
+};
+
+/// A library adapter whose native operator is applied to other operands than asked, or with
+/// the operands of a split_face swapped (the same edge, its darts the other way round).
+class Twisted final : public Forwarding {
+ public:
+  enum class How { other_face, swapped_corners };
+  Twisted(std::unique_ptr<Adapter> inner, How how) : Forwarding(std::move(inner)), how_(how) {}
+  std::vector<diff::NativeOperator> native_operators() const override {
     std::vector<diff::NativeOperator> out;
     for (const diff::NativeOperator& n : in_->native_operators())
       if (n.kind == (how_ == How::other_face ? CompositeKind::add_center_vertex
                                              : CompositeKind::split_face))
         out.push_back(n);
     return out;
-  }
-  std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
-                                  const diff::Surface& after) const override {
-    return in_->native_precondition(before, op, after);
   }
   diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
                              const diff::Surface& after) override {
@@ -99,7 +111,6 @@ class Twisted final : public Adapter {
   }
 
  private:
-  std::unique_ptr<Adapter> in_;
   How how_;
 };
 
@@ -130,6 +141,99 @@ TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
     EXPECT_EQ(right.fatal(), nullptr) << name << "\n" << f.ops;
     EXPECT_EQ(right.steps.size(), steps.size()) << name << " " << right.stopped;
   }
+}
+
+/// A library that checks its documented preconditions itself: outside them it throws, and
+/// either leaves its mesh as it was (a clean refusal) or changes it first (a dirty one).
+class Guarded final : public Forwarding {
+ public:
+  enum class How { clean, dirty };
+  Guarded(std::unique_ptr<Adapter> inner, How how) : Forwarding(std::move(inner)), how_(how) {}
+  diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
+                             const diff::Surface& after) override {
+    const std::string why = in_->native_precondition(before, op, after);
+    if (!why.empty()) {
+      if (how_ == How::dirty) in_->create_vertex(VertexId{before.rs.vertex_id_bound()});
+      throw std::invalid_argument("precondition violated: " + why);
+    }
+    return in_->apply_native(op, before, after);
+  }
+
+ private:
+  How how_;
+};
+
+diff::NativeOptions robust() {
+  diff::NativeOptions o = quick();
+  o.robustness = true;
+  o.timeout_seconds = 2;
+  return o;
+}
+
+std::uint64_t total(const diff::NativeCampaign& c, std::uint64_t diff::NativeOperatorStats::*field) {
+  std::uint64_t n = 0;
+  for (const auto& [op, s] : c.stats) n += s.*field;
+  return n;
+}
+
+// Robustness mode gives the library instances outside its documented domain. One that
+// refuses them cleanly (throws, its mesh as it was) has no finding, and the sequences go on
+// inside the domain; one that changes its mesh before it throws has an outside_domain finding.
+TEST(NativeRobustness, ACleanRefusalIsNoFindingADirtyOneIs) {
+  const AdapterFactory cgal = [] { return cgal::make_adapter(true); };
+  const AdapterFactory clean = [&] { return std::make_unique<Guarded>(cgal(), Guarded::How::clean); };
+  const diff::NativeCampaign c = diff::run_native_campaign(clean, robust(), 40, 0);
+  for (const diff::Finding& f : c.findings) ADD_FAILURE() << f.id << " " << f.event.actual;
+  EXPECT_GT(total(c, &diff::NativeOperatorStats::outside_applied), 100u);
+  EXPECT_EQ(total(c, &diff::NativeOperatorStats::outside_refused),
+            total(c, &diff::NativeOperatorStats::outside_applied));
+  EXPECT_GT(total(c, &diff::NativeOperatorStats::applied), 20u);  // the fall-back steps inside
+
+  const AdapterFactory dirty = [&] { return std::make_unique<Guarded>(cgal(), Guarded::How::dirty); };
+  const diff::NativeCampaign d = diff::run_native_campaign(dirty, robust(), 5, 0);
+  ASSERT_FALSE(d.findings.empty());
+  for (const diff::Finding& f : d.findings) {
+    EXPECT_EQ(f.event.kind, "outside_domain_corruption") << f.id;
+    EXPECT_EQ(f.event.check, "exception_safety") << f.id;
+    EXPECT_EQ(f.classification, "outside_domain") << f.id;
+    EXPECT_NE(f.event.expected.find("outside the library's documented domain"), std::string::npos);
+  }
+  // Without robustness mode nothing outside the domain is given to the library.
+  const diff::NativeCampaign inside = diff::run_native_campaign(dirty, quick(), 20, 0);
+  EXPECT_TRUE(inside.findings.empty());
+  EXPECT_EQ(total(inside, &diff::NativeOperatorStats::outside_applied), 0u);
+  EXPECT_GT(total(inside, &diff::NativeOperatorStats::outside_library), 0u);
+}
+
+// On the real libraries (Debian's OpenMesh keeps its asserts, CGAL's preconditions are off in a
+// release build) robustness mode finds crashes, aborts and broken structures outside the
+// documented domains; each is an outside_domain finding, never a bug, with a reproducer that
+// replays it in robustness mode and is refused as outside the domain without it.
+TEST(NativeRobustness, CrashesOutsideTheDomainAreAFindingOfTheirOwnKind) {
+  diff::NativeOptions o = robust();
+  o.isolate = true;
+  const AdapterFactory om = [] { return openmesh::make_adapter(true); };
+  const diff::NativeCampaign c = diff::run_native_campaign(om, o, 40, 0);
+  ASSERT_FALSE(c.findings.empty());
+  bool crash = false;
+  for (const diff::Finding& f : c.findings) {
+    EXPECT_TRUE(diff::outside_domain_kind(f.event.kind)) << f.id << " " << f.event.kind;
+    EXPECT_EQ(f.classification, "outside_domain") << f.id;
+    EXPECT_NE(f.replay.find("--robustness"), std::string::npos) << f.replay;
+    crash |= f.event.kind == "precondition_crash";
+  }
+  EXPECT_TRUE(crash);
+  const diff::Finding& f = c.findings.front();
+  Script start;
+  std::vector<Dart> holes;
+  std::vector<CompositeOp> steps;
+  diff::split_native_program(parse_ops(f.ops, "finding.ops"), "finding.ops", start, holes, steps);
+  const diff::NativeRun again = diff::replay_native_isolated(om, start, holes, steps, o);
+  ASSERT_NE(again.fatal(), nullptr) << f.ops;
+  EXPECT_EQ(again.fatal()->signature("openmesh"), f.signature);
+  const diff::NativeRun inside = diff::replay_native_isolated(om, start, holes, steps, quick());
+  EXPECT_EQ(inside.fatal(), nullptr) << f.ops;
+  EXPECT_NE(inside.stopped, "") << f.ops;
 }
 
 // The comparison is up to a renaming of what the operator touched: the same edge made with

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -25,6 +26,11 @@ void NativeOperatorStats::add(const NativeOperatorStats& o) {
   outside_library += o.outside_library;
   declined += o.declined;
   failures += o.failures;
+  outside_applied += o.outside_applied;
+  outside_refused += o.outside_refused;
+  outside_agreed += o.outside_agreed;
+  outside_diverged += o.outside_diverged;
+  outside_failed += o.outside_failed;
   for (const auto& [why, n] : o.outside_reasons) outside_reasons[why] += n;
 }
 
@@ -315,8 +321,25 @@ struct StepSource {
   const std::vector<CompositeOp>* given = nullptr;
 };
 
-/// Told each step before the library applies it, and again (declined true) if it declines it.
-using StepHook = std::function<void(const CompositeOp&, bool declined)>;
+/// Told each step before the library applies it (`outside`: the documented rule it breaks,
+/// empty inside the domain), and again (declined true) if the library declines or refuses it.
+using StepHook =
+    std::function<void(const CompositeOp&, bool declined, const std::string& outside)>;
+
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
+/// The first event of `found` that shows the library's structure itself broken (not a valid
+/// half-edge structure, corner lists that make no sense, or a structure that cannot be read),
+/// as opposed to a valid surface other than the reference's.
+const Event* broken_structure(const std::vector<Event>& found) {
+  for (const Event& e : found)
+    if (e.fatal() && (e.check == "structure" || e.check == "corners" || e.check == "view"))
+      return &e;
+  return nullptr;
+}
 
 NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> holes_at_start,
                           const StepSource& src, const NativeOptions& o,
@@ -365,11 +388,13 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
   if (emit_all(check_state(ref.rotations(), adapter, base, o.library_verdicts, holes))) return r;
   if (natives.empty() && !src.given) return r;
   const std::size_t steps = src.given ? src.given->size() : o.steps;
+  std::string left_domain;  // robustness: the first applied step outside the domain
   for (std::size_t step = 0; step < steps; ++step) {
     const RotationSystem& rs = ref.rotations();
     std::optional<CompositeOp> chosen;
-    LinearMesh next;
-    HoleFlags next_holes;
+    std::string chosen_outside;  // the documented rule the chosen instance breaks
+    LinearMesh next, inside_fallback;
+    HoleFlags next_holes, inside_fallback_holes;
     const LiveElements live(rs, holes);  // once per step, for every draw of it
     for (unsigned attempt = 0; attempt < (src.given ? 1u : o.draws_per_step); ++attempt) {
       std::optional<CompositeOp> op =
@@ -399,32 +424,74 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
         r.events.push_back(ev);
         return r;
       }
-      const std::string why = adapter.native_precondition(Surface{rs, holes}, *op,
-                                                          Surface{next.rotations(), next_holes});
+      std::string why = adapter.native_precondition(Surface{rs, holes}, *op,
+                                                    Surface{next.rotations(), next_holes});
+      // Once a step outside the domain was applied, the state may be outside it too (a
+      // precondition reads the state after a step, not before), so every later step is.
+      if (why.empty() && !left_domain.empty())
+        why = "after an earlier step outside the domain, " + left_domain;
       if (!why.empty()) {
         ++st.outside_library;
         ++st.outside_reasons[reason_class(why)];
+        if (o.robustness) {  // what this mode is after: an instance outside the domain
+          chosen = op;
+          chosen_outside = why;
+          break;
+        }
         if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), why);
         continue;
       }
       chosen = op;
-      break;
+      if (!o.robustness || src.given) break;
+      // Robustness: an inside instance is kept in case no draw of this step leaves the
+      // domain; the sequence then goes on inside it.
+      inside_fallback = std::move(next);
+      inside_fallback_holes = std::move(next_holes);
     }
     if (!chosen) {
       if (src.given) return r;
       continue;
     }
+    if (chosen_outside.empty() && o.robustness && !src.given) {
+      next = std::move(inside_fallback);
+      next_holes = std::move(inside_fallback_holes);
+    }
+    const bool outside = !chosen_outside.empty();
     NativeOperatorStats& st = r.stats[std::string(spec_of(chosen->kind).name)];
-    if (before_step) before_step(*chosen, false);
+    if (before_step) before_step(*chosen, false, chosen_outside);
     Event at;
     at.statement = r.steps.size();
     at.op = to_string(*chosen);
     at.route = st.route;
+    if (outside) {
+      at.expected = fmt::format(
+          "outside the library's documented domain ({}): a refusal, or a valid mesh", chosen_outside);
+      ++st.outside_applied;
+    }
     Applied done;
     try {
       done = adapter.apply_native(*chosen, Surface{rs, holes},
                                   Surface{next.rotations(), next_holes});
     } catch (const std::exception& ex) {
+      if (outside) {
+        // A library that checks its preconditions and throws behaves well if its mesh is left
+        // as it was (the reference state before the step).
+        std::vector<Event> found = check_state(rs, adapter, at, false, holes);
+        if (found.empty() || !found.back().fatal()) {
+          ++st.outside_refused;
+          if (before_step) before_step(*chosen, true, chosen_outside);
+          continue;
+        }
+        r.steps.push_back(*chosen);
+        ++st.outside_failed;
+        at.kind = "outside_domain_corruption";
+        at.check = "exception_safety";
+        at.rule = found.back().check + ":" + found.back().rule;
+        at.actual = fmt::format("threw \"{}\" and left its mesh changed: {}", one_line(ex.what()),
+                                found.back().actual);
+        r.events.push_back(at);
+        return r;
+      }
       r.steps.push_back(*chosen);
       ++st.applied;
       ++st.failures;
@@ -437,7 +504,7 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
     }
     if (!done.done) {
       ++st.declined;
-      if (before_step) before_step(*chosen, true);
+      if (before_step) before_step(*chosen, true, chosen_outside);
       if (src.given) {
         r.stopped = fmt::format("step {} ({}): declined: {}", step + 1, at.op, done.reason);
         return r;
@@ -448,6 +515,28 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
     ref = std::move(next);
     holes = std::move(next_holes);
     r.steps.push_back(*chosen);
+    if (outside) {
+      if (left_domain.empty()) left_domain = fmt::format("{} ({})", at.op, chosen_outside);
+      std::vector<Event> found = check_state(ref.rotations(), adapter, at, false, holes);
+      if (found.empty() || !found.back().fatal()) {
+        ++st.outside_agreed;  // it did what the catalog does: the lockstep goes on
+        continue;
+      }
+      if (const Event* broken = broken_structure(found)) {
+        ++st.outside_failed;
+        Event e = *broken;
+        e.kind = "outside_domain_corruption";
+        e.expected = at.expected;
+        r.events.push_back(std::move(e));
+        return r;
+      }
+      // A valid surface other than the catalog's: allowed outside the domain, but the
+      // reference and the library part here, so the sequence ends.
+      ++st.outside_diverged;
+      r.stopped = fmt::format("step {} ({}) outside the domain made another valid surface ({} {})",
+                              step + 1, at.op, found.back().check, found.back().rule);
+      return r;
+    }
     ++st.applied;
     if (emit_all(check_state(ref.rotations(), adapter, at, o.library_verdicts, holes))) {
       ++st.failures;
@@ -466,6 +555,11 @@ nlohmann::json stats_json(const std::map<std::string, NativeOperatorStats>& stat
                {"outside_library", s.outside_library},
                {"declined", s.declined},
                {"failures", s.failures},
+               {"outside_applied", s.outside_applied},
+               {"outside_refused", s.outside_refused},
+               {"outside_agreed", s.outside_agreed},
+               {"outside_diverged", s.outside_diverged},
+               {"outside_failed", s.outside_failed},
                {"outside_reasons", s.outside_reasons}};
   return j;
 }
@@ -480,6 +574,11 @@ std::map<std::string, NativeOperatorStats> stats_of(const nlohmann::json& j) {
     x.outside_library = s.at("outside_library");
     x.declined = s.at("declined");
     x.failures = s.at("failures");
+    x.outside_applied = s.at("outside_applied");
+    x.outside_refused = s.at("outside_refused");
+    x.outside_agreed = s.at("outside_agreed");
+    x.outside_diverged = s.at("outside_diverged");
+    x.outside_failed = s.at("outside_failed");
     x.outside_reasons = s.at("outside_reasons").get<std::map<std::string, std::uint64_t>>();
   }
   return out;
@@ -503,9 +602,13 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
   const WorkerExit w = run_worker(
       [&](int fd) {
         std::unique_ptr<Adapter> a = make();
-        const NativeRun r = work(*a, [&](const CompositeOp& op, bool declined) {
-          write_all(fd, nlohmann::json{{declined ? "declined" : "step", to_string(op)}}.dump() + "\n");
-        });
+        const NativeRun r =
+            work(*a, [&](const CompositeOp& op, bool declined, const std::string& outside) {
+              write_all(fd, nlohmann::json{{declined ? "declined" : "step", to_string(op)},
+                                           {"outside", outside}}
+                                    .dump() +
+                                "\n");
+            });
         nlohmann::json events = nlohmann::json::array();
         for (const Event& e : r.events) events.push_back(to_json(e));
         write_all(fd, nlohmann::json{{"done", true},
@@ -522,6 +625,7 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
   r.start = start;
   r.start_holes = holes_at_start;
   std::vector<CompositeOp> reached;
+  std::vector<std::string> reached_outside;  // per reached step: the rule it breaks, or ""
   bool finished = false;
   std::size_t applied = 0;
   std::size_t from = 0;
@@ -532,8 +636,10 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
     from = to + 1;
     if (j.contains("step")) {
       reached.push_back(parse_step(j.at("step")));
+      reached_outside.push_back(j.value("outside", std::string()));
     } else if (j.contains("declined")) {
       if (!reached.empty()) reached.pop_back();
+      if (!reached_outside.empty()) reached_outside.pop_back();
     } else if (j.contains("done")) {
       r.start_name = j.at("start_name");
       for (const auto& e : j.at("events")) r.events.push_back(event_of(e));
@@ -551,6 +657,14 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
   Event e = death_event(w, o.timeout_seconds, "in the step or its comparison");
   e.statement = r.steps.empty() ? 0 : r.steps.size() - 1;
   e.op = r.steps.empty() ? std::string("(the start mesh)") : to_string(r.steps.back());
+  if (!reached_outside.empty() && !reached_outside.back().empty()) {
+    // A crash, an abort or a hang on an instance outside the documented domain: a lower kind
+    // of finding than one inside it, reported apart (docs/native-operators.md, "Robustness").
+    e.kind = "precondition_crash";
+    e.expected = fmt::format(
+        "outside the library's documented domain ({}): a refusal, or a valid mesh, not a {}",
+        reached_outside.back(), w.signal == SIGALRM ? "hang" : "crash");
+  }
   r.events.push_back(std::move(e));
   return r;
 }
@@ -671,6 +785,10 @@ void split_native_program(const OpsProgram& p, const std::string& file, Script& 
   }
 }
 
+bool outside_domain_kind(const std::string& kind) {
+  return kind == "precondition_crash" || kind == "outside_domain_corruption";
+}
+
 NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& options,
                                    std::uint64_t sequences, double max_seconds,
                                    const std::vector<FindingRule>& policy) {
@@ -730,8 +848,14 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     f.ops = fmt::format("# {}: {} {} {}\n# start: {}, then {} native steps\n", f.id, f.event.kind,
                         f.event.check, f.event.rule, r.start_name, steps.size()) +
             native_ops(r.start, r.start_holes, steps);
-    f.replay = "topofuzz native --against " + c.adapter + " --replay THIS_FILE";
+    f.replay = "topofuzz native --against " + c.adapter + (o.robustness ? " --robustness" : "") +
+               " --replay THIS_FILE";
     classify_finding(f, policy);
+    if (outside_domain_kind(f.event.kind)) {
+      // Never mixed up with a bug: the instance breaks the library's documented preconditions.
+      f.classification = "outside_domain";
+      f.explanation = f.event.expected;
+    }
     c.findings.push_back(std::move(f));
   }
   c.seconds = elapsed();
@@ -745,12 +869,15 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
       "checkers {}). A sequence starts from one of {} closed and {} open polygon meshes (an "
       "open one's border loops are holes of the reference and border half-edges of the "
       "library); an instance is applied only inside both the catalog's preconditions and the "
-      "library's documented domain, and compared after every step.\n",
+      "library's documented domain, and compared after every step{}.\n",
       o.seed, o.steps, o.library_verdicts ? "on" : "off",
       std::count_if(native_start_meshes().begin(), native_start_meshes().end(),
                     [](const StartMesh& m) { return m.holes.empty(); }),
       std::count_if(native_start_meshes().begin(), native_start_meshes().end(),
-                    [](const StartMesh& m) { return !m.holes.empty(); }));
+                    [](const StartMesh& m) { return !m.holes.empty(); }),
+      o.robustness ? "; in robustness mode (`--robustness`) each step prefers an instance outside "
+                     "the library's documented domain, given to the library anyway"
+                   : "");
   for (const NativeCampaign& c : runs) {
     std::uint64_t applied = 0;
     for (const auto& [name, s] : c.stats) applied += s.applied;
@@ -764,6 +891,17 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
     for (const auto& [name, s] : c.stats)
       md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} | {} |\n", name, s.route, s.applied,
                         s.outside_reference, s.outside_library, s.declined, s.failures);
+    if (o.robustness) {
+      md += "\nRobustness mode: instances outside the library's documented domain given to it "
+            "anyway. *refused*: it threw and left its mesh as it was; *agreed*: it did what the "
+            "catalog does; *diverged*: it made another valid surface (the sequence ends there); "
+            "*failed*: a crash, an abort, a hang or a broken structure (a finding classified "
+            "`outside_domain`).\n\n| operator | outside instances applied | refused | agreed | "
+            "diverged | failed |\n|---|---|---|---|---|---|\n";
+      for (const auto& [name, s] : c.stats)
+        md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", name, s.outside_applied,
+                          s.outside_refused, s.outside_agreed, s.outside_diverged, s.outside_failed);
+    }
     bool any = false;
     for (const auto& [name, s] : c.stats)
       for (const auto& [why, n] : s.outside_reasons) {
@@ -771,11 +909,21 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
         any = true;
         md += fmt::format("- `{}` ({}×): {}\n", name, n, why);
       }
-    for (const Finding& f : c.findings)
-      md += fmt::format("\n### `{}` ({})\n\n{} {} {} at `{}` (route `{}`)\n\n- expected: {}\n- "
-                        "actual: {}\n\n```\n{}```\n",
-                        f.id, f.classification, f.event.kind, f.event.check, f.event.rule,
-                        f.event.op, f.event.route, f.event.expected, f.event.actual, f.ops);
+    // Inside the documented domain first; those outside it apart, as a lower kind.
+    for (const bool outside : {false, true}) {
+      bool heading = false;
+      for (const Finding& f : c.findings) {
+        if (outside_domain_kind(f.event.kind) != outside) continue;
+        if (outside && !heading)
+          md += "\n### Outside the documented domain (a lower kind: the instance breaks the "
+                "library's documented preconditions)\n";
+        heading = true;
+        md += fmt::format("\n### `{}` ({})\n\n{} {} {} at `{}` (route `{}`)\n\n- expected: {}\n- "
+                          "actual: {}\n\n```\n{}```\n",
+                          f.id, f.classification, f.event.kind, f.event.check, f.event.rule,
+                          f.event.op, f.event.route, f.event.expected, f.event.actual, f.ops);
+      }
+    }
   }
   return md;
 }

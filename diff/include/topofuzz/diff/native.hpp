@@ -30,6 +30,13 @@ struct NativeOptions {
   /// without Capabilities::borders).
   bool open_meshes = true;
   unsigned timeout_seconds = 20;
+  /// Robustness mode: each step prefers an instance inside the catalog's preconditions but
+  /// outside the library's documented domain, and gives it to the library. A refusal (an
+  /// exception that leaves the mesh as it was), the catalog's result, or another valid surface
+  /// (which ends the sequence) are fine there; a crash, an abort or a hang is a
+  /// `precondition_crash` finding, a broken structure an `outside_domain_corruption` one, both
+  /// classified `outside_domain` and reported apart from the findings inside the domain.
+  bool robustness = false;
 };
 
 /// What happened to the draws of one native operator.
@@ -40,6 +47,12 @@ struct NativeOperatorStats {
   std::uint64_t outside_library = 0;    ///< outside the library's documented domain
   std::uint64_t declined = 0;           ///< the adapter declined it after all
   std::uint64_t failures = 0;           ///< applied, and a fatal event followed
+  // Robustness mode (NativeOptions::robustness): instances outside the documented domain.
+  std::uint64_t outside_applied = 0;   ///< given to the library
+  std::uint64_t outside_refused = 0;   ///< it threw and left its mesh as it was
+  std::uint64_t outside_agreed = 0;    ///< it did what the catalog does
+  std::uint64_t outside_diverged = 0;  ///< it made another valid surface (the sequence ends)
+  std::uint64_t outside_failed = 0;    ///< a crash, an abort, a hang or a broken structure
   /// The documented rule each was outside, element names blanked ("v#"), with its count.
   std::map<std::string, std::uint64_t> outside_reasons;
   void add(const NativeOperatorStats& o);
@@ -115,6 +128,10 @@ std::string native_ops(const Script& start, const std::vector<Dart>& start_holes
 /// composite, or on a `U` statement.
 void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
                           std::vector<Dart>& start_holes, std::vector<CompositeOp>& steps);
+
+/// Whether an event kind is one of robustness mode's, outside the documented domain
+/// (precondition_crash, outside_domain_corruption).
+bool outside_domain_kind(const std::string& kind);
 
 /// A native campaign on one adapter.
 struct NativeCampaign {
