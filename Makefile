@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -64,6 +64,18 @@ native: build-release
 	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
 	./build/release/cli/topofuzz native --against all --seed 1 --seconds 600 --out reports/native \
 	  || test $$? -eq 1
+
+# Builders and readers under test (topofuzz builders, docs/builders.md): a quick deterministic
+# run in `make test` against the committed report's findings, and the committed report
+# (reports/builders/) with `make builders`.
+builders-quick: build-release
+	./build/release/cli/topofuzz builders --against all --seed 1 --soups 400 \
+	  --baseline reports/builders/index.json --out build/builders --work build/builders-work
+
+builders: build-release
+	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
+	./build/release/cli/topofuzz builders --against all --seed 1 --seconds 120 \
+	  --out reports/builders --work build/builders-work || test $$? -eq 1
 
 # Robustness mode (docs/native-operators.md): instances outside each library's documented
 # domain; the committed report is reports/native/robustness/.
@@ -158,7 +170,7 @@ mutants-source-sample: build-release
 fuzz-smoke-cfl: fuzz-cfl
 	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 
-test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick exhaust-quick
+test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick builders-quick exhaust-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
 
 format:

@@ -63,6 +63,7 @@ int run(int argc, char** argv) {
   add_mutants(app, exit_code);
   add_diff(app, exit_code);
   add_native(app, exit_code);
+  add_builders(app, exit_code);
   add_exhaust(app, exit_code);
   add_bench(app, exit_code);
   add_demo(app, exit_code);

@@ -17,6 +17,7 @@ void add_fuzz(CLI::App& app, int& exit_code);
 void add_mutants(CLI::App& app, int& exit_code);
 void add_diff(CLI::App& app, int& exit_code);
 void add_native(CLI::App& app, int& exit_code);
+void add_builders(CLI::App& app, int& exit_code);
 void add_exhaust(CLI::App& app, int& exit_code);
 void add_bench(CLI::App& app, int& exit_code);
 

@@ -10,6 +10,7 @@
 
 #include "adapters.hpp"
 #include "commands.hpp"
+#include "finding_folder.hpp"
 #include "topofuzz/diff/native.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
@@ -130,29 +131,21 @@ int run_native(NativeCommand& c) {
     std::cout << fmt::format("{}: {} sequences, {} native operators applied in {:.1f} s, {} findings\n",
                              name, r.sequences, applied, r.seconds, r.findings.size());
     for (const auto& [op, s] : r.stats)
+    {
       std::cout << fmt::format("  {:22} {:>7} applied {:>7} outside the library's domain  ({})\n",
                                op, s.applied, s.outside_library, s.route);
+      for (const auto& [call, n] : s.calls)
+        if (call != s.route) std::cout << fmt::format("  {:22} {:>7} times {}\n", "", n, call);
+    }
   }
-  std::size_t findings = 0, fresh = 0;
+  std::vector<diff::Finding*> all_findings;
+  for (diff::NativeCampaign& r : runs)
+    for (diff::Finding& f : r.findings) all_findings.push_back(&f);
+  const std::size_t findings = all_findings.size();
+  std::size_t fresh = 0;
   try {
-    prepare_output_dir(c.out);
-    nlohmann::json index = {{"findings", nlohmann::json::array()}};
-    for (diff::NativeCampaign& r : runs)
-      for (diff::Finding& f : r.findings) {
-        f.reproducer = f.id + ".ops";
-        f.known = baseline.count(f.signature) > 0;
-        fresh += !f.known;
-        write_file_atomically((fs::path(c.out) / f.reproducer).string(), f.ops);
-        index["findings"].push_back({{"id", f.id},
-                                     {"library", f.library},
-                                     {"signature", f.signature},
-                                     {"classification", f.classification},
-                                     {"reproducer", f.reproducer}});
-        ++findings;
-      }
-    write_file_atomically((fs::path(c.out) / "index.json").string(), index.dump(2) + "\n");
-    write_file_atomically((fs::path(c.out) / "native.md").string(),
-                          diff::native_report_md(runs, c.options));
+    fresh = write_finding_folder(c.out, all_findings, ".ops", baseline, "native.md",
+                                 [&] { return diff::native_report_md(runs, c.options); });
   } catch (const std::exception& e) {
     std::cerr << "native: " << e.what() << "\n";
     return 2;
@@ -164,12 +157,7 @@ int run_native(NativeCommand& c) {
                                f.id, f.classification, f.event.kind, f.event.check, f.event.op,
                                f.library, c.options.robustness ? " --robustness" : "", c.out,
                                f.reproducer);
-  if (!c.baseline.empty()) {
-    std::cout << fmt::format("native: {} finding{}, {} new (not in {})\n", findings,
-                             findings == 1 ? "" : "s", fresh, c.baseline);
-    return fresh ? 1 : 0;
-  }
-  return findings ? 1 : 0;
+  return finding_status("native", findings, fresh, c.baseline);
 }
 
 }  // namespace
@@ -180,15 +168,7 @@ void add_native(CLI::App& app, int& exit_code) {
       "native",
       "The libraries' own composite operators (CGAL::Euler, OpenMesh's PolyConnectivity) "
       "against the catalog's minimal-operator programs, inside each library's documented domain");
-  cmd->add_option("-a,--against", o->against, "adapters: cgal, openmesh or all")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("-s,--seed", o->options.seed, "seed (the campaign is deterministic for a seed)")
-      ->capture_default_str()
-      ->check(whole_number());
-  cmd->add_option("-t,--seconds", o->seconds,
-                  "time budget per adapter in seconds (default 10 when no budget is given)")
-      ->check(positive());
+  add_campaign_options(*cmd, o->against, o->options.seed, o->seconds);
   cmd->add_option("-n,--sequences", o->sequences, "sequences per adapter")
       ->check(whole_number_in(1, 1ull << 40));
   cmd->add_option("--steps", o->options.steps, "composite operators per sequence")

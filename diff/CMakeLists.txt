@@ -3,7 +3,7 @@
 # library: adapters live in adapters/<library>/ and in users' own projects.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(topofuzz_diff STATIC src/campaign.cpp src/compare.cpp src/engine.cpp src/exhaust.cpp src/native.cpp src/plugin.cpp
+add_library(topofuzz_diff STATIC src/builders.cpp src/campaign.cpp src/compare.cpp src/engine.cpp src/exhaust.cpp src/native.cpp src/plugin.cpp
             src/shrink.cpp src/worker.cpp)
 add_library(topofuzz::diff ALIAS topofuzz_diff)
 set_target_properties(topofuzz_diff PROPERTIES EXPORT_NAME diff)

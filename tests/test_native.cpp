@@ -51,6 +51,13 @@ TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
       for (const auto& reason : c.stats.at(op).outside_reasons)  // rules, not instances
         EXPECT_EQ(reason.first.find_first_of("0123456789"), std::string::npos) << name << " " << reason.first;
     }
+    // CGAL: Surface_mesh::collect_garbage() after about a quarter of the operators that leave
+    // removed elements, the id maps carried through it and compared after the step.
+    std::uint64_t collected = 0;
+    for (const auto& [op, s] : c.stats)
+      if (s.calls.count("Surface_mesh::collect_garbage")) collected += s.calls.at("Surface_mesh::collect_garbage");
+    if (name == "cgal") EXPECT_GT(collected, 100u);
+    else EXPECT_EQ(collected, 0u);
   }
 }
 

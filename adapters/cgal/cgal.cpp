@@ -12,6 +12,7 @@
 
 #include "cgal_adapter.hpp"
 #include "cgal_io.hpp"
+#include "topofuzz/diff/builders.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
 #include "topofuzz/diff/id_maps.hpp"
@@ -209,6 +210,7 @@ class CgalAdapter final : public diff::Adapter {
   void clear() override {
     m_.clear();
     ids_.clear();
+    garbage_draws_ = 0x9E3779B97F4A7C15ull;  // the same collection points for the same calls
   }
   void load(const RotationSystem& rs) override { load_with_holes(rs, HoleFlags{}); }
 
@@ -221,7 +223,7 @@ class CgalAdapter final : public diff::Adapter {
   diff::Applied delete_vertex(VertexId v) override {
     m_.remove_vertex(ids_.verts.at(v.value));
     ids_.set_vertex(v, SM::null_vertex());
-    return diff::Applied::by("Surface_mesh::remove_vertex");
+    return collected(diff::Applied::by("Surface_mesh::remove_vertex"));
   }
   diff::Applied insert_edge(EdgeId e, Corner c1, Corner c2) override {
     const auto [v1, in1] = corner(c1);
@@ -256,7 +258,7 @@ class CgalAdapter final : public diff::Adapter {
       route = "low-level delete (set_next, set_face, remove_edge)";
     }
     ids_.drop_edge(e);
-    return diff::Applied::by(route);
+    return collected(diff::Applied::by(route));
   }
 
   // ---- CGAL's own operators (CGAL/boost/graph/Euler_operations.h of the installed CGAL) ---
@@ -447,7 +449,7 @@ class CgalAdapter final : public diff::Adapter {
       default: return diff::Applied::outside("not a native operator of this adapter");
     }
     ids_.rebind(before.rs, after.rs, Live{m_});
-    return diff::Applied::by(route);
+    return collected(diff::Applied::by(route));
   }
 
   diff::HalfEdgeView view() const override {
@@ -464,6 +466,49 @@ class CgalAdapter final : public diff::Adapter {
       return diff::LibraryVerdict{check, m_.is_valid(false), {}};
     return diff::Adapter::verdict(check);
   }
+  // ---- builders and readers ----------------------------------------------------------
+  std::vector<diff::SoupBuilder> soup_builders() const override {
+    return {{"Surface_mesh::add_face", false},
+            {"CGAL::Euler::add_face", false},
+            {"CGAL::IO::read_polygon_mesh (OFF)", true}};
+  }
+  std::string soup_precondition(const std::string& builder, const diff::PolygonSoup& soup,
+                                const std::string& strict_problem) const override {
+    // Both builders take vertices of the mesh; Euler::add_face: "@pre vr contains at least 3
+    // vertices" (Surface_mesh::add_face states none and is read the same way); a face of a
+    // polygon mesh is a simple polygon (no vertex twice, as for the native operators).
+    if (const std::string p = diff::soup_polygon_problem(soup); !p.empty())
+      return "a polygon mesh of simple faces of three vertices or more (Euler::add_face: \"@pre "
+             "vr contains at least 3 vertices\"): " + p;
+    if (builder.find("read_polygon_mesh") != std::string::npos && !strict_problem.empty())
+      // CGAL::IO::read_polygon_mesh (BGL, without Polygon_mesh_processing's repair): "The data
+      // is expected to represent a 2-manifold (possibly with borders)."
+      return "read_polygon_mesh: \"The data is expected to represent a 2-manifold (possibly "
+             "with borders).\" (" + strict_problem + ")";
+    return "";
+  }
+  diff::SoupBuild build_soup(const std::string& builder, const diff::PolygonSoup& soup) override {
+    diff::SoupBuild b;
+    SM m;
+    if (builder == "CGAL::IO::read_polygon_mesh (OFF)") {
+      // BGL's reader, without the repair of Polygon_mesh_processing's read_polygon_mesh
+      captured([&] { b.read = CGAL::IO::read_polygon_mesh(soup.off_path, m); });
+    } else {
+      std::vector<V> vs;
+      for (const auto& p : soup.positions) vs.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+      for (const auto& f : soup.faces) {
+        std::vector<V> face;
+        for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
+        const F made = builder == "CGAL::Euler::add_face" ? CGAL::Euler::add_face(face, m)
+                                                          : m.add_face(face);
+        b.added.push_back(made != SM::null_face());
+      }
+    }
+    b.mesh = view_of(m);
+    b.verdicts = verdicts_of(m);
+    return b;
+  }
+
   diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
     SM m;
     std::vector<H> hs;
@@ -482,9 +527,44 @@ class CgalAdapter final : public diff::Adapter {
     return {m_.target(in), in};
   }
 
+  /// After an operator that left removed elements, about one time in four:
+  /// Surface_mesh::collect_garbage(), which "really removes vertices, halfedges, edges, and
+  /// faces which are marked removed" and renumbers the rest ("By garbage collecting elements
+  /// get new indices. In case you store indices in an auxiliary data structure or in a
+  /// property these indices are potentially no longer refering to the right elements."). So
+  /// the id maps go through the collection as property values that are topofuzz ids, not
+  /// indices: collect_garbage moves every property with its element. The comparison after the
+  /// step then checks that the library's renumbering kept every element and link.
+  diff::Applied collected(diff::Applied applied) {
+    if (!m_.has_garbage()) return applied;
+    garbage_draws_ ^= garbage_draws_ << 13;
+    garbage_draws_ ^= garbage_draws_ >> 7;
+    garbage_draws_ ^= garbage_draws_ << 17;
+    if (garbage_draws_ % 4 != 0) return applied;
+    auto dart_of = m_.add_property_map<H, Index>("h:topofuzz_dart", kNoIndex).first;
+    auto vertex_of = m_.add_property_map<V, Index>("v:topofuzz_vertex", kNoIndex).first;
+    for (std::size_t d = 0; d < ids_.darts.size(); ++d)
+      if (ids_.darts[d] != SM::null_halfedge()) dart_of[ids_.darts[d]] = static_cast<Index>(d);
+    for (std::size_t x = 0; x < ids_.verts.size(); ++x)
+      if (ids_.verts[x] != SM::null_vertex()) vertex_of[ids_.verts[x]] = static_cast<Index>(x);
+    m_.collect_garbage();
+    // An id whose element the collection dropped stays unmapped, which compare() reports.
+    std::fill(ids_.darts.begin(), ids_.darts.end(), SM::null_halfedge());
+    std::fill(ids_.verts.begin(), ids_.verts.end(), SM::null_vertex());
+    for (H h : m_.halfedges())
+      if (const Index d = dart_of[h]; d != kNoIndex) ids_.darts.at(d) = h;
+    for (V x : m_.vertices())
+      if (const Index i = vertex_of[x]; i != kNoIndex) ids_.verts.at(i) = x;
+    m_.remove_property_map(dart_of);
+    m_.remove_property_map(vertex_of);
+    applied.then = "Surface_mesh::collect_garbage";
+    return applied;
+  }
+
   bool workarounds_;
   SM m_;
   diff::IdMaps<H, V> ids_;
+  std::uint64_t garbage_draws_ = 0x9E3779B97F4A7C15ull;
 };
 
 }  // namespace

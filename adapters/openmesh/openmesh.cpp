@@ -7,6 +7,7 @@
 
 #include "openmesh_adapter.hpp"
 #include "openmesh_io.hpp"
+#include "topofuzz/diff/builders.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
 #include "topofuzz/diff/id_maps.hpp"
@@ -409,7 +410,13 @@ class OpenMeshAdapter final : public diff::Adapter {
         std::vector<V> face{m_.add_vertex(PM::Point(0, 0, 0))};
         const std::vector<V> rest = loop_vertices(op.args[0].as_dart(), op.args[1].as_dart());
         face.insert(face.end(), rest.begin(), rest.end());
-        if (!m_.add_face(face).is_valid()) throw std::runtime_error("add_face returned an invalid face handle");
+        if (!m_.add_face(face).is_valid()) {
+          // OpenMesh refused the face (it prints why); the vertex this adapter added for it
+          // goes again, so that the refusal leaves the mesh as it was.
+          m_.delete_vertex(face.front(), false);
+          collect_garbage();
+          throw std::runtime_error("add_face returned an invalid face handle");
+        }
         route = "add_vertex + PolyConnectivity::add_face";
         break;
       }
@@ -417,19 +424,23 @@ class OpenMeshAdapter final : public diff::Adapter {
     }
     ids_.rebind(before.rs, after.rs, Live{m_});
     if (collect) {
-      // garbage_collection "invalidates all handles": the id maps' handles are passed to it to
-      // be remapped, and the comparison then reads the compacted arrays
-      std::vector<V*> vh;
-      std::vector<H*> hh;
-      std::vector<F*> fh;
-      for (V& v : ids_.verts)
-        if (v.is_valid()) vh.push_back(&v);
-      for (H& x : ids_.darts)
-        if (x.is_valid()) hh.push_back(&x);
-      m_.garbage_collection(vh, hh, fh);
+      collect_garbage();
       route += " + garbage_collection";
     }
     return diff::Applied::by(route);
+  }
+
+  /// garbage_collection "invalidates all handles": the id maps' handles are passed to it to
+  /// be remapped, and the comparison then reads the compacted arrays.
+  void collect_garbage() {
+    std::vector<V*> vh;
+    std::vector<H*> hh;
+    std::vector<F*> fh;
+    for (V& v : ids_.verts)
+      if (v.is_valid()) vh.push_back(&v);
+    for (H& x : ids_.darts)
+      if (x.is_valid()) hh.push_back(&x);
+    m_.garbage_collection(vh, hh, fh);
   }
 
   diff::HalfEdgeView view() const override {
@@ -439,6 +450,44 @@ class OpenMeshAdapter final : public diff::Adapter {
     return v;
   }
   std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(m_); }
+  // ---- builders and readers ----------------------------------------------------------
+  std::vector<diff::SoupBuilder> soup_builders() const override {
+    return {{"PolyConnectivity::add_face", false}, {"OpenMesh::IO::read_mesh (OFF)", true}};
+  }
+  std::string soup_precondition(const std::string& builder, const diff::PolygonSoup& soup,
+                                const std::string& strict_problem) const override {
+    (void)strict_problem;  // neither add_face nor read_mesh asks for a manifold soup
+    // add_face: "The vertices have to be already added to the mesh by add_vertex"; a PolyMesh
+    // face is a simple polygon of three vertices or more. The reader (ImporterT::add_face)
+    // skips such faces itself: it reads only `_indices.size() > 2`, and prints "ImporterT: Face
+    // contains invalid vertex index" or "ImporterT: Face has equal vertices".
+    if (const std::string p = diff::soup_polygon_problem(soup); !p.empty())
+      return builder == "OpenMesh::IO::read_mesh (OFF)"
+                 ? "ImporterT::add_face skips faces that are no simple polygon of three vertices "
+                   "or more: " + p
+                 : "add_face: a simple polygon of three vertices or more, of vertices \"already "
+                   "added to the mesh by add_vertex\": " + p;
+    return "";
+  }
+  diff::SoupBuild build_soup(const std::string& builder, const diff::PolygonSoup& soup) override {
+    diff::SoupBuild b;
+    PM m;
+    if (builder == "OpenMesh::IO::read_mesh (OFF)") {
+      b.read = OpenMesh::IO::read_mesh(m, soup.off_path);
+    } else {
+      std::vector<V> vs;
+      for (const auto& p : soup.positions) vs.push_back(m.add_vertex(PM::Point(p[0], p[1], p[2])));
+      for (const auto& f : soup.faces) {
+        std::vector<V> face;
+        for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
+        b.added.push_back(m.add_face(face).is_valid());
+      }
+    }
+    b.mesh = view_of(m);
+    b.verdicts = verdicts_of(m);
+    return b;
+  }
+
   diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {
     PM m;
     std::vector<H> hs;

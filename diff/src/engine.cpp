@@ -393,6 +393,7 @@ LockstepResult lockstep(Adapter& adapter, const Source& src, const DiffOptions& 
     r.source.push_back(i);
     ++r.stats.operators;
     ++r.stats.routes[done.route];
+    if (!done.then.empty()) ++r.stats.routes[done.then];
 
     std::vector<Event> found = check_state(ref.rotations(), adapter, base, o.library_verdicts);
     const bool fatal = !found.empty() && found.back().fatal();

@@ -32,6 +32,7 @@ void NativeOperatorStats::add(const NativeOperatorStats& o) {
   outside_diverged += o.outside_diverged;
   outside_failed += o.outside_failed;
   for (const auto& [why, n] : o.outside_reasons) outside_reasons[why] += n;
+  for (const auto& [call, n] : o.calls) calls[call] += n;
 }
 
 namespace {
@@ -512,6 +513,8 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
       continue;
     }
     at.route = done.route;
+    ++st.calls[done.route];
+    if (!done.then.empty()) ++st.calls[done.then];
     ref = std::move(next);
     holes = std::move(next_holes);
     r.steps.push_back(*chosen);
@@ -560,7 +563,8 @@ nlohmann::json stats_json(const std::map<std::string, NativeOperatorStats>& stat
                {"outside_agreed", s.outside_agreed},
                {"outside_diverged", s.outside_diverged},
                {"outside_failed", s.outside_failed},
-               {"outside_reasons", s.outside_reasons}};
+               {"outside_reasons", s.outside_reasons},
+               {"calls", s.calls}};
   return j;
 }
 
@@ -580,6 +584,7 @@ std::map<std::string, NativeOperatorStats> stats_of(const nlohmann::json& j) {
     x.outside_diverged = s.at("outside_diverged");
     x.outside_failed = s.at("outside_failed");
     x.outside_reasons = s.at("outside_reasons").get<std::map<std::string, std::uint64_t>>();
+    x.calls = s.at("calls").get<std::map<std::string, std::uint64_t>>();
   }
   return out;
 }
@@ -686,6 +691,46 @@ std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const Nativ
 
 }  // namespace
 
+std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, unsigned steps,
+                                                            std::string* start) {
+  Rng rng(seed);
+  const std::vector<StartMesh>& meshes = native_start_meshes();
+  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  if (start) *start = m.name;
+  LinearMesh ref;
+  HoleFlags holes;
+  apply_script(ref, start_mesh_script(m));
+  for (Dart d : start_mesh_holes(m)) holes.set_face(ref.rotations(), d, true);
+  static constexpr CompositeKind kinds[] = {
+      CompositeKind::split_face,         CompositeKind::join_face,
+      CompositeKind::split_edge,         CompositeKind::collapse_edge,
+      CompositeKind::flip_edge,          CompositeKind::add_center_vertex,
+      CompositeKind::remove_center_vertex, CompositeKind::triangulate_face,
+      CompositeKind::make_hole,          CompositeKind::fill_hole,
+      CompositeKind::remove_face,        CompositeKind::add_face_to_border,
+      CompositeKind::add_vertex_and_face_to_border};
+  for (unsigned step = 0; step < steps; ++step) {
+    const LiveElements live(ref.rotations(), holes);
+    for (unsigned attempt = 0; attempt < 24; ++attempt) {
+      const std::optional<CompositeOp> op =
+          draw(rng, ref.rotations(), live, kinds[pick(rng, std::size(kinds))]);
+      if (!op) continue;
+      LinearMesh next = ref;
+      HoleFlags next_holes = holes;
+      try {
+        apply_composite(next, *op, next_holes);
+      } catch (const TopologyError&) {
+        continue;
+      }
+      if (!polygon_mesh_problem(next.rotations(), next_holes).empty()) continue;
+      ref = std::move(next);
+      holes = std::move(next_holes);
+      break;
+    }
+  }
+  return {ref.rotations(), holes};
+}
+
 NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
   auto [rng, start] = sequence_start(index, o);
   const StartMesh& m = *start;
@@ -789,6 +834,12 @@ bool outside_domain_kind(const std::string& kind) {
   return kind == "precondition_crash" || kind == "outside_domain_corruption";
 }
 
+void classify_outside_domain(Finding& f) {
+  if (!outside_domain_kind(f.event.kind)) return;
+  f.classification = "outside_domain";
+  f.explanation = f.event.expected;
+}
+
 NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& options,
                                    std::uint64_t sequences, double max_seconds,
                                    const std::vector<FindingRule>& policy) {
@@ -851,11 +902,7 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     f.replay = "topofuzz native --against " + c.adapter + (o.robustness ? " --robustness" : "") +
                " --replay THIS_FILE";
     classify_finding(f, policy);
-    if (outside_domain_kind(f.event.kind)) {
-      // Never mixed up with a bug: the instance breaks the library's documented preconditions.
-      f.classification = "outside_domain";
-      f.explanation = f.event.expected;
-    }
+    classify_outside_domain(f);  // never mixed up with a bug
     c.findings.push_back(std::move(f));
   }
   c.seconds = elapsed();
@@ -891,6 +938,14 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
     for (const auto& [name, s] : c.stats)
       md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} | {} |\n", name, s.route, s.applied,
                         s.outside_reference, s.outside_library, s.declined, s.failures);
+    for (const auto& [name, s] : c.stats)
+      for (const auto& [call, n] : s.calls)
+        if (call != s.route)
+          md += fmt::format("\n`{}`: `{}` {} times{}.\n", name, call, n,
+                            call.find("collect_garbage") != std::string::npos
+                                ? " after the operator, the id maps carried through as property "
+                                  "values and compared after the step"
+                                : "");
     if (o.robustness) {
       md += "\nRobustness mode: instances outside the library's documented domain given to it "
             "anyway. *refused*: it threw and left its mesh as it was; *agreed*: it did what the "

@@ -14,9 +14,11 @@
 // the adapter keeps a map from those ids to its own handles.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,9 +69,12 @@ struct Applied {
   bool done = true;    ///< false: this instance is outside the library's domain
   std::string route;   ///< how it was done, e.g. "Euler::split_face" or "low-level"
   std::string reason;  ///< when !done: why (the reference skips the operator too)
+  /// A second library call made after the operator, in the same step (CGAL's
+  /// `collect_garbage()`, say): counted with the routes, not part of a finding's signature.
+  std::string then;
 
-  static Applied by(std::string r) { return Applied{true, std::move(r), {}}; }
-  static Applied outside(std::string why) { return Applied{false, {}, std::move(why)}; }
+  static Applied by(std::string r) { return Applied{true, std::move(r), {}, {}}; }
+  static Applied outside(std::string why) { return Applied{false, {}, std::move(why), {}}; }
 };
 
 /// A library's half-edge structure in a neutral form, indices dense (deleted elements of the
@@ -157,6 +162,31 @@ struct NativeOperator {
   std::string route;  ///< the library's function, e.g. "CGAL::Euler::split_edge"
 };
 
+/// A polygon soup as a library's face-by-face builder or file reader gets it (docs/builders.md):
+/// vertex i at positions[i], every face a list of vertex indices (which may be out of range or
+/// repeat, when the soup is meant to be broken).
+struct PolygonSoup {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::vector<long long>> faces;
+  std::string off_path;  ///< the same soup as an OFF file, for the readers
+};
+
+/// One way the library builds a mesh from a soup.
+struct SoupBuilder {
+  std::string name;         ///< e.g. "Surface_mesh::add_face", "OpenMesh::IO::read_mesh (OFF)"
+  bool reads_file = false;  ///< a file reader (reads PolygonSoup::off_path) or a face-by-face builder
+};
+
+/// What a builder made of a soup.
+struct SoupBuild {
+  /// A face-by-face builder: per face of the soup, in order, whether the library made it (it
+  /// adds the soup's vertices first, in order, so its vertex i is the soup's vertex i).
+  std::vector<bool> added;
+  bool read = true;  ///< a reader: whether it reported success
+  HalfEdgeView mesh;  ///< what the library holds afterwards (the id maps empty)
+  std::vector<LibraryVerdict> verdicts;
+};
+
 /// One mesh library under test.
 class Adapter {
  public:
@@ -227,6 +257,27 @@ class Adapter {
     (void)before;
     (void)after;
     return Applied::outside("not a native operator of this adapter");
+  }
+
+  // ---- the library's builders and readers (docs/builders.md) ---------------------------
+  [[nodiscard]] virtual std::vector<SoupBuilder> soup_builders() const { return {}; }
+  /// The builder's documented preconditions on `soup` ("" when they hold, else the rule it
+  /// breaks, quoted): the campaign gives it soups outside them too, where only a crash counts.
+  /// `strict_problem` is the strict reader's first problem with the soup (formats/manifold.hpp:
+  /// "non_manifold_edge", …), "" when it reads a 2-manifold with boundary.
+  [[nodiscard]] virtual std::string soup_precondition(const std::string& builder,
+                                                      const PolygonSoup& soup,
+                                                      const std::string& strict_problem) const {
+    (void)builder;
+    (void)soup;
+    (void)strict_problem;
+    return "";
+  }
+  /// Builds a fresh mesh from `soup` with `builder`; the adapter's own mesh is not touched.
+  /// May crash on a soup outside the preconditions: the engine calls it in a forked worker.
+  virtual SoupBuild build_soup(const std::string& builder, const PolygonSoup& soup) {
+    (void)soup;
+    throw std::invalid_argument("this adapter has no builder " + builder);
   }
 
   /// Makes the library hold `raw` (which may be corrupt) and runs its checkers. May crash or

@@ -53,6 +53,9 @@ struct NativeOperatorStats {
   std::uint64_t outside_agreed = 0;    ///< it did what the catalog does
   std::uint64_t outside_diverged = 0;  ///< it made another valid surface (the sequence ends)
   std::uint64_t outside_failed = 0;    ///< a crash, an abort, a hang or a broken structure
+  /// Per library call: how often it was made (the operator's function, and calls made after it
+  /// in the same step, Applied::then).
+  std::map<std::string, std::uint64_t> calls;
   /// The documented rule each was outside, element names blanked ("v#"), with its count.
   std::map<std::string, std::uint64_t> outside_reasons;
   void add(const NativeOperatorStats& o);
@@ -88,6 +91,13 @@ const std::vector<StartMesh>& native_start_meshes();
 /// its holes.
 Script start_mesh_script(const StartMesh& m);
 std::vector<Dart> start_mesh_holes(const StartMesh& m);
+
+/// A random polygon mesh with boundary: one of the start meshes, then up to `steps` composite
+/// instances drawn as the native campaign draws them (every catalog entry that keeps a polygon
+/// mesh), each kept only when its result is inside polygon_mesh_problem(). `start` receives
+/// the start mesh's name.
+std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, unsigned steps,
+                                                            std::string* start = nullptr);
 
 struct NativeRun {
   Script start;                    ///< the start mesh's program
@@ -132,6 +142,9 @@ void split_native_program(const OpsProgram& p, const std::string& file, Script& 
 /// Whether an event kind is one of robustness mode's, outside the documented domain
 /// (precondition_crash, outside_domain_corruption).
 bool outside_domain_kind(const std::string& kind);
+/// For a finding of such a kind: classification "outside_domain" (never a bug), the
+/// explanation the event's expectation (which names the documented rule broken).
+void classify_outside_domain(Finding& f);
 
 /// A native campaign on one adapter.
 struct NativeCampaign {
