@@ -17,6 +17,7 @@
 #include "topofuzz/composite/composite.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/fuzz/composite_checks.hpp"
+#include "topofuzz/fuzz/composite_properties.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
@@ -396,6 +397,19 @@ TEST(CompositeStatements, ErrorsNameTheLine) {
 RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleLinear,
               (std::uint64_t seed, std::uint8_t length, std::vector<std::uint16_t> picks)) {
   random_instances<LinearFaces>(seed, length, picks);
+}
+
+// Stateful: sequences of minimal operators and composites (every closed-surface entry of the
+// catalog, drawn among all its instances on the current mesh), every oracle and the composite's
+// postcondition after every command; a counterexample shrinks to .ops v2 statements.
+RC_GTEST_PROP(CompositeStateful, ImplicitPolicyAgainstTheModel, ()) {
+  properties::composite_stateful<ImplicitFaces>();
+}
+RC_GTEST_PROP(CompositeStateful, LinearPolicyAgainstTheModel, ()) {
+  properties::composite_stateful<LinearFaces>();
+}
+RC_GTEST_PROP(CompositeStateful, HybridThreshold4PolicyAgainstTheModel, ()) {
+  properties::composite_stateful<HybridFaces4>();
 }
 
 RC_GTEST_PROP(CompositeProperties, RandomInstancesKeepEveryOracleHybrid4,

@@ -63,6 +63,7 @@ struct CreateVertex : rc::state::Command<Model, Sut<P>> {
     assert_oracles(sut, after);
   }
   void show(std::ostream& os) const override { os << "V"; }
+  [[nodiscard]] Op op() const { return Op::create_vertex(); }
 };
 
 template <class P>
@@ -86,6 +87,7 @@ struct DeleteVertex : rc::state::Command<Model, Sut<P>> {
     assert_oracles(sut, after);
   }
   void show(std::ostream& os) const override { os << "X v" << v; }
+  [[nodiscard]] Op op() const { return Op::delete_vertex(VertexId{static_cast<Index>(v)}); }
 };
 
 template <class P>
@@ -129,6 +131,7 @@ struct InsertEdge : rc::state::Command<Model, Sut<P>> {
   void show(std::ostream& os) const override {
     os << "E " << to_string(to_corner(a)) << " " << to_string(to_corner(b));
   }
+  [[nodiscard]] Op op() const { return Op::insert_edge(to_corner(a), to_corner(b)); }
 };
 
 template <class P>
@@ -152,6 +155,7 @@ struct DeleteEdge : rc::state::Command<Model, Sut<P>> {
     assert_oracles(sut, after);
   }
   void show(std::ostream& os) const override { os << "D " << e; }
+  [[nodiscard]] Op op() const { return Op::delete_edge(EdgeId{static_cast<Index>(e)}); }
 };
 
 /// The stateful property: random command sequences from the empty mesh (inserts weighted
