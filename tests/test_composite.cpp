@@ -197,6 +197,40 @@ TEST(Composites, APipeBetweenTwoFacesOfACubeIsATorusOrAJoin) {
   EXPECT_EQ(to_string(counts_of(both.mesh().rotations())), "V=16 E=28 F=14 C=1 G=0");
 }
 
+// split_vertex is the inverse of collapse_edge: on every fixture without holes, for every pair
+// of darts into one vertex, the split followed by collapse_edge on the new edge (k+ leaves the
+// old vertex) gives back every face as a vertex cycle, and the split alone adds a vertex and an
+// edge and keeps F, C and the genus.
+TEST(Composites, SplitVertexThenCollapseIsTheIdentity) {
+  int pairs = 0;
+  for (const composite_checks::Fixture& fx : composite_checks::fixtures()) {
+    if (!fx.holes.empty()) continue;
+    LinearMesh base;
+    apply_script(base, fx.script);
+    const RotationSystem& rs = base.rotations();
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v) {
+      if (!rs.has_vertex(VertexId{v}) || rs.is_isolated(VertexId{v})) continue;
+      std::vector<Dart> in;
+      rs.for_each_dart_at(VertexId{v}, [&](Dart d) { in.push_back(d.rev()); });
+      for (Dart d1 : in)
+        for (Dart d2 : in) {
+          if (d1 == d2) continue;
+          LinearMesh m = base;
+          const EdgeId k{rs.edge_id_bound()};
+          apply_composite(m, CompositeOp{CompositeKind::split_vertex, {Operand::dart(d1), Operand::dart(d2)}});
+          EXPECT_EQ(m.rotations().vertex_count(), rs.vertex_count() + 1) << fx.name;
+          EXPECT_EQ(m.rotations().edge_count(), rs.edge_count() + 1) << fx.name;
+          EXPECT_EQ(m.rotations().origin(Dart::plus(k)), VertexId{v}) << fx.name;
+          apply_composite(m, CompositeOp{CompositeKind::collapse_edge, {Operand::dart(Dart::plus(k)), Operand{}}});
+          EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs))
+              << fx.name << ": split_vertex " << to_string(d1) << " " << to_string(d2);
+          ++pairs;
+        }
+    }
+  }
+  EXPECT_GT(pairs, 200);
+}
+
 TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
   using K = CompositeKind;
   struct Case {

@@ -268,6 +268,7 @@ class CgalAdapter final : public diff::Adapter {
             {CompositeKind::split_edge, "CGAL::Euler::split_edge"},
             {CompositeKind::collapse_edge, "CGAL::Euler::join_vertex"},
             {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
+            {CompositeKind::split_vertex, "CGAL::Euler::split_vertex"},
             {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
             {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
             {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"},
@@ -367,6 +368,10 @@ class CgalAdapter final : public diff::Adapter {
         return "";
       case CompositeKind::split_edge:  // no precondition documented; border edges are fine
         return "";
+      case CompositeKind::split_vertex:
+        // "\pre target(h1, g) == target(h2, g)", "\pre h1 != h2, that is no antennas": the
+        // reference's own; border halfedges are not excluded.
+        return "";
       case CompositeKind::make_hole: {
         bool border = false;
         rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
@@ -417,6 +422,10 @@ class CgalAdapter final : public diff::Adapter {
       case CompositeKind::flip_edge:
         CGAL::Euler::flip_edge(h(Dart::plus(op.args[0].as_edge())), m_);
         route = "CGAL::Euler::flip_edge";
+        break;
+      case CompositeKind::split_vertex:  // the halfedges after h1 up to h2 go to the new vertex
+        CGAL::Euler::split_vertex(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
+        route = "CGAL::Euler::split_vertex";
         break;
       case CompositeKind::add_center_vertex:
         CGAL::Euler::add_center_vertex(h(op.args[0].as_dart()), m_);

@@ -45,6 +45,11 @@ constexpr CompositeSpec kCatalog[] = {
      "§18.1 (EDGE COLLAPSE on a triangulated surface: the two triangles on the edge vanish)",
      "collapse_edge, then each triangle on the edge (a 2-gon now) merged into its neighbour",
      false},
+    {CompositeKind::split_vertex, "split_vertex", "d d",
+     "§18.1 (VERTEX SPLIT of progressive meshes, the inverse of EDGE COLLAPSE)",
+     "d1, d2 enter one vertex v: a new vertex w joined to v takes the edges of v after rev(d1) "
+     "up to rev(d2) in v's rotation; the faces of d1 and d2 gain w",
+     false},
     {CompositeKind::make_hole, "make_hole", "d",
      "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
      "the face of d becomes a hole: no operator, one flag", false},
@@ -207,6 +212,48 @@ std::vector<Dart> contracted_triangles(const RotationSystem& rs, const Composite
     out.push_back(side == d ? b : a);
   }
   return out;
+}
+
+/// split_vertex d1 d2: the darts at v = target(d1) = target(d2) from next(rev(d1)) up to
+/// rev(d2), in rotation order (CGAL's Euler::split_vertex moves the same ones).
+std::vector<Dart> split_vertex_moved(const RotationSystem& rs, const CompositeOp& op, Dart d1,
+                                     Dart d2) {
+  if (rs.target(d1) != rs.target(d2))
+    fail(op, "the two darts enter different vertices (" + to_string(rs.target(d1)) + " and " +
+                 to_string(rs.target(d2)) + ")");
+  if (d1 == d2) fail(op, "the two darts are one (CGAL: \"no antennas\")");
+  std::vector<Dart> moved;
+  const Dart o1 = d1.rev(), o2 = d2.rev();
+  for (Dart x = rs.next(o1);; x = rs.next(x)) {
+    if (x == o2 && TOPOFUZZ_MUTANT(58)) break;
+    moved.push_back(x);
+    if (x == o2) break;
+  }
+  return moved;
+}
+
+Script expand_split_vertex(const RotationSystem& rs, const CompositeOp& op, Dart d1, Dart d2) {
+  // w = V; k = E(after rev(d1) at v, w): k+ leaves v between rev(d1) and the first moved dart.
+  // Then each moved dart x (other end y) is inserted anew from w, after the last one there
+  // (k- first), at y in x's place, and x's edge deleted: w's rotation is k-, x1, …, xk.
+  const std::vector<Dart> moved = split_vertex_moved(rs, op, d1, d2);
+  Recorder r(rs);
+  const VertexId v = rs.target(d1);
+  const VertexId w = r.create_vertex();
+  const EdgeId k = r.insert_edge(Corner::after(d1.rev()), Corner::at_vertex(w));
+  std::map<Index, Dart> now;  // a loop at v whose first end moved: its second dart now
+  Dart anchor = Dart::minus(k);
+  for (Dart x0 : moved) {
+    const auto m = now.find(x0.value);
+    const Dart x = m == now.end() ? x0 : m->second;
+    const Dart back = x.rev();
+    const Corner at_y = Corner::after(r.rs().prev(back));
+    const EdgeId n = r.insert_edge(Corner::after(anchor), at_y);
+    if (r.rs().origin(back) == v) now[back.value] = Dart::minus(n);
+    r.delete_edge(x.edge());
+    if (!TOPOFUZZ_MUTANT(57)) anchor = Dart::plus(n);
+  }
+  return r.take();
 }
 
 Script expand_contract_edge(const RotationSystem& rs, const CompositeOp& op, Dart d,
@@ -444,6 +491,7 @@ Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFla
     case CompositeKind::triangulate_face: return expand_triangulate_face(rs, a.as_dart());
     case CompositeKind::create_pipe: return expand_create_pipe(rs, op, a.as_dart(), b.as_dart());
     case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart(), holes);
+    case CompositeKind::split_vertex: return expand_split_vertex(rs, op, a.as_dart(), b.as_dart());
     case CompositeKind::make_hole:
       if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
       return {};
@@ -820,6 +868,57 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
         --p.df;
         --p.new_edges;
       }
+      break;
+    }
+    case CompositeKind::split_vertex: {
+      // Every face through v = target(d1) keeps v at each of its corners there, but: the
+      // corner after rev(d1) becomes v then w (the face goes from v to w along the new edge),
+      // the corner after rev(d2) becomes w then v, and a corner between two moved darts is w.
+      // (the moved darts walked here again, not taken from the program's helper, so that the
+      // prediction stays independent of the program)
+      const Dart o1 = a.as_dart().rev(), o2 = b.as_dart().rev();
+      std::vector<Dart> moved;
+      for (Dart y = rs.next(o1);; y = rs.next(y)) {
+        moved.push_back(y);
+        if (y == o2) break;
+      }
+      const VertexId v = rs.origin(o1);
+      p.dv = 1;
+      p.de = 1;
+      p.new_vertices = 1;
+      p.new_edges = 1;
+      for (Dart y : moved)
+        if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) == p.removed_edges.end()) {
+          p.removed_edges.push_back(y.edge());
+          ++p.new_edges;
+        }
+      std::vector<Index> faces_seen;
+      rs.for_each_dart_at(v, [&](Dart y) {
+        const Index key = face_key(rs, y);
+        if (std::find(faces_seen.begin(), faces_seen.end(), key) != faces_seen.end()) return;
+        faces_seen.push_back(key);
+        p.replaced_faces.push_back(y);
+        std::vector<Index> cycle;
+        rs.for_each_dart_of_face(y, [&](Dart z) {
+          if (rs.origin(z) != v) {
+            cycle.push_back(rs.origin(z).value);
+            return;
+          }
+          const Dart before = rs.prev(z);  // the corner (before, z) at v
+          if (before == o1) {
+            cycle.push_back(v.value);
+            cycle.push_back(x);
+          } else if (before == o2) {
+            if (!TOPOFUZZ_MUTANT(59)) cycle.push_back(x);
+            cycle.push_back(v.value);
+          } else {
+            const bool goes = std::find(moved.begin(), moved.end(), z) != moved.end();
+            cycle.push_back(goes ? x : v.value);
+          }
+        });
+        p.made_faces.push_back(vertex_cycle(cycle));
+        p.made_faces.back().hole = hole(y);
+      });
       break;
     }
     case CompositeKind::make_hole:

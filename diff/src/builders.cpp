@@ -190,7 +190,9 @@ SoupCase soup_case(std::uint64_t seed, std::uint64_t index) {
   SoupCase c;
   const unsigned steps = static_cast<unsigned>(below(rng, 9));
   std::string start;
-  const auto [rs, holes] = random_polygon_surface(rng(), steps, &start);
+  const std::pair<RotationSystem, HoleFlags> surface = random_polygon_surface(rng(), steps, &start);
+  const RotationSystem& rs = surface.first;  // (clang 14 cannot capture structured bindings)
+  const HoleFlags& holes = surface.second;
   c.mesh = fmt::format("{} + {} steps", start, steps);
   // Vertices numbered at random, each at a distinct position.
   std::vector<Index> live;

@@ -34,6 +34,7 @@ enum class CompositeKind : std::uint8_t {
   triangulate_face,      ///< d: a fan of chords from origin(d) across d's face
   create_pipe,           ///< d1 d2: a tube of quadrilaterals between two faces of one degree
   contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
+  split_vertex,          ///< d1 d2: darts into one vertex; a new vertex takes the darts after d1 up to d2
   // ---- holes (borders): faces flagged as holes, kernel/holes.hpp ----
   make_hole,                      ///< d: the face of d becomes a hole
   fill_hole,                      ///< d: the hole of d becomes a face
@@ -42,7 +43,7 @@ enum class CompositeKind : std::uint8_t {
   add_vertex_and_face_to_border,  ///< d1 d2: a vertex in a hole joined to two corners
 };
 
-inline constexpr std::size_t kCompositeKinds = 15;
+inline constexpr std::size_t kCompositeKinds = 16;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.

@@ -73,6 +73,9 @@ inline constexpr Mutant kMutants[] = {
     {54, "border_face_predicts_a_short_face", "add_face_to_border prediction: the new face misses target(d2)"},
     {55, "hole_marks_dropped", "expand: the marks that give each face the composite's hole flag are left out"},
     {56, "contract_edge_contracts_a_hole", "contract_edge: a hole of three sides on the edge is merged away like a triangle"},
+    {57, "split_vertex_anchor_stays", "split_vertex: every moved edge is placed after the new edge at the new vertex (their order reversed)"},
+    {58, "split_vertex_keeps_d2", "split_vertex: the program stops before rev(d2), which stays at v"},
+    {59, "split_vertex_predicts_d2_face_unchanged", "split_vertex prediction: the face of d2 does not gain the new vertex"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.
