@@ -269,6 +269,19 @@ std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveEl
     op.args[1] = Operand::dart(d2);
     return op;
   }
+  if (kind == CompositeKind::split_vertex) {
+    // two darts into one vertex: d1, then d2 among the other darts into target(d1)
+    if (darts.empty()) return std::nullopt;
+    const Dart d1 = darts[pick(rng, darts.size())];
+    std::vector<Dart> into;
+    rs.for_each_dart_at(rs.target(d1), [&](Dart x) {
+      if (x.rev() != d1) into.push_back(x.rev());
+    });
+    if (into.empty()) return std::nullopt;
+    op.args[0] = Operand::dart(d1);
+    op.args[1] = Operand::dart(into[pick(rng, into.size())]);
+    return op;
+  }
   if (kind == CompositeKind::split_face) {
     if (darts.empty()) return std::nullopt;
     // The corner after x lies on the face of rev(x): two corners on the face of f.
@@ -926,13 +939,17 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
                      "the library's documented domain, given to the library anyway"
                    : "");
   for (const NativeCampaign& c : runs) {
-    std::uint64_t applied = 0;
-    for (const auto& [name, s] : c.stats) applied += s.applied;
+    std::uint64_t applied = 0, outside = 0;
+    for (const auto& [name, s] : c.stats) {
+      applied += s.applied;
+      outside += s.outside_applied;
+    }
     md += fmt::format(
-        "\n## {} ({})\n\n{} sequences in {:.1f} s: {} native operators applied ({:.0f} a "
-        "second), {} findings.\n\n",
+        "\n## {} ({})\n\n{} sequences in {:.1f} s: {} native operators applied inside the "
+        "documented domain{} ({:.0f} a second), {} findings.\n\n",
         c.adapter, c.version, c.sequences, c.seconds, applied,
-        c.seconds > 0 ? applied / c.seconds : 0.0, c.findings.size());
+        o.robustness ? fmt::format(" and {} outside it", outside) : std::string(),
+        c.seconds > 0 ? (applied + outside) / c.seconds : 0.0, c.findings.size());
     md += "| operator | library function | applied | outside the catalog's preconditions | "
           "outside the library's documented domain | declined | failed |\n|---|---|---|---|---|---|---|\n";
     for (const auto& [name, s] : c.stats)
@@ -965,11 +982,11 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
         md += fmt::format("- `{}` ({}×): {}\n", name, n, why);
       }
     // Inside the documented domain first; those outside it apart, as a lower kind.
-    for (const bool outside : {false, true}) {
+    for (const bool apart : {false, true}) {
       bool heading = false;
       for (const Finding& f : c.findings) {
-        if (outside_domain_kind(f.event.kind) != outside) continue;
-        if (outside && !heading)
+        if (outside_domain_kind(f.event.kind) != apart) continue;
+        if (apart && !heading)
           md += "\n### Outside the documented domain (a lower kind: the instance breaks the "
                 "library's documented preconditions)\n";
         heading = true;
