@@ -148,4 +148,21 @@ for name in names:
     r = run("replay", os.path.join(examples, name))
     check(f"worked example {name}", r.returncode == 0, r.stderr)
 
+# builders --replay: a soup file judged by one builder against the strict reader
+if "builders" in run("--help").stdout:
+    badoff = write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n3 0 1 2\n")
+    r = run("builders", "--replay", badoff)
+    check("builders --replay bad OFF exits 2 naming FILE:LINE",
+          r.returncode == 2 and f"{badoff}:5: " in r.stderr, r.stderr)
+    r = run("builders", "--against", "openmesh", "--builder", "PolyConnectivity::add_face",
+            "--replay", cube)
+    check("builders --replay of a valid soup exits 0", r.returncode == 0 and "built whole" in r.stdout,
+          r.stdout + r.stderr)
+    r = run("builders", "--against", "openmesh", "--builder", "PolyConnectivity::add_face",
+            "--replay", bowtie)
+    check("builders --replay of a pinched vertex the builder accepts exits 1",
+          r.returncode == 1 and "accepts_invalid" in r.stdout, r.stdout + r.stderr)
+    r = run("builders", "--against", "openmesh", "--builder", "no such builder", "--replay", cube)
+    check("builders --replay with an unknown builder exits 2", r.returncode == 2, r.stderr)
+
 finish("cli_contract")
