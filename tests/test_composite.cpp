@@ -197,16 +197,24 @@ TEST(Composites, APipeBetweenTwoFacesOfACubeIsATorusOrAJoin) {
   EXPECT_EQ(to_string(counts_of(both.mesh().rotations())), "V=16 E=28 F=14 C=1 G=0");
 }
 
+/// Calls fn(fixture name, mesh) for every fixture without holes.
+template <class Fn>
+void for_each_closed_fixture(Fn fn) {
+  for (const composite_checks::Fixture& fx : composite_checks::fixtures()) {
+    if (!fx.holes.empty()) continue;
+    LinearMesh base;
+    apply_script(base, fx.script);
+    fn(fx.name, base);
+  }
+}
+
 // split_vertex is the inverse of collapse_edge: on every fixture without holes, for every pair
 // of darts into one vertex, the split followed by collapse_edge on the new edge (k+ leaves the
 // old vertex) gives back every face as a vertex cycle, and the split alone adds a vertex and an
 // edge and keeps F, C and the genus.
 TEST(Composites, SplitVertexThenCollapseIsTheIdentity) {
   int pairs = 0;
-  for (const composite_checks::Fixture& fx : composite_checks::fixtures()) {
-    if (!fx.holes.empty()) continue;
-    LinearMesh base;
-    apply_script(base, fx.script);
+  for_each_closed_fixture([&](const std::string& name, const LinearMesh& base) {
     const RotationSystem& rs = base.rotations();
     for (Index v = 0; v < rs.vertex_id_bound(); ++v) {
       if (!rs.has_vertex(VertexId{v}) || rs.is_isolated(VertexId{v})) continue;
@@ -218,17 +226,108 @@ TEST(Composites, SplitVertexThenCollapseIsTheIdentity) {
           LinearMesh m = base;
           const EdgeId k{rs.edge_id_bound()};
           apply_composite(m, CompositeOp{CompositeKind::split_vertex, {Operand::dart(d1), Operand::dart(d2)}});
-          EXPECT_EQ(m.rotations().vertex_count(), rs.vertex_count() + 1) << fx.name;
-          EXPECT_EQ(m.rotations().edge_count(), rs.edge_count() + 1) << fx.name;
-          EXPECT_EQ(m.rotations().origin(Dart::plus(k)), VertexId{v}) << fx.name;
+          EXPECT_EQ(m.rotations().vertex_count(), rs.vertex_count() + 1) << name;
+          EXPECT_EQ(m.rotations().edge_count(), rs.edge_count() + 1) << name;
+          EXPECT_EQ(m.rotations().origin(Dart::plus(k)), VertexId{v}) << name;
           apply_composite(m, CompositeOp{CompositeKind::collapse_edge, {Operand::dart(Dart::plus(k)), Operand{}}});
           EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs))
-              << fx.name << ": split_vertex " << to_string(d1) << " " << to_string(d2);
+              << name << ": split_vertex " << to_string(d1) << " " << to_string(d2);
           ++pairs;
         }
     }
-  }
+  });
   EXPECT_GT(pairs, 200);
+}
+
+/// The darts of `rs` one per face, and the vertices of each face (sorted).
+std::vector<std::pair<Dart, std::vector<Index>>> faces_with_vertices(const RotationSystem& rs) {
+  std::vector<std::pair<Dart, std::vector<Index>>> out;
+  std::vector<char> seen(rs.dart_id_bound(), 0);
+  for (Index d = 0; d < rs.dart_id_bound(); ++d) {
+    if (!rs.has_dart(Dart{d}) || seen[d]) continue;
+    std::vector<Index> v;
+    rs.for_each_dart_of_face(Dart{d}, [&](Dart x) {
+      seen[x.value] = 1;
+      v.push_back(rs.origin(x).value);
+    });
+    std::sort(v.begin(), v.end());
+    out.emplace_back(Dart{d}, std::move(v));
+  }
+  return out;
+}
+
+// cut undoes create_pipe: on every fixture without holes, for every pair of faces of one
+// degree, the pipe followed by cut on its first rung (edge k, the first new one) gives back
+// every face as a vertex cycle, and the counts; the pipe's handle (or join) is gone again.
+TEST(Composites, CreatePipeThenCutIsTheIdentity) {
+  int pairs = 0;
+  for_each_closed_fixture([&](const std::string& name, const LinearMesh& base) {
+    const RotationSystem& rs = base.rotations();
+    const auto faces = faces_with_vertices(rs);
+    for (const auto& [d1, v1] : faces)
+      for (const auto& [d2, v2] : faces) {
+        if (d1 == d2 || v1.size() != v2.size()) continue;
+        LinearMesh m = base;
+        const EdgeId k{rs.edge_id_bound()};
+        apply_composite(m, op2(CompositeKind::create_pipe, Operand::dart(d1), Operand::dart(d2)));
+        apply_composite(m, op1(CompositeKind::cut, Operand::dart(Dart::plus(k))));
+        EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs))
+            << name << ": create_pipe " << to_string(d1) << " " << to_string(d2) << ", cut "
+            << to_string(Dart::plus(k));
+        EXPECT_EQ(counts_of(m.rotations()), counts_of(rs)) << name;
+        ++pairs;
+      }
+  });
+  EXPECT_GT(pairs, 100);
+}
+
+TEST(Composites, LoopsFacesAndCutsKnownAnswers) {
+  using K = CompositeKind;
+  const std::string cube = known("cube");
+  const RotationSystem rs = from_ops(cube);
+  const auto faces = faces_with_vertices(rs);
+  // two opposite faces of the cube (no vertex in common) glued: a torus of four quadrilaterals
+  Dart a, b;
+  for (const auto& [x, vx] : faces)
+    for (const auto& [y, vy] : faces) {
+      std::vector<Index> both;
+      std::set_intersection(vx.begin(), vx.end(), vy.begin(), vy.end(), std::back_inserter(both));
+      if (x != y && both.empty() && !a.valid()) a = x, b = y;
+    }
+  ASSERT_TRUE(a.valid());
+  EXPECT_EQ(to_string(counts_after(cube, op2(K::join_loop, Operand::dart(a), Operand::dart(b)))),
+            "V=4 E=8 F=4 C=1 G=1");
+  // a belt of the cube (a, a side face, the face opposite a, the opposite side face) cut
+  // through its four rungs: the two faces off the belt are left, each sealed by a new face:
+  // two spheres of two quadrilaterals
+  const Dart belt = rs.phi(a);  // its reverse lies on a side face, its edge is a rung
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::cut, Operand::dart(belt.rev())))),
+            "V=8 E=8 F=4 C=2 G=0");
+  // a face of the cube contracted to a point: a square pyramid
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::contract_face, Operand::dart(a)))),
+            "V=5 E=8 F=5 C=1 G=0");
+  // a 1-gon contracted: its loop goes; a 2-gon sphere contracted: a point-sphere
+  EXPECT_EQ(to_string(counts_after("V\nE v0 v0\n", op1(K::contract_face, Operand::dart(P(0))))),
+            "V=1 E=0 F=1 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after("V\nV\nE v0 v1\nE 0+ 0-\n",
+                                   op1(K::contract_face, Operand::dart(P(0))))),
+            "V=1 E=0 F=1 C=1 G=0");
+  // the torus from one square: its quadrilateral is a ring of one (the rung on both sides):
+  // the cut leaves two 1-gons on a sphere
+  EXPECT_EQ(to_string(counts_after("V\nE v0 v0\nE 0+ 0-\n", op1(K::cut, Operand::dart(P(0))))),
+            "V=1 E=1 F=2 C=1 G=0");
+  // two cubes glued along a face each: one component, no handle
+  const Script again = parse_ops("topofuzz-ops 1\n" + cube, "t").script();
+  CheckedMesh<BalancedFaces> both;
+  for (const Op& op : again) apply_op(both, op);
+  for (Op op : again) {  // the second cube, its ids shifted
+    if (op.kind == OpKind::insert_edge)
+      for (Corner* c : {&op.c1, &op.c2})
+        *c = c->is_vertex() ? at(c->vertex().value + 8) : after(Dart{c->dart().value + 24});
+    apply_op(both, op);
+  }
+  apply_composite(both, op2(K::join_loop, Operand::dart(P(0)), Operand::dart(P(12))));
+  EXPECT_EQ(to_string(counts_of(both.mesh().rotations())), "V=12 E=20 F=10 C=1 G=0");
 }
 
 TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
@@ -257,6 +356,14 @@ TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
        "one face"},
       {"V\nV\n", op2(K::split_face, Operand::corner(at(0)), Operand::corner(at(1))),
        "different faces"},
+      {"V\nV\nE v0 v1\nE 0+ 0-\nE 0+ 0+\n",
+       op2(K::join_loop, Operand::dart(P(0)), Operand::dart(M(0))), "degrees"},
+      {"V\nV\nE v0 v1\nE 0+ 0-\n", op2(K::join_loop, Operand::dart(P(0)), Operand::dart(M(0))),
+       "twice"},
+      {"V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\n", op1(K::cut, Operand::dart(P(0))),
+       "no quadrilateral"},
+      {"V\nV\nE v0 v1\n", op1(K::contract_face, Operand::dart(P(0))), "both sides"},
+      {"V\nE v0 v0\nE 0+ 0-\n", op1(K::contract_face, Operand::dart(P(0))), "both sides"},
   };
   for (const Case& c : cases) {
     const RotationSystem rs = from_ops(c.body);

@@ -269,6 +269,7 @@ class CgalAdapter final : public diff::Adapter {
             {CompositeKind::collapse_edge, "CGAL::Euler::join_vertex"},
             {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
             {CompositeKind::split_vertex, "CGAL::Euler::split_vertex"},
+            {CompositeKind::join_loop, "CGAL::Euler::join_loop"},
             {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
             {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
             {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"},
@@ -372,6 +373,18 @@ class CgalAdapter final : public diff::Adapter {
         // "\pre target(h1, g) == target(h2, g)", "\pre h1 != h2, that is no antennas": the
         // reference's own; border halfedges are not excluded.
         return "";
+      case CompositeKind::join_loop:
+        // "\pre The faces incident to h and g are different and have equal number of edges."
+        // (and CGAL_precondition(is_border(h1,g) || face(h1, g) != face(h2, g))): the
+        // reference's own, which also asks the two loops to share no vertex. A border beside
+        // h2's loop is allowed by the documentation but crashes: finding
+        // cgal-native-crash-26bfac80, avoided with workarounds
+        if (workarounds_) {
+          bool border = false;
+          rs.for_each_dart_of_face(op.args[1].as_dart(), [&](Dart x) { border = border || before.hole(x.rev()); });
+          if (border) return "join_loop with a border beside h2's loop: a known CGAL bug, avoided (workarounds)";
+        }
+        return "";
       case CompositeKind::make_hole: {
         bool border = false;
         rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
@@ -426,6 +439,10 @@ class CgalAdapter final : public diff::Adapter {
       case CompositeKind::split_vertex:  // the halfedges after h1 up to h2 go to the new vertex
         CGAL::Euler::split_vertex(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
         route = "CGAL::Euler::split_vertex";
+        break;
+      case CompositeKind::join_loop:  // "The vertices in the cycle of h2 get removed."
+        CGAL::Euler::join_loop(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
+        route = "CGAL::Euler::join_loop";
         break;
       case CompositeKind::add_center_vertex:
         CGAL::Euler::add_center_vertex(h(op.args[0].as_dart()), m_);

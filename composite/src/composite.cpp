@@ -50,6 +50,19 @@ constexpr CompositeSpec kCatalog[] = {
      "d1, d2 enter one vertex v: a new vertex w joined to v takes the edges of v after rev(d1) "
      "up to rev(d2) in v's rotation; the faces of d1 and d2 gain w",
      false},
+    {CompositeKind::join_loop, "join_loop", "d d",
+     "§7 (CREATEPIPE where \"vertices on pipe ends are simply merged\"; CGAL::Euler::join_loop)",
+     "the faces of d1 and d2 (one degree) glued edge to edge, d1's edge to d2's reversed: both "
+     "faces go, d2's edges and vertices merge into d1's",
+     false},
+    {CompositeKind::cut, "cut", "d", "§7.1, Fig. 7.1 (CUT as a sequence of DELETEEDGE)",
+     "the ring of quadrilaterals through the edge of d loses its rungs: the pipe is cut off and "
+     "its two ends sealed by two faces",
+     false},
+    {CompositeKind::contract_face, "contract_face", "d",
+     "§18.1 (EDGE COLLAPSE repeated round a face; Combinatorial_map's contract_cell<2>)",
+     "the face of d and its edges shrink to origin(d): its other vertices merge into it",
+     false},
     {CompositeKind::make_hole, "make_hole", "d",
      "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
      "the face of d becomes a hole: no operator, one flag", false},
@@ -123,6 +136,20 @@ class Recorder {
   void delete_vertex(VertexId v) {
     script_.push_back(Op::delete_vertex(v));
     mesh_.delete_vertex(v);
+  }
+  /// Applies `program` (written against the current state) and records it; returns the
+  /// edges it inserted, in order.
+  std::vector<EdgeId> replay(const Script& program) {
+    std::vector<EdgeId> inserted;
+    for (const Op& o : program) {
+      switch (o.kind) {
+        case OpKind::insert_edge: inserted.push_back(insert_edge(o.c1, o.c2)); break;
+        case OpKind::delete_edge: delete_edge(o.edge); break;
+        case OpKind::delete_vertex: delete_vertex(o.vertex); break;
+        case OpKind::create_vertex: create_vertex(); break;
+      }
+    }
+    return inserted;
   }
   Script take() { return std::move(script_); }
 
@@ -259,16 +286,8 @@ Script expand_split_vertex(const RotationSystem& rs, const CompositeOp& op, Dart
 Script expand_contract_edge(const RotationSystem& rs, const CompositeOp& op, Dart d,
                             const HoleFlags& holes) {
   const std::vector<Dart> keep = contracted_triangles(rs, op, d, holes);
-  Script program = expand_collapse_edge(rs, op, d);
   Recorder r(rs);
-  for (const Op& o : program) {
-    switch (o.kind) {
-      case OpKind::insert_edge: r.insert_edge(o.c1, o.c2); break;
-      case OpKind::delete_edge: r.delete_edge(o.edge); break;
-      case OpKind::delete_vertex: r.delete_vertex(o.vertex); break;
-      case OpKind::create_vertex: r.create_vertex(); break;
-    }
-  }
+  r.replay(expand_collapse_edge(rs, op, d));
   // Each triangle is now a 2-gon (w, phi(w)): its new edge goes, w's edge stays.
   for (Dart w : keep) r.delete_edge(r.rs().phi(w).edge());
   return r.take();
@@ -354,6 +373,110 @@ Script expand_create_pipe(const RotationSystem& rs, const CompositeOp& op, Dart 
   return r.take();
 }
 
+/// join_loop d1 d2: the faces of d1 and d2, distinct, of one degree n, each through n distinct
+/// vertices, sharing none. Returns (a, b): a_i = the darts of d1's face from d1, b the darts of
+/// d2's face from phi(d2), so that origin(a_i) is glued to origin(b_{-i}) (d1 runs against d2).
+std::pair<std::vector<Dart>, std::vector<Dart>> loops_to_join(const RotationSystem& rs,
+                                                              const CompositeOp& op, Dart d1,
+                                                              Dart d2) {
+  if (face_key(rs, d1) == face_key(rs, d2)) fail(op, "both darts are on one face");
+  std::vector<Dart> a = face_darts(rs, d1), b = face_darts(rs, rs.phi(d2));
+  if (a.size() != b.size())
+    fail(op, "the faces have degrees " + std::to_string(a.size()) + " and " +
+                 std::to_string(b.size()) + " (CGAL: \"have equal number of edges\")");
+  std::vector<Index> seen;
+  for (const std::vector<Dart>* f : {&a, &b})
+    for (Dart x : *f) seen.push_back(rs.origin(x).value);
+  std::sort(seen.begin(), seen.end());
+  if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
+    fail(op, "a vertex is twice on the two faces (each face must pass n distinct vertices, "
+             "the two none in common)");
+  return {std::move(a), std::move(b)};
+}
+
+Script expand_join_loop(const RotationSystem& rs, const CompositeOp& op, Dart d1, Dart d2) {
+  // CREATEPIPE between the faces (rung i from origin(a_i) to origin(b_{-i})), each rung then
+  // collapsed onto its end on d1's face, and each 2-gon (a_i, b') this leaves merged away by
+  // deleting b': a_i takes the face beyond b'.
+  const auto [a, b] = loops_to_join(rs, op, d1, d2);
+  const std::size_t n = a.size();
+  Recorder r(rs);
+  const CompositeOp pipe{CompositeKind::create_pipe, {Operand::dart(a[0]), Operand::dart(b[0])}};
+  // rung i (inserted i-th) leaves origin(a_i); collapsing one moves only the darts at its end
+  // on d2's face, so the later rungs keep their ids
+  const std::vector<EdgeId> rungs = r.replay(expand_create_pipe(rs, pipe, a[0], b[0]));
+  for (std::size_t i = 0; i < (TOPOFUZZ_MUTANT(60) ? n - 1 : n); ++i)
+    r.replay(expand_collapse_edge(r.rs(), op, Dart::plus(rungs[i])));
+  for (std::size_t i = 0; i < n; ++i) r.delete_edge(r.rs().phi(a[i]).edge());
+  return r.take();
+}
+
+/// cut d: the ring of quadrilaterals through d's edge: x_0 = d, x_{i+1} = rev(phi^2(x_i)) until
+/// it comes back to d. Each face on it a quadrilateral that is no hole, none twice.
+std::vector<Dart> cut_ring(const RotationSystem& rs, const HoleFlags& holes, const CompositeOp& op,
+                           Dart d) {
+  std::vector<Dart> ring;
+  std::vector<Index> faces;
+  Dart x = d;
+  do {
+    if (face_darts(rs, x).size() != 4)
+      fail(op, "the face of " + to_string(x) + " on the ring is no quadrilateral");
+    if (holes.is_hole(x)) fail(op, "the face of " + to_string(x) + " on the ring is a hole");
+    const Index key = face_key(rs, x);
+    if (std::find(faces.begin(), faces.end(), key) != faces.end())
+      fail(op, "the ring passes the face of " + to_string(x) + " twice");
+    faces.push_back(key);
+    ring.push_back(x);
+    x = rs.phi(rs.phi(x)).rev();
+  } while (x != d);
+  return ring;
+}
+
+Script expand_cut(const RotationSystem& rs, const HoleFlags& holes, const CompositeOp& op, Dart d) {
+  const std::vector<Dart> ring = cut_ring(rs, holes, op, d);
+  Recorder r(rs);
+  // every rung deleted: the first k-1 merge the quadrilaterals into one face, the last (the
+  // same face on both sides) splits it into the two ends
+  for (std::size_t i = TOPOFUZZ_MUTANT(61) ? 1 : 0; i < ring.size(); ++i)
+    r.delete_edge(ring[i].edge());
+  return r.take();
+}
+
+/// contract_face d: the face's vertices distinct, and no edge of it with the face on both sides.
+std::vector<Dart> face_to_contract(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+  const std::vector<Dart> f = face_darts(rs, d);
+  const Index key = face_key(rs, d);
+  std::vector<Index> seen;
+  for (Dart x : f) {
+    if (face_key(rs, x.rev()) == key)
+      fail(op, "edge " + std::to_string(x.edge().value) + " has the face on both sides");
+    seen.push_back(rs.origin(x).value);
+  }
+  std::sort(seen.begin(), seen.end());
+  if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
+    fail(op, "the face passes a vertex twice");
+  return f;
+}
+
+Script expand_contract_face(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+  // With last = the dart of the face into s = origin(d): collapse phi(last) (s stays) until
+  // the face is a 2-gon (phi(last), last), then delete last's edge (the face merges into the
+  // one beyond) and collapse the edge left. A 1-gon: its loop deleted.
+  const std::vector<Dart> f = face_to_contract(rs, op, d);
+  Recorder r(rs);
+  if (f.size() == 1) {
+    r.delete_edge(d.edge());
+    return r.take();
+  }
+  const Dart last = f.back();
+  while (face_darts(r.rs(), last).size() > 2)
+    r.replay(expand_collapse_edge(r.rs(), op, r.rs().phi(last)));
+  const Dart x = r.rs().phi(last);
+  r.delete_edge(last.edge());
+  if (!TOPOFUZZ_MUTANT(62)) r.replay(expand_collapse_edge(r.rs(), op, x));
+  return r.take();
+}
+
 /// The faces of d1 and d2 are one hole, and d1 != d2 (add_face_to_border and
 /// add_vertex_and_face_to_border).
 void require_one_hole(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes,
@@ -428,6 +551,44 @@ std::vector<Index> origins(const RotationSystem& rs, const std::vector<Dart>& da
 
 Index component_of(const std::vector<Index>& labels, VertexId v) { return labels[v.value]; }
 
+/// Whether u and w are joined by a path of `rs` that uses no edge flagged in `gone` (per
+/// edge id).
+bool connected_without(const RotationSystem& rs, const std::vector<char>& gone, VertexId u,
+                       VertexId w) {
+  std::vector<char> seen(rs.vertex_id_bound(), 0);
+  std::vector<VertexId> todo{u};
+  seen[u.value] = 1;
+  while (!todo.empty()) {
+    const VertexId v = todo.back();
+    todo.pop_back();
+    if (v == w) return true;
+    if (rs.is_isolated(v)) continue;
+    rs.for_each_dart_at(v, [&](Dart x) {
+      const VertexId y = rs.target(x);
+      if (gone[x.edge().value] || seen[y.value]) return;
+      seen[y.value] = 1;
+      todo.push_back(y);
+    });
+  }
+  return false;
+}
+
+/// Every edge at the vertices `vs` (each once), and how many of them are not in `skip`: the
+/// edges collapse_edge inserts anew when it moves the darts at those vertices.
+std::size_t edges_at(const RotationSystem& rs, const std::vector<VertexId>& vs,
+                     const std::vector<EdgeId>& skip, std::vector<EdgeId>& out) {
+  std::size_t fresh = 0;
+  for (VertexId v : vs) {
+    if (rs.is_isolated(v)) continue;
+    rs.for_each_dart_at(v, [&](Dart x) {
+      if (std::find(out.begin(), out.end(), x.edge()) != out.end()) return;
+      out.push_back(x.edge());
+      if (std::find(skip.begin(), skip.end(), x.edge()) == skip.end()) ++fresh;
+    });
+  }
+  return fresh;
+}
+
 }  // namespace
 
 OperandKind CompositeSpec::operand(std::size_t i) const {
@@ -492,6 +653,9 @@ Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFla
     case CompositeKind::create_pipe: return expand_create_pipe(rs, op, a.as_dart(), b.as_dart());
     case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart(), holes);
     case CompositeKind::split_vertex: return expand_split_vertex(rs, op, a.as_dart(), b.as_dart());
+    case CompositeKind::join_loop: return expand_join_loop(rs, op, a.as_dart(), b.as_dart());
+    case CompositeKind::cut: return expand_cut(rs, holes, op, a.as_dart());
+    case CompositeKind::contract_face: return expand_contract_face(rs, op, a.as_dart());
     case CompositeKind::make_hole:
       if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
       return {};
@@ -577,10 +741,14 @@ std::vector<VertexCycle> predicted_faces(const RotationSystem& before, const Hol
     drop(c);
   }
   for (VertexId v : p.replaced_point_spheres) drop(VertexCycle{{v.value}, true, false});
-  if (p.renamed_from.valid())
+  if (!p.renamed.empty())
     for (VertexCycle& c : expected) {
       for (Index& v : c.vertices)
-        if (v == p.renamed_from.value) v = p.renamed_to.value;
+        for (const auto& [from, to] : p.renamed)
+          if (v == from.value) {
+            v = to.value;
+            break;
+          }
       const bool hole = c.hole;
       c = vertex_cycle(std::move(c.vertices), c.point_sphere);
       c.hole = hole;
@@ -721,10 +889,7 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
           p.removed_edges.push_back(y.edge());
           ++p.new_edges;
         }
-      if (!TOPOFUZZ_MUTANT(44)) {
-        p.renamed_from = t;
-        p.renamed_to = s;
-      }
+      if (!TOPOFUZZ_MUTANT(44)) p.renamed = {{t, s}};
       // the faces through d and rev(d) lose that dart (t read as s everywhere)
       const bool one_face = face_key(rs, d) == face_key(rs, d.rev());
       for (Dart start : one_face ? std::vector<Dart>{d} : std::vector<Dart>{d, d.rev()}) {
@@ -919,6 +1084,105 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
         p.made_faces.push_back(vertex_cycle(cycle));
         p.made_faces.back().hole = hole(y);
       });
+      break;
+    }
+    case CompositeKind::join_loop: {
+      // origin(a_i) is glued to origin(b_{-i}), a from d1 and b from phi(d2): both faces go,
+      // b's vertices are read as a's, b's edges go, and every other edge at a vertex of b is
+      // made anew (the collapses move it); the faces beyond b now run along a's edges, with the
+      // same vertex cycles once renamed.
+      const std::vector<Dart> fa = face_darts(rs, a.as_dart()),
+                              fb = face_darts(rs, rs.phi(b.as_dart()));
+      const std::size_t n = fa.size();
+      p.dv = -static_cast<long>(n);
+      p.de = -static_cast<long>(n);
+      p.df = -2;
+      const std::vector<Index> labels = component_labels(rs);
+      if (component_of(labels, rs.origin(fa[0])) == component_of(labels, rs.origin(fb[0])))
+        p.dg = TOPOFUZZ_MUTANT(63) ? 0 : 1;
+      else
+        p.dc = -1;
+      p.replaced_faces = {fa[0], fb[0]};
+      std::vector<EdgeId> b_edges;
+      for (std::size_t i = 0; i < n; ++i) {
+        const VertexId from = rs.origin(fb[(n - i) % n]);
+        p.renamed.emplace_back(from, rs.origin(fa[i]));
+        p.removed_vertices.push_back(from);
+        b_edges.push_back(fb[i].edge());
+      }
+      p.new_edges = edges_at(rs, p.removed_vertices, b_edges, p.removed_edges);
+      break;
+    }
+    case CompositeKind::cut: {
+      // the ring walked again: its rungs go; the quadrilaterals give way to the two ends, one
+      // through the darts after the rungs (in ring order), one through the darts before them
+      // (in reverse ring order)
+      std::vector<Dart> ring;
+      Dart y = a.as_dart();
+      do {
+        ring.push_back(y);
+        y = rs.phi(rs.phi(y)).rev();
+      } while (y != a.as_dart());
+      const long k = static_cast<long>(ring.size());
+      p.de = -k;
+      p.df = 2 - k;
+      std::vector<char> gone(rs.edge_id_bound(), 0);
+      std::vector<Index> one, two;
+      for (Dart z : ring) {
+        p.removed_edges.push_back(z.edge());
+        p.replaced_faces.push_back(z);
+        gone[z.edge().value] = 1;
+        one.push_back(rs.origin(rs.phi(z)).value);
+      }
+      for (std::size_t i = ring.size(); i-- > 0;) two.push_back(rs.origin(rs.prev(ring[i])).value);
+      p.made_faces = {vertex_cycle(one), vertex_cycle(two)};
+      // the ends stay joined: a handle is gone; else the component falls in two
+      if (connected_without(rs, gone, rs.origin(rs.phi(ring[0])), rs.origin(rs.prev(ring[0]))) &&
+          !TOPOFUZZ_MUTANT(64))
+        p.dg = -1;
+      else
+        p.dc = 1;
+      break;
+    }
+    case CompositeKind::contract_face: {
+      // every vertex of the face read as s = origin(d); the face and its edges go; each face
+      // beyond one of its edges loses the darts on them (a point-sphere of s when none is left);
+      // the edges at the merged vertices are made anew (the collapses move them)
+      const std::vector<Dart> f = face_darts(rs, a.as_dart());
+      const std::size_t n = f.size();
+      const VertexId s = rs.origin(f[0]);
+      p.dv = -static_cast<long>(n - 1);
+      p.de = -static_cast<long>(n);
+      p.df = -1;
+      std::vector<EdgeId> face_edges;
+      for (Dart z : f) face_edges.push_back(z.edge());
+      for (std::size_t i = 1; i < n; ++i) {
+        p.removed_vertices.push_back(rs.origin(f[i]));
+        p.renamed.emplace_back(rs.origin(f[i]), s);
+      }
+      p.removed_edges = face_edges;
+      p.new_edges = edges_at(rs, p.removed_vertices, face_edges, p.removed_edges);
+      const auto merged = [&](VertexId v) {
+        for (Dart z : f)
+          if (rs.origin(z) == v) return s.value;
+        return v.value;
+      };
+      std::vector<Index> keys{face_key(rs, f[0])};
+      p.replaced_faces = {f[0]};
+      for (Dart z : f) {
+        const Dart beyond = z.rev();
+        if (std::find(keys.begin(), keys.end(), face_key(rs, beyond)) != keys.end()) continue;
+        keys.push_back(face_key(rs, beyond));
+        p.replaced_faces.push_back(beyond);
+        std::vector<Index> cycle;
+        rs.for_each_dart_of_face(beyond, [&](Dart w) {
+          if (TOPOFUZZ_MUTANT(65) ||
+              std::find(face_edges.begin(), face_edges.end(), w.edge()) == face_edges.end())
+            cycle.push_back(merged(rs.origin(w)));
+        });
+        p.made_faces.push_back(cycle.empty() ? VertexCycle{{s.value}, true} : vertex_cycle(cycle));
+        p.made_faces.back().hole = hole(beyond) && !cycle.empty();
+      }
       break;
     }
     case CompositeKind::make_hole:

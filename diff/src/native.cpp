@@ -183,6 +183,11 @@ const std::vector<StartMesh>& native_start_meshes() {
       {"triangular prism", 6, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}, {}},
       {"3x3 quadrilateral torus", 9, quad_torus(3, false), {}},
       {"3x3 triangulated torus", 9, quad_torus(3, true), {}},
+      // two components: faces far apart, which join_loop glues into one without parallel edges
+      {"two tetrahedra (two components)",
+       8,
+       {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}, {4, 5, 6}, {4, 6, 7}, {4, 7, 5}, {5, 7, 6}},
+       {}},
       // open ones: a border loop is a hole of the reference, border half-edges in the library
       open_mesh("two triangles (a disk)", 4, {{0, 1, 2}, {0, 2, 3}}),
       open_mesh("triangulated hexagon (a disk)", 7,
@@ -193,6 +198,10 @@ const std::vector<StartMesh>& native_start_meshes() {
                 {{4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}),
       open_mesh("open prism (a tube: two border loops)", 6,
                 {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}),
+      open_mesh("a cube and an open cube (two components)", 16,
+                {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7},
+                 {12, 13, 14, 15}, {8, 9, 13, 12}, {9, 10, 14, 13}, {10, 11, 15, 14},
+                 {11, 8, 12, 15}}),
   };
   return meshes;
 }
@@ -280,6 +289,46 @@ std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveEl
     if (into.empty()) return std::nullopt;
     op.args[0] = Operand::dart(d1);
     op.args[1] = Operand::dart(into[pick(rng, into.size())]);
+    return op;
+  }
+  if (kind == CompositeKind::join_loop) {
+    // d1, then d2 on another face of the same degree that shares no vertex with d1's (the
+    // catalog's precondition; most pairs on a small mesh share one), preferably at distance 3
+    // or more (no vertex of one face or a neighbour of it is a vertex or a neighbour of the
+    // other), where the glue makes neither a self-loop nor parallel edges (CGAL's domain)
+    if (darts.empty()) return std::nullopt;
+    const Dart d1 = darts[pick(rng, darts.size())];
+    std::size_t degree1 = 0;
+    std::set<Index> at1, near1;
+    const auto around = [&](Dart face, std::set<Index>& at, std::set<Index>& near) {
+      rs.for_each_dart_of_face(face, [&](Dart x) {
+        at.insert(rs.origin(x).value);
+        near.insert(rs.origin(x).value);
+        rs.for_each_dart_at(rs.origin(x), [&](Dart y) { near.insert(rs.target(y).value); });
+      });
+    };
+    around(d1, at1, near1);
+    rs.for_each_dart_of_face(d1, [&](Dart) { ++degree1; });
+    std::vector<Dart> apart, far;
+    for (Dart x : darts) {
+      std::size_t degree = 0;
+      rs.for_each_dart_of_face(x, [&](Dart) { ++degree; });
+      if (degree != degree1) continue;
+      std::set<Index> at, near;
+      around(x, at, near);
+      const auto meets = [](const std::set<Index>& a, const std::set<Index>& b) {
+        for (Index v : a)
+          if (b.count(v)) return true;
+        return false;
+      };
+      if (meets(at, at1)) continue;
+      apart.push_back(x);
+      if (!meets(near, near1)) far.push_back(x);
+    }
+    const std::vector<Dart>& from = far.empty() ? apart : far;
+    if (from.empty()) return std::nullopt;
+    op.args[0] = Operand::dart(d1);
+    op.args[1] = Operand::dart(from[pick(rng, from.size())]);
     return op;
   }
   if (kind == CompositeKind::split_face) {

@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "topofuzz/kernel/holes.hpp"
@@ -35,6 +36,9 @@ enum class CompositeKind : std::uint8_t {
   create_pipe,           ///< d1 d2: a tube of quadrilaterals between two faces of one degree
   contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
   split_vertex,          ///< d1 d2: darts into one vertex; a new vertex takes the darts after d1 up to d2
+  join_loop,             ///< d1 d2: the faces of d1 and d2 glued edge to edge; d2's side goes
+  cut,                   ///< d: the ring of quadrilaterals through d's edge cut off (CREATEPIPE undone)
+  contract_face,         ///< d: the face of d and its edges shrunk to origin(d)
   // ---- holes (borders): faces flagged as holes, kernel/holes.hpp ----
   make_hole,                      ///< d: the face of d becomes a hole
   fill_hole,                      ///< d: the hole of d becomes a face
@@ -43,7 +47,7 @@ enum class CompositeKind : std::uint8_t {
   add_vertex_and_face_to_border,  ///< d1 d2: a vertex in a hole joined to two corners
 };
 
-inline constexpr std::size_t kCompositeKinds = 16;
+inline constexpr std::size_t kCompositeKinds = 19;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.
@@ -152,7 +156,7 @@ struct VertexCycle {
 /// What a composite does, computed from the state before it and independently of its program:
 /// the change of every count, the ids it removes, how many live vertices and edges it adds,
 /// and the faces it replaces (given by a dart on each) with the faces it makes (as vertex
-/// cycles). Every other face keeps its vertex cycle, with `renamed_from` read as `renamed_to`.
+/// cycles). Every other face keeps its vertex cycle, each vertex of `renamed` read as its pair.
 struct CompositePrediction {
   long dv = 0, de = 0, df = 0, dc = 0, dg = 0;
   std::vector<EdgeId> removed_edges;             ///< live before, dead after
@@ -161,7 +165,8 @@ struct CompositePrediction {
   std::vector<Dart> replaced_faces;              ///< one dart per face that is replaced
   std::vector<VertexId> replaced_point_spheres;  ///< point-sphere faces that are replaced
   std::vector<VertexCycle> made_faces;           ///< the faces that replace them
-  VertexId renamed_from, renamed_to;             ///< collapse_edge: target(d) read as origin(d)
+  /// Vertices that are merged into others (from, to): collapse_edge target(d) into origin(d).
+  std::vector<std::pair<VertexId, VertexId>> renamed;
   /// The new vertices' ids, in order, are old vertex_id_bound(), +1, …: made_faces name them so.
 };
 

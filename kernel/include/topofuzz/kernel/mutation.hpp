@@ -76,6 +76,12 @@ inline constexpr Mutant kMutants[] = {
     {57, "split_vertex_anchor_stays", "split_vertex: every moved edge is placed after the new edge at the new vertex (their order reversed)"},
     {58, "split_vertex_keeps_d2", "split_vertex: the program stops before rev(d2), which stays at v"},
     {59, "split_vertex_predicts_d2_face_unchanged", "split_vertex prediction: the face of d2 does not gain the new vertex"},
+    {60, "join_loop_keeps_a_rung", "join_loop: the last rung of the pipe is not collapsed"},
+    {61, "cut_keeps_a_rung", "cut: the first rung of the ring is not deleted"},
+    {62, "contract_face_keeps_an_edge", "contract_face: the last edge of the face is not collapsed"},
+    {63, "join_loop_predicts_no_handle", "join_loop prediction: gluing two faces of one component adds no handle"},
+    {64, "cut_predicts_a_split", "cut prediction: every cut is predicted to cut the component in two"},
+    {65, "contract_face_predicts_faces_unshortened", "contract_face prediction: the faces beyond keep the darts on the contracted edges"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.
