@@ -281,6 +281,40 @@ TEST(Composites, CreatePipeThenCutIsTheIdentity) {
   EXPECT_GT(pairs, 100);
 }
 
+// join_loop undoes split_loop (CGAL: "The invariant join_loop(h1, split_loop(h1,h2,h3,g), g)
+// returns h1 and keeps the graph unchanged"): on every fixture without holes, for every 3-cycle
+// split_loop accepts, the split followed by join_loop of d1 with the dart of the second
+// triangle from v' to u' (the copies of target(d1) and origin(d1): the first and third new
+// vertices) gives back every face as a vertex cycle. The split itself adds 3 vertices, 3 edges
+// and 2 faces.
+TEST(Composites, SplitLoopThenJoinLoopIsTheIdentity) {
+  int cycles = 0;
+  for_each_closed_fixture([&](const std::string& name, const LinearMesh& base) {
+    const RotationSystem& rs = base.rotations();
+    for (const CompositeOp& op : instances(rs, CompositeKind::split_loop, 100000)) {
+      LinearMesh m = base;
+      try {
+        apply_composite(m, op);
+      } catch (const TopologyError&) {
+        continue;  // a precondition: checked by the sweep
+      }
+      const RotationSystem& now = m.rotations();
+      EXPECT_EQ(now.vertex_count(), rs.vertex_count() + 3) << name;
+      EXPECT_EQ(count_faces(now), count_faces(rs) + 2) << name;
+      const VertexId v_copy{rs.vertex_id_bound()}, u_copy{rs.vertex_id_bound() + 2};
+      Dart back;
+      now.for_each_dart_at(v_copy, [&](Dart x) {
+        if (now.target(x) == u_copy && now.phi(now.phi(now.phi(x))) == x) back = x;
+      });
+      ASSERT_TRUE(back.valid()) << name << ": " << to_string(op);
+      apply_composite(m, op2(CompositeKind::join_loop, op.args[0], Operand::dart(back)));
+      EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs)) << name << ": " << to_string(op);
+      ++cycles;
+    }
+  });
+  EXPECT_GT(cycles, 10);
+}
+
 TEST(Composites, LoopsFacesAndCutsKnownAnswers) {
   using K = CompositeKind;
   const std::string cube = known("cube");
@@ -316,6 +350,24 @@ TEST(Composites, LoopsFacesAndCutsKnownAnswers) {
   // the cut leaves two 1-gons on a sphere
   EXPECT_EQ(to_string(counts_after("V\nE v0 v0\nE 0+ 0-\n", op1(K::cut, Operand::dart(P(0))))),
             "V=1 E=1 F=2 C=1 G=0");
+  // the 3x3 triangulated torus cut open along a row (a 3-cycle that bounds no face): a sphere
+  for (const composite_checks::Fixture& fx : composite_checks::fixtures()) {
+    if (fx.name != "3x3 triangulated torus") continue;
+    const std::string body = write_ops(fx.script).substr(std::string("topofuzz-ops 1\n").size());
+    const RotationSystem torus = from_ops(body);
+    const std::vector<CompositeOp> rows = instances(torus, K::split_loop, 100000);
+    int cut_open = 0;
+    for (const CompositeOp& op : rows) {
+      try {
+        (void)expand(torus, op);
+      } catch (const TopologyError&) {
+        continue;
+      }
+      EXPECT_EQ(to_string(counts_after(body, op)), "V=12 E=30 F=20 C=1 G=0") << to_string(op);
+      ++cut_open;
+    }
+    EXPECT_GT(cut_open, 0);
+  }
   // two cubes glued along a face each: one component, no handle
   const Script again = parse_ops("topofuzz-ops 1\n" + cube, "t").script();
   CheckedMesh<BalancedFaces> both;
@@ -363,6 +415,14 @@ TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
       {"V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\n", op1(K::cut, Operand::dart(P(0))),
        "no quadrilateral"},
       {"V\nV\nE v0 v1\n", op1(K::contract_face, Operand::dart(P(0))), "both sides"},
+      {"V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\n",
+       CompositeOp{K::split_loop, {Operand::dart(P(0)), Operand::dart(P(1)), Operand::dart(P(2))}},
+       "six faces"},
+      {"V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\n",
+       CompositeOp{K::split_loop, {Operand::dart(P(0)), Operand::dart(P(2)), Operand::dart(P(1))}},
+       "cycle"},
+      {"V\nV\nE v0 v1\nV\nV\nE v2 v3\n",
+       op2(K::join_loop, Operand::dart(P(0)), Operand::dart(P(1))), "same face on both sides"},
       {"V\nE v0 v0\nE 0+ 0-\n", op1(K::contract_face, Operand::dart(P(0))), "both sides"},
   };
   for (const Case& c : cases) {

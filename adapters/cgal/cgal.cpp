@@ -270,6 +270,7 @@ class CgalAdapter final : public diff::Adapter {
             {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
             {CompositeKind::split_vertex, "CGAL::Euler::split_vertex"},
             {CompositeKind::join_loop, "CGAL::Euler::join_loop"},
+            {CompositeKind::split_loop, "CGAL::Euler::split_loop"},
             {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
             {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
             {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"},
@@ -385,6 +386,14 @@ class CgalAdapter final : public diff::Adapter {
           if (border) return "join_loop with a border beside h2's loop: a known CGAL bug, avoided (workarounds)";
         }
         return "";
+      case CompositeKind::split_loop:
+        // "\pre h1, h2, and h3 denote distinct, consecutive halfedges of the graph and form a
+        // cycle", "\pre The six faces incident to h1, h2, and h3 are all distinct.": the
+        // reference's own, but a border half-edge has no face (null faces are not distinct)
+        for (const Operand& x : op.args)
+          if (on_border({x.as_dart(), x.as_dart().rev()}))
+            return "split_loop: \"\\pre The six faces incident to h1, h2, and h3 are all distinct.\" (a border half-edge has none)";
+        return "";
       case CompositeKind::make_hole: {
         bool border = false;
         rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
@@ -444,6 +453,26 @@ class CgalAdapter final : public diff::Adapter {
         CGAL::Euler::join_loop(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
         route = "CGAL::Euler::join_loop";
         break;
+      case CompositeKind::split_loop:  // h1, h2, h3 on the first new face, the copies on the second
+      {
+        const H h1 = h(op.args[0].as_dart()), h2 = h(op.args[1].as_dart()), h3 = h(op.args[2].as_dart());
+        CGAL::Euler::split_loop(h1, h2, h3, m_);
+        route = "CGAL::Euler::split_loop";
+        // split_loop moves halfedges to the copies but never resets halfedge(v) of the old
+        // vertices, which may name one that ends at a copy now: finding
+        // cgal-native-disagreement-3917ef70, repaired here with workarounds (a border
+        // halfedge into v first, as Surface_mesh keeps them)
+        if (workarounds_)
+          for (H x : {h1, h2, h3}) {
+            const V v = m_.target(x);
+            if (m_.target(m_.halfedge(v)) == v) continue;
+            H pick = x;
+            for (H y : CGAL::halfedges_around_target(x, m_))
+              if (m_.is_border(y)) pick = y;
+            m_.set_halfedge(v, pick);
+          }
+        break;
+      }
       case CompositeKind::add_center_vertex:
         CGAL::Euler::add_center_vertex(h(op.args[0].as_dart()), m_);
         route = "CGAL::Euler::add_center_vertex";

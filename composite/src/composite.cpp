@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "topofuzz/kernel/error.hpp"
@@ -54,6 +55,12 @@ constexpr CompositeSpec kCatalog[] = {
      "§7 (CREATEPIPE where \"vertices on pipe ends are simply merged\"; CGAL::Euler::join_loop)",
      "the faces of d1 and d2 (one degree) glued edge to edge, d1's edge to d2's reversed: both "
      "faces go, d2's edges and vertices merge into d1's",
+     false},
+    {CompositeKind::split_loop, "split_loop", "d d d",
+     "§7 (CUT along a cycle of three edges, each side sealed by a triangle; "
+     "CGAL::Euler::split_loop)",
+     "d1 d2 d3 a 3-cycle: the surface is cut along it; its vertices and edges are doubled, the "
+     "new ones on the side of d1's face, and two triangles seal the two sides",
      false},
     {CompositeKind::cut, "cut", "d", "§7.1, Fig. 7.1 (CUT as a sequence of DELETEEDGE)",
      "the ring of quadrilaterals through the edge of d loses its rungs: the pipe is cut off and "
@@ -386,7 +393,12 @@ std::pair<std::vector<Dart>, std::vector<Dart>> loops_to_join(const RotationSyst
                  std::to_string(b.size()) + " (CGAL: \"have equal number of edges\")");
   std::vector<Index> seen;
   for (const std::vector<Dart>* f : {&a, &b})
-    for (Dart x : *f) seen.push_back(rs.origin(x).value);
+    for (Dart x : *f) {
+      if (face_key(rs, x.rev()) == face_key(rs, x))
+        fail(op, "edge " + std::to_string(x.edge().value) +
+                     " has the same face on both sides (the glue would leave it no face)");
+      seen.push_back(rs.origin(x).value);
+    }
   std::sort(seen.begin(), seen.end());
   if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
     fail(op, "a vertex is twice on the two faces (each face must pass n distinct vertices, "
@@ -439,6 +451,55 @@ Script expand_cut(const RotationSystem& rs, const HoleFlags& holes, const Compos
   // same face on both sides) splits it into the two ends
   for (std::size_t i = TOPOFUZZ_MUTANT(61) ? 1 : 0; i < ring.size(); ++i)
     r.delete_edge(ring[i].edge());
+  return r.take();
+}
+
+/// split_loop d1 d2 d3: a cycle through three distinct vertices (d1: u -> v, d2: v -> w,
+/// d3: w -> u) whose six faces (on each side of each dart) are distinct. Returns, per vertex
+/// of the cycle in the order v, w, u, the dart a entering it and the dart b leaving it.
+std::array<std::pair<Dart, Dart>, 3> loop_to_split(const RotationSystem& rs, const CompositeOp& op,
+                                                   Dart d1, Dart d2, Dart d3) {
+  if (rs.target(d1) != rs.origin(d2) || rs.target(d2) != rs.origin(d3) ||
+      rs.target(d3) != rs.origin(d1))
+    fail(op, "the darts do not form a cycle (target(d1) = origin(d2), target(d2) = origin(d3), "
+             "target(d3) = origin(d1))");
+  const VertexId u = rs.origin(d1), v = rs.origin(d2), w = rs.origin(d3);
+  if (u == v || v == w || w == u) fail(op, "the cycle passes a vertex twice");
+  std::vector<Index> faces;
+  for (Dart x : {d1, d2, d3, d1.rev(), d2.rev(), d3.rev()}) faces.push_back(face_key(rs, x));
+  std::sort(faces.begin(), faces.end());
+  if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
+    fail(op, "two of the six faces on the sides of the cycle are one (CGAL: \"The six faces "
+             "incident to h1, h2, and h3 are all distinct.\")");
+  return {{{d1, d2}, {d2, d3}, {d3, d1}}};
+}
+
+Script expand_split_loop(const RotationSystem& rs, const CompositeOp& op, Dart d1, Dart d2,
+                         Dart d3) {
+  // Each vertex of the cycle split (split_vertex), its side on the face of the entering dart
+  // going to the new vertex, joined to it by a connector k; the copies of the cycle's edges
+  // inserted between the new vertices, across those faces; the three connectors then form a
+  // ring of quadrilaterals, which cut removes, sealing both sides.
+  const auto ends = loop_to_split(rs, op, d1, d2, d3);
+  Recorder r(rs);
+  std::array<EdgeId, 3> k{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto [a, b] = ends[i];
+    const Dart last = r.rs().prev(b);  // the last dart of the side that moves
+    const CompositeOp split{CompositeKind::split_vertex, {Operand::dart(a), Operand::dart(last.rev())}};
+    k[i] = EdgeId{r.rs().edge_id_bound()};
+    r.replay(expand_split_vertex(r.rs(), split, a, last.rev()));
+  }
+  // k[i]+ leaves the old vertex, k[i]- the new one; copy i runs from the new vertex before
+  // ends[i]'s entering dart to the new vertex of ends[i]: on the face of that dart, from the
+  // corner before k[i-1]- to the corner after k[i]-
+  for (std::size_t i = 0; i < 3; ++i) {
+    const EdgeId from = k[(i + 2) % 3], to = k[i];
+    r.insert_edge(corner_before(r.rs(), Dart::minus(from)),
+                  Corner::after(Dart::minus(TOPOFUZZ_MUTANT(66) ? from : to)));
+  }
+  const CompositeOp ring{CompositeKind::cut, {Operand::dart(Dart::plus(k[0]))}};
+  r.replay(expand_cut(r.rs(), HoleFlags{}, ring, Dart::plus(k[0])));
   return r.take();
 }
 
@@ -654,6 +715,8 @@ Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFla
     case CompositeKind::contract_edge: return expand_contract_edge(rs, op, a.as_dart(), holes);
     case CompositeKind::split_vertex: return expand_split_vertex(rs, op, a.as_dart(), b.as_dart());
     case CompositeKind::join_loop: return expand_join_loop(rs, op, a.as_dart(), b.as_dart());
+    case CompositeKind::split_loop:
+      return expand_split_loop(rs, op, a.as_dart(), b.as_dart(), op.args[2].as_dart());
     case CompositeKind::cut: return expand_cut(rs, holes, op, a.as_dart());
     case CompositeKind::contract_face: return expand_contract_face(rs, op, a.as_dart());
     case CompositeKind::make_hole:
@@ -1111,6 +1174,79 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
         b_edges.push_back(fb[i].edge());
       }
       p.new_edges = edges_at(rs, p.removed_vertices, b_edges, p.removed_edges);
+      break;
+    }
+    case CompositeKind::split_loop: {
+      // Walked again on the state before: at each vertex x of the cycle (entered by a, left by
+      // b) the darts strictly between rev(a) and b go to x's copy x'; a face's corner at x is
+      // x' when the dart before it in x's rotation is rev(a) or one of those. New vertices, in
+      // order: v', w', u' (the copies of target(d1), target(d2), target(d3)).
+      const Dart c[3] = {a.as_dart(), b.as_dart(), op.args[2].as_dart()};
+      p.dv = 3;
+      p.de = 3;
+      p.df = 2;
+      p.new_vertices = 3;
+      std::map<Index, Index> copy_of;  // a vertex of the cycle -> its copy's id
+      std::set<Index> left_gap;         // darts whose following gap is on the copy's side
+      std::set<Index> moved;            // darts that leave a copy
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Dart in = c[i], out = c[(i + 1) % 3];
+        copy_of[rs.target(in).value] = x + static_cast<Index>(i);
+        left_gap.insert(in.rev().value);
+        for (Dart y = rs.next(in.rev()); y != out; y = rs.next(y)) {
+          left_gap.insert(y.value);
+          moved.insert(y.value);
+          if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) == p.removed_edges.end())
+            p.removed_edges.push_back(y.edge());
+        }
+      }
+      p.new_edges = 3 + p.removed_edges.size();
+      const auto corner_vertex = [&](Dart y) {  // the vertex of the corner before y (y leaves it)
+        const Index o = rs.origin(y).value;
+        if (!copy_of.count(o) || TOPOFUZZ_MUTANT(67)) return o;
+        return left_gap.count(rs.prev(y).value) ? copy_of[o] : o;
+      };
+      std::vector<Index> seen_faces;
+      for (Index vtx : {rs.origin(c[0]).value, rs.origin(c[1]).value, rs.origin(c[2]).value})
+        rs.for_each_dart_at(VertexId{vtx}, [&](Dart y) {
+          const Index key = face_key(rs, y);
+          if (std::find(seen_faces.begin(), seen_faces.end(), key) != seen_faces.end()) return;
+          seen_faces.push_back(key);
+          std::vector<Index> cycle;
+          bool renamed = false;
+          rs.for_each_dart_of_face(y, [&](Dart z) {
+            cycle.push_back(corner_vertex(z));
+            renamed = renamed || cycle.back() != rs.origin(z).value;
+          });
+          if (!renamed) return;
+          p.replaced_faces.push_back(y);
+          p.made_faces.push_back(vertex_cycle(cycle));
+          p.made_faces.back().hole = hole(y);
+        });
+      const Index u = rs.origin(c[0]).value, v = rs.origin(c[1]).value, w = rs.origin(c[2]).value;
+      p.made_faces.push_back(vertex_cycle({u, v, w}));
+      p.made_faces.push_back(vertex_cycle({copy_of[v], copy_of[u], copy_of[w]}));
+      // the sides stay joined (a handle is gone) unless the cut parts the component:
+      // union-find on the state after, each vertex of the cycle split in two
+      std::vector<Index> parent(rs.vertex_id_bound() + 3);
+      for (Index i = 0; i < parent.size(); ++i) parent[i] = i;
+      const auto root = [&](Index i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      const auto end_of = [&](Dart y) {  // the vertex y leaves, after the cut
+        const Index o = rs.origin(y).value;
+        return moved.count(y.value) ? copy_of[o] : o;
+      };
+      for (Index e = 0; e < rs.edge_id_bound(); ++e)
+        if (rs.has_edge(EdgeId{e}))
+          parent[root(end_of(Dart::plus(EdgeId{e})))] = root(end_of(Dart::minus(EdgeId{e})));
+      for (std::size_t i = 0; i < 3; ++i)  // the copies of the cycle's edges
+        parent[root(copy_of[rs.origin(c[i]).value])] = root(copy_of[rs.target(c[i]).value]);
+      if (root(u) == root(copy_of[u]))
+        p.dg = -1;
+      else
+        p.dc = 1;
       break;
     }
     case CompositeKind::cut: {

@@ -291,6 +291,21 @@ std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveEl
     op.args[1] = Operand::dart(into[pick(rng, into.size())]);
     return op;
   }
+  if (kind == CompositeKind::split_loop) {
+    // a 3-cycle: d1, d2 leaving target(d1), d3 from target(d2) back to origin(d1)
+    if (darts.empty()) return std::nullopt;
+    const Dart d1 = darts[pick(rng, darts.size())];
+    std::vector<std::pair<Dart, Dart>> closing;
+    rs.for_each_dart_at(rs.target(d1), [&](Dart d2) {
+      rs.for_each_dart_at(rs.target(d2), [&](Dart d3) {
+        if (rs.target(d3) == rs.origin(d1)) closing.emplace_back(d2, d3);
+      });
+    });
+    if (closing.empty()) return std::nullopt;
+    const auto [d2, d3] = closing[pick(rng, closing.size())];
+    op.args = {Operand::dart(d1), Operand::dart(d2), Operand::dart(d3)};
+    return op;
+  }
   if (kind == CompositeKind::join_loop) {
     // d1, then d2 on another face of the same degree that shares no vertex with d1's (the
     // catalog's precondition; most pairs on a small mesh share one), preferably at distance 3

@@ -37,6 +37,7 @@ enum class CompositeKind : std::uint8_t {
   contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
   split_vertex,          ///< d1 d2: darts into one vertex; a new vertex takes the darts after d1 up to d2
   join_loop,             ///< d1 d2: the faces of d1 and d2 glued edge to edge; d2's side goes
+  split_loop,            ///< d1 d2 d3: the surface cut along the 3-cycle d1 d2 d3, both sides sealed
   cut,                   ///< d: the ring of quadrilaterals through d's edge cut off (CREATEPIPE undone)
   contract_face,         ///< d: the face of d and its edges shrunk to origin(d)
   // ---- holes (borders): faces flagged as holes, kernel/holes.hpp ----
@@ -47,7 +48,7 @@ enum class CompositeKind : std::uint8_t {
   add_vertex_and_face_to_border,  ///< d1 d2: a vertex in a hole joined to two corners
 };
 
-inline constexpr std::size_t kCompositeKinds = 19;
+inline constexpr std::size_t kCompositeKinds = 20;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.
@@ -78,7 +79,7 @@ struct Operand {
 /// A composite operator with its operands.
 struct CompositeOp {
   CompositeKind kind = CompositeKind::split_face;
-  std::array<Operand, 2> args{};
+  std::array<Operand, 3> args{};  ///< the catalog's operands; the ones past its arity unset
   bool operator==(const CompositeOp&) const = default;
 };
 
@@ -86,7 +87,7 @@ struct CompositeOp {
 struct CompositeSpec {
   CompositeKind kind;
   std::string_view name;      ///< the .ops word
-  std::string_view operands;  ///< "e", "d", "v", "c c", "d d": one letter per operand
+  std::string_view operands;  ///< "e", "d", "v", "c c", "d d", "d d d": one letter per operand
   std::string_view book;      ///< where the book derives it
   std::string_view summary;   ///< one line
   bool total;                 ///< defined for every operand that names a live element

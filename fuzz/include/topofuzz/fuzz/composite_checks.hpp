@@ -16,6 +16,7 @@
 #include "topofuzz/composite/composite.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
+#include "topofuzz/kernel/builders.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
@@ -57,6 +58,18 @@ inline std::vector<Fixture> fixtures() {
   add("pendant edge on a triangle", "V\nV\nV\nE v0 v1\nE 0- v2\nE 1- 0+\nV\nE 0+ v3\n");
   add("torus from a square", "V\nE v0 v0\nE 0+ 0-\n");
   add("two components", "V\nV\nE v0 v1\nV\nE v2 v2\n");
+  {
+    // a 3 x 3 triangulated torus: its rows and columns are 3-cycles that bound no face, with
+    // six distinct faces beside them (split_loop cuts the torus open along one)
+    std::vector<std::vector<Index>> triangles;
+    const auto at = [](Index i, Index j) { return (i % 3) * 3 + (j % 3); };
+    for (Index i = 0; i < 3; ++i)
+      for (Index j = 0; j < 3; ++j) {
+        triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+        triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+    out.push_back({"3x3 triangulated torus", script_from_rotations(rotations_from_polygons(9, triangles)), {}});
+  }
   return out;
 }
 
@@ -88,6 +101,23 @@ inline std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKin
     }
   };
   std::vector<CompositeOp> out;
+  if (s.arity() == 3) {  // split_loop: the 3-cycles d1 d2 d3 (a triple of darts otherwise
+                         // almost never is one), spread as the pairs are
+    std::vector<CompositeOp> all;
+    for (const Operand& a : darts) {
+      const Dart d1 = a.as_dart();
+      rs.for_each_dart_at(rs.target(d1), [&](Dart d2) {
+        if (rs.is_isolated(rs.target(d2))) return;
+        rs.for_each_dart_at(rs.target(d2), [&](Dart d3) {
+          if (rs.target(d3) == rs.origin(d1))
+            all.push_back(CompositeOp{kind, {a, Operand::dart(d2), Operand::dart(d3)}});
+        });
+      });
+    }
+    const std::size_t step = all.size() > max_pairs ? all.size() / max_pairs + 1 : 1;
+    for (std::size_t i = 0; i < all.size(); i += step) out.push_back(all[i]);
+    return out;
+  }
   const auto& first = pool(s.operand(0));
   if (s.arity() == 1) {
     for (const Operand& a : first) out.push_back(CompositeOp{kind, {a, Operand{}}});
@@ -99,6 +129,14 @@ inline std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKin
   for (std::size_t i = 0; i < all; i += step)
     out.push_back(CompositeOp{kind, {first[i / second.size()], second[i % second.size()]}});
   return out;
+}
+
+/// Whether a rejection is `kind`'s own precondition. A composite checks its preconditions
+/// before it builds its program, so a composite used inside the program (split_loop's
+/// split_vertex and cut, join_loop's create_pipe) that fails means the program is wrong.
+inline bool own_precondition(CompositeKind kind, const TopologyError& e) {
+  const std::string head = "the precondition of " + std::string(spec_of(kind).name) + " fails";
+  return std::string(e.what()).rfind(head, 0) == 0;
 }
 
 /// Per kind: instances applied, instances rejected by a precondition.
@@ -125,6 +163,8 @@ std::string every_instance(const Fixture& fixture, Tally& tally, std::size_t max
         ++tally[spec.kind].first;
       } catch (const TopologyError& e) {
         if (e.code() != ErrorCode::precondition_failed) return where + "rejected: " + e.what();
+        if (!own_precondition(spec.kind, e))
+          return where + "rejected by a step of its own program: " + e.what();
         if (!(m.mesh() == base.mesh())) return where + "a rejection changed the mesh";
         if (holes.per_dart() != base_holes.per_dart())
           return where + "a rejection changed the hole flags";
@@ -170,6 +210,7 @@ void random_instances(std::uint64_t seed, std::uint8_t length,
       apply_composite(m, op, holes);
     } catch (const TopologyError& e) {
       RC_ASSERT(e.code() == ErrorCode::precondition_failed);
+      if (!own_precondition(op.kind, e)) RC_FAIL(to_string(op) + ": " + e.what());
     } catch (const OracleFailure& e) {
       RC_FAIL(to_string(op) + ": " + e.what());
     }

@@ -82,6 +82,8 @@ inline constexpr Mutant kMutants[] = {
     {63, "join_loop_predicts_no_handle", "join_loop prediction: gluing two faces of one component adds no handle"},
     {64, "cut_predicts_a_split", "cut prediction: every cut is predicted to cut the component in two"},
     {65, "contract_face_predicts_faces_unshortened", "contract_face prediction: the faces beyond keep the darts on the contracted edges"},
+    {66, "split_loop_copy_from_the_start", "split_loop: each copy of a cycle edge ends after the connector it starts from, not after the one it should reach"},
+    {67, "split_loop_predicts_no_copies", "split_loop prediction: no corner of a face is read as a copy of its vertex"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.
