@@ -1,6 +1,9 @@
 # The CGAL adapter (GPL-licensed CGAL packages): the only target that compiles CGAL, in one
 # translation unit. Depends on CGAL and topofuzz::diff.
 find_package(CGAL REQUIRED)
+# Another CGAL: -DCGAL_DIR=<its lib/cmake/CGAL or source root> (docs/native-operators.md). A
+# CGAL_DIR without a CGALConfig.cmake falls back to the system CGAL, so say which one it is.
+message(STATUS "topofuzz: CGAL ${CGAL_VERSION} from ${CGAL_DIR}")
 add_library(topofuzz_cgal STATIC cgal.cpp)
 add_library(topofuzz::cgal ALIAS topofuzz_cgal)
 target_include_directories(topofuzz_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

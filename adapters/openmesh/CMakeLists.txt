@@ -1,6 +1,8 @@
 # The OpenMesh adapter. Depends on OpenMesh and topofuzz::diff. find_package(OpenMesh CONFIG):
 # CGAL ships a FindOpenMesh module that would shadow the real package.
 find_package(OpenMesh CONFIG REQUIRED)
+# Another OpenMesh: -DOpenMesh_DIR=<the folder with its OpenMeshConfig.cmake>.
+message(STATUS "topofuzz: OpenMesh from ${OpenMesh_DIR} (its version, from OM_VERSION, heads every report)")
 add_library(topofuzz_openmesh STATIC openmesh.cpp)
 add_library(topofuzz::openmesh ALIAS topofuzz_openmesh)
 target_include_directories(topofuzz_openmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
