@@ -32,6 +32,17 @@ inline NamedAdapters adapter_registry(bool workarounds) {
   return r;
 }
 
+/// The adapters of `topofuzz native`: every one of adapter_registry(), and those that drive
+/// only native operators (OpenMesh's TriMesh, whose minimal operators would make faces that
+/// are no triangles).
+inline NamedAdapters native_adapter_registry(bool workarounds) {
+  NamedAdapters r = adapter_registry(workarounds);
+#ifdef TOPOFUZZ_HAVE_ADAPTERS
+  r.emplace_back("openmesh-tri", [workarounds] { return openmesh::make_tri_adapter(workarounds); });
+#endif
+  return r;
+}
+
 /// Appends to `chosen` the adapters of `all` that `wanted` names ("all" or a name), each once.
 /// False (with a message naming `command` on stderr) when a name is unknown.
 inline bool choose_adapters(const NamedAdapters& all, const std::vector<std::string>& wanted,

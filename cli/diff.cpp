@@ -148,6 +148,11 @@ int run_diff(DiffCommand& c) {
     std::cerr << "diff: --mix takes weights like V:2,X:1,E:6,D:3\n";
     return 2;
   }
+  if (c.options.mix.composite > 0) {
+    std::cerr
+        << "diff: --mix C: the libraries' composite operators are driven by topofuzz native\n";
+    return 2;
+  }
   if (!parse_corners(c.corners, c.options.corners)) {
     std::cerr << "diff: --corners takes weights like same-gap:1,same-face:1,any:2\n";
     return 2;

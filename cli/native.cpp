@@ -1,17 +1,17 @@
 // `topofuzz native`: the libraries' own composite operators against the catalog's programs
 // (diff/native.hpp, docs/native-operators.md).
-#include <fmt/format.h>
+#include "topofuzz/diff/native.hpp"
 
-#include <nlohmann/json.hpp>
+#include <fmt/format.h>
 
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "adapters.hpp"
 #include "commands.hpp"
 #include "finding_folder.hpp"
-#include "topofuzz/diff/native.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/output.hpp"
@@ -36,9 +36,9 @@ struct NativeCommand {
 };
 
 void print_event(const std::string& where, const diff::Event& e) {
-  std::cout << fmt::format("{}: {} {} {} at step {} `{}` (route {})\n  expected: {}\n  actual:   {}\n",
-                           where, e.kind, e.check, e.rule, e.statement + 1, e.op, e.route,
-                           e.expected, e.actual);
+  std::cout << fmt::format(
+      "{}: {} {} {} at step {} `{}` (route {})\n  expected: {}\n  actual:   {}\n", where, e.kind,
+      e.check, e.rule, e.statement + 1, e.op, e.route, e.expected, e.actual);
 }
 
 int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
@@ -80,7 +80,8 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
       return 2;
     }
     for (const auto& [name, make] : chosen) {
-      const diff::NativeRun r = diff::replay_native_isolated(make, start, start_holes, steps, c.options);
+      const diff::NativeRun r =
+          diff::replay_native_isolated(make, start, start_holes, steps, c.options);
       const std::string where = file + " on " + name;
       for (const diff::Event& e : r.events) print_event(where, e);
       if (r.fatal()) {
@@ -98,7 +99,7 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
 }
 
 int run_native(NativeCommand& c) {
-  const NamedAdapters all = adapter_registry(false);
+  const NamedAdapters all = native_adapter_registry(false);
   if (all.empty()) {
     std::cerr << "native: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
@@ -128,10 +129,10 @@ int run_native(NativeCommand& c) {
     const diff::NativeCampaign& r = runs.back();
     std::uint64_t applied = 0;
     for (const auto& [op, s] : r.stats) applied += s.applied;
-    std::cout << fmt::format("{}: {} sequences, {} native operators applied in {:.1f} s, {} findings\n",
-                             name, r.sequences, applied, r.seconds, r.findings.size());
-    for (const auto& [op, s] : r.stats)
-    {
+    std::cout << fmt::format(
+        "{}: {} sequences, {} native operators applied in {:.1f} s, {} findings\n", name,
+        r.sequences, applied, r.seconds, r.findings.size());
+    for (const auto& [op, s] : r.stats) {
       std::cout << fmt::format("  {:22} {:>7} applied {:>7} outside the library's domain  ({})\n",
                                op, s.applied, s.outside_library, s.route);
       for (const auto& [call, n] : s.calls)
@@ -153,10 +154,10 @@ int run_native(NativeCommand& c) {
   std::cout << fmt::format("wrote {}/native.md and {} reproducers\n", c.out, findings);
   for (const diff::NativeCampaign& r : runs)
     for (const diff::Finding& f : r.findings)
-      std::cout << fmt::format("  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {}{} --replay {}/{}\n",
-                               f.id, f.classification, f.event.kind, f.event.check, f.event.op,
-                               f.library, c.options.robustness ? " --robustness" : "", c.out,
-                               f.reproducer);
+      std::cout << fmt::format(
+          "  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {}{} --replay {}/{}\n",
+          f.id, f.classification, f.event.kind, f.event.check, f.event.op, f.library,
+          c.options.robustness ? " --robustness" : "", c.out, f.reproducer);
   return finding_status("native", findings, fresh, c.baseline);
 }
 
@@ -191,8 +192,9 @@ void add_native(CLI::App& app, int& exit_code) {
                 "crash or a broken structure there is an outside_domain finding, reported apart");
   cmd->add_flag("--no-isolate", o->no_isolate, "run in-process instead of in forked workers");
   cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
-  cmd->footer("Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "
-              "or input error.");
+  cmd->footer(
+      "Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "
+      "or input error.");
   cmd->callback([o, &exit_code] { exit_code = run_native(*o); });
 }
 

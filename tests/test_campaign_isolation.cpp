@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "test_helpers.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
 #include "topofuzz/oracles/violation.hpp"
 
@@ -43,7 +44,7 @@ CampaignOptions options() {
 bool reaches_planted_state(const std::vector<Choice>& choices, const CampaignOptions& with) {
   CampaignOptions o = with;
   bool reached = false;
-  o.after_operator = [&](std::size_t i, const Op&, const RotationSystem& rs) {
+  o.after_operator = [&](std::size_t i, const Statement&, const RotationSystem& rs) {
     if (i + 1 == choices.size()) reached = planted_state(rs);
   };
   return !run_choices(choices, o) && reached;
@@ -51,7 +52,7 @@ bool reaches_planted_state(const std::vector<Choice>& choices, const CampaignOpt
 
 TEST(CampaignIsolation, ACrashIsAFindingWithAReproducer) {
   CampaignOptions o = options();
-  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+  o.after_operator = [](std::size_t, const Statement&, const RotationSystem& rs) {
     if (planted_state(rs)) std::raise(SIGSEGV);
   };
   const CampaignResult r = run_campaign(o);
@@ -79,7 +80,7 @@ TEST(CampaignIsolation, TheCampaignGoesOnAfterACrash) {
   o.max_operators = 300;       // a few sequences, most of them crash
   o.max_shrink_seconds = 0.5;  // not what this test is about
   o.stop_at_first_failure = false;
-  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+  o.after_operator = [](std::size_t, const Statement&, const RotationSystem& rs) {
     if (planted_state(rs)) std::raise(SIGSEGV);
   };
   const CampaignResult r = run_campaign(o);
@@ -93,7 +94,7 @@ TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
   o.timeout_seconds = 5;  // a sequence that does not loop ends well within this
   o.trial_timeout_seconds = 5;
   o.max_shrink_seconds = 10;  // each hanging trial costs the 5 s limit
-  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+  o.after_operator = [](std::size_t, const Statement&, const RotationSystem& rs) {
     if (planted_state(rs)) spin_forever();
   };
   const CampaignResult r = run_campaign(o);
@@ -110,7 +111,7 @@ TEST(CampaignIsolation, AHangIsAFindingWithAReproducer) {
 std::size_t first_planted_statement(const CampaignOptions& with) {
   CampaignOptions o = with;
   std::size_t first = SIZE_MAX;
-  o.after_operator = [&](std::size_t i, const Op&, const RotationSystem& rs) {
+  o.after_operator = [&](std::size_t i, const Statement&, const RotationSystem& rs) {
     if (first == SIZE_MAX && planted_state(rs)) first = i;
   };
   run_choices(random_choices(sequence_seed(o.seed, 0), o.sequence_length), o);
@@ -126,7 +127,7 @@ TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
     o.max_shrink_seconds = 300;
     const std::size_t k = first_planted_statement(o);
     ASSERT_LT(k, o.sequence_length) << "sequence 0 never reaches the planted state";
-    o.after_operator = [k, crash](std::size_t i, const Op&, const RotationSystem& rs) {
+    o.after_operator = [k, crash](std::size_t i, const Statement&, const RotationSystem& rs) {
       if (!planted_state(rs)) return;
       if (i != k) spin_forever();
       if (crash) std::raise(SIGSEGV);
@@ -148,7 +149,7 @@ TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
 
 TEST(CampaignIsolation, InProcessRunsAgreeWithTheWorker) {
   CampaignOptions o = options();
-  o.max_operators = 3000;
+  o.max_operators = test_scale::kSanitized ? 1000 : 3000;
   const CampaignResult isolated = run_campaign(o);
   o.isolate = false;
   const CampaignResult in_process = run_campaign(o);
@@ -161,7 +162,7 @@ TEST(CampaignIsolation, InProcessRunsAgreeWithTheWorker) {
 TEST(CampaignIsolation, AnOracleFailureIsShrunkAsBefore) {
   // the same finding, in the worker and in-process
   CampaignOptions o = options();
-  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+  o.after_operator = [](std::size_t, const Statement&, const RotationSystem& rs) {
     if (planted_state(rs)) throw OracleFailure(Violation{"planted", "state", "reached"});
   };
   const CampaignResult isolated = run_campaign(o);
@@ -187,7 +188,7 @@ TEST(CampaignIsolation, ParallelSharesSplitTheSequencesAndMerge) {
   // A planted crash: each process stops at its first failure; the earliest sequence that fails
   // is the one a single process finds, with the same reproducer.
   o.max_operators = 20000;
-  o.after_operator = [](std::size_t, const Op&, const RotationSystem& rs) {
+  o.after_operator = [](std::size_t, const Statement&, const RotationSystem& rs) {
     if (planted_state(rs)) std::raise(SIGSEGV);
   };
   const CampaignResult parallel = run_campaign(o);

@@ -106,8 +106,8 @@ std::string with_holes(const std::string& body, const std::vector<CompositeOp>& 
   apply_script(m, parse_ops("topofuzz-ops 1\n" + body, "t").script());
   HoleFlags holes;
   for (const CompositeOp& op : ops) apply_composite(m, op, holes);
-  return to_string(counts_of(m.mesh().rotations())) + " holes=" +
-         std::to_string(holes.count(m.mesh().rotations()));
+  return to_string(counts_of(m.mesh().rotations())) +
+         " holes=" + std::to_string(holes.count(m.mesh().rotations()));
 }
 
 TEST(Composites, HoleOperatorsKnownAnswers) {
@@ -115,11 +115,14 @@ TEST(Composites, HoleOperatorsKnownAnswers) {
   const std::string tet = known("tetrahedron");
   const Dart f = P(0), g = Dart::minus(EdgeId{0});  // the faces on the two sides of edge 0
   EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f))}), "V=4 E=6 F=4 C=1 G=0 holes=1");
-  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)), op1(K::fill_hole, Operand::dart(f))}),
-            "V=4 E=6 F=4 C=1 G=0 holes=0");
-  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f))}), "V=4 E=6 F=4 C=1 G=0 holes=1");
+  EXPECT_EQ(
+      with_holes(tet, {op1(K::make_hole, Operand::dart(f)), op1(K::fill_hole, Operand::dart(f))}),
+      "V=4 E=6 F=4 C=1 G=0 holes=0");
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f))}),
+            "V=4 E=6 F=4 C=1 G=0 holes=1");
   // the second face across edge 0: edge 0 goes, the two holes are one
-  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f)), op1(K::remove_face, Operand::dart(g))}),
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_face, Operand::dart(f)),
+                             op1(K::remove_face, Operand::dart(g))}),
             "V=4 E=5 F=3 C=1 G=0 holes=1");
   // a triangle hole: an edge across it makes a triangle face and a 2-gon hole; through a new
   // vertex, a quadrilateral face and a triangle hole
@@ -130,13 +133,21 @@ TEST(Composites, HoleOperatorsKnownAnswers) {
   EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)),
                              op2(K::add_face_to_border, Operand::dart(f), Operand::dart(f2))}),
             "V=4 E=7 F=5 C=1 G=0 holes=1");
-  EXPECT_EQ(with_holes(tet, {op1(K::make_hole, Operand::dart(f)),
-                             op2(K::add_vertex_and_face_to_border, Operand::dart(f), Operand::dart(f2))}),
-            "V=5 E=8 F=5 C=1 G=0 holes=1");
+  EXPECT_EQ(
+      with_holes(tet, {op1(K::make_hole, Operand::dart(f)),
+                       op2(K::add_vertex_and_face_to_border, Operand::dart(f), Operand::dart(f2))}),
+      "V=5 E=8 F=5 C=1 G=0 holes=1");
+  // both faces of edge 0 at once (OpenMesh's delete_edge), and the three faces at v0
+  // (delete_vertex): v0 and its edges go, one triangle and its hole are left
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_edge_and_faces, Operand::edge(EdgeId{0}))}),
+            "V=4 E=5 F=3 C=1 G=0 holes=1");
+  EXPECT_EQ(with_holes(tet, {op1(K::remove_vertex_and_faces, Operand::vertex(VertexId{0}))}),
+            "V=3 E=3 F=2 C=1 G=0 holes=1");
   // every face removed: nothing is left
   std::vector<CompositeOp> all;
   for (Index e : {0u, 1u, 2u, 3u, 4u, 5u})
-    for (Dart d : {P(e), Dart::minus(EdgeId{e})}) all.push_back(op1(K::remove_face, Operand::dart(d)));
+    for (Dart d : {P(e), Dart::minus(EdgeId{e})})
+      all.push_back(op1(K::remove_face, Operand::dart(d)));
   CheckedMesh<LinearFaces> m;
   apply_script(m, parse_ops("topofuzz-ops 1\n" + tet, "t").script());
   HoleFlags holes;
@@ -149,6 +160,51 @@ TEST(Composites, HoleOperatorsKnownAnswers) {
   // a composite that makes a hole has no version 1 expansion
   EXPECT_THROW((void)expand(rs, op1(K::make_hole, Operand::dart(f))), TopologyError);
   EXPECT_THROW((void)expand(rs, op1(K::fill_hole, Operand::dart(f))), TopologyError);
+}
+
+// remove_edge_and_faces and remove_vertex_and_faces are remove_face on each of their faces in
+// turn: on every fixture, holes included, for every edge and every vertex where they apply,
+// the faces and their hole flags come out the same.
+TEST(Composites, RemovingAnEdgeOrAVertexWithItsFacesIsRemoveFaceRepeated) {
+  int compared = 0;
+  for (const composite_checks::Fixture& fx : composite_checks::fixtures()) {
+    LinearMesh base;
+    apply_script(base, fx.script);
+    HoleFlags base_holes;
+    for (Dart d : fx.holes) base_holes.set_face(base.rotations(), d, true);
+    const RotationSystem& rs = base.rotations();
+    std::vector<std::pair<CompositeOp, std::vector<Dart>>> cases;  // the op, the darts it removes
+    for (Index e = 0; e < rs.edge_id_bound(); ++e)
+      if (rs.has_edge(EdgeId{e}))
+        cases.push_back({op1(CompositeKind::remove_edge_and_faces, Operand::edge(EdgeId{e})),
+                         {Dart::plus(EdgeId{e}), Dart::minus(EdgeId{e})}});
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v) {
+      if (!rs.has_vertex(VertexId{v}) || rs.is_isolated(VertexId{v})) continue;
+      std::vector<Dart> at;
+      rs.for_each_dart_at(VertexId{v}, [&](Dart d) { at.push_back(d); });
+      cases.push_back(
+          {op1(CompositeKind::remove_vertex_and_faces, Operand::vertex(VertexId{v})), at});
+    }
+    for (const auto& [op, darts] : cases) {
+      LinearMesh one = base, each = base;
+      HoleFlags one_holes = base_holes, each_holes = base_holes;
+      try {
+        apply_composite(one, op, one_holes);
+      } catch (const TopologyError&) {
+        continue;  // every face there a hole already
+      }
+      for (Dart d : darts) {  // a face already removed is a hole now, or gone with its darts
+        if (!each.rotations().has_dart(d) || each_holes.is_hole(d)) continue;
+        apply_composite(each, op1(CompositeKind::remove_face, Operand::dart(d)), each_holes);
+      }
+      EXPECT_EQ(vertex_cycles(one.rotations(), one_holes),
+                vertex_cycles(each.rotations(), each_holes))
+          << fx.name << ": " << to_string(op);
+      EXPECT_EQ(one.rotations().vertex_count(), each.rotations().vertex_count()) << fx.name;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 300);
 }
 
 TEST(Composites, APipeBetweenTwoFacesOfACubeIsATorusOrAJoin) {
@@ -225,13 +281,61 @@ TEST(Composites, SplitVertexThenCollapseIsTheIdentity) {
           if (d1 == d2) continue;
           LinearMesh m = base;
           const EdgeId k{rs.edge_id_bound()};
-          apply_composite(m, CompositeOp{CompositeKind::split_vertex, {Operand::dart(d1), Operand::dart(d2)}});
+          apply_composite(
+              m, CompositeOp{CompositeKind::split_vertex, {Operand::dart(d1), Operand::dart(d2)}});
           EXPECT_EQ(m.rotations().vertex_count(), rs.vertex_count() + 1) << name;
           EXPECT_EQ(m.rotations().edge_count(), rs.edge_count() + 1) << name;
           EXPECT_EQ(m.rotations().origin(Dart::plus(k)), VertexId{v}) << name;
-          apply_composite(m, CompositeOp{CompositeKind::collapse_edge, {Operand::dart(Dart::plus(k)), Operand{}}});
+          apply_composite(m, CompositeOp{CompositeKind::collapse_edge,
+                                         {Operand::dart(Dart::plus(k)), Operand{}}});
           EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs))
               << name << ": split_vertex " << to_string(d1) << " " << to_string(d2);
+          ++pairs;
+        }
+    }
+  });
+  EXPECT_GT(pairs, 200);
+}
+
+// vertex_split is contract_edge undone: on every fixture without holes, for every pair of
+// darts into one vertex where vertex_split applies, contract_edge on the new edge (k+ leaves
+// the old vertex) gives back every face as a vertex cycle; the split adds 1 vertex, 3 edges
+// and 2 faces, and the new edge has a triangle on each side.
+TEST(Composites, VertexSplitThenContractEdgeIsTheIdentity) {
+  int pairs = 0;
+  for_each_closed_fixture([&](const std::string& name, const LinearMesh& base) {
+    const RotationSystem& rs = base.rotations();
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v) {
+      if (!rs.has_vertex(VertexId{v}) || rs.is_isolated(VertexId{v})) continue;
+      std::vector<Dart> in;
+      rs.for_each_dart_at(VertexId{v}, [&](Dart d) { in.push_back(d.rev()); });
+      for (Dart d1 : in)
+        for (Dart d2 : in) {
+          const CompositeOp split{CompositeKind::vertex_split,
+                                  {Operand::dart(d1), Operand::dart(d2)}};
+          try {
+            (void)expand(rs, split);
+          } catch (const TopologyError&) {
+            continue;  // a self-loop, one face, d1 = d2: checked in PreconditionsAreRejected…
+          }
+          LinearMesh m = base;
+          const EdgeId k{rs.edge_id_bound()};
+          apply_composite(m, split);
+          const RotationSystem& after = m.rotations();
+          EXPECT_EQ(after.vertex_count(), rs.vertex_count() + 1) << name;
+          EXPECT_EQ(after.edge_count(), rs.edge_count() + 3) << name;
+          EXPECT_EQ(count_faces(after), count_faces(rs) + 2) << name;
+          EXPECT_EQ(after.origin(Dart::plus(k)), VertexId{v}) << name;
+          for (Dart side : {Dart::plus(k), Dart::minus(k)}) {
+            std::size_t degree = 0;
+            after.for_each_dart_of_face(side, [&](Dart) { ++degree; });
+            EXPECT_EQ(degree, 3u) << name << ": " << to_string(split);
+          }
+          if (rs.origin(d1) == rs.origin(d2)) continue;  // one third vertex: no contract_edge
+          apply_composite(m, CompositeOp{CompositeKind::contract_edge,
+                                         {Operand::dart(Dart::plus(k)), Operand{}}});
+          EXPECT_EQ(vertex_cycles(m.rotations()), vertex_cycles(rs))
+              << name << ": " << to_string(split);
           ++pairs;
         }
     }
@@ -368,6 +472,22 @@ TEST(Composites, LoopsFacesAndCutsKnownAnswers) {
     }
     EXPECT_GT(cut_open, 0);
   }
+  // the 2-to-4 split: on a tetrahedron both sides of an edge are triangles (V E F 4 6 4 to
+  // 5 9 6); on the cube the new vertex is joined to the corner two steps along each square
+  EXPECT_EQ(to_string(counts_after(known("tetrahedron"),
+                                   op1(K::split_edge_and_faces, Operand::edge(EdgeId{0})))),
+            "V=5 E=9 F=6 C=1 G=0");
+  EXPECT_EQ(to_string(counts_after(cube, op1(K::split_edge_and_faces, Operand::edge(EdgeId{0})))),
+            "V=9 E=15 F=8 C=1 G=0");
+  // Hoppe's vertex split at a vertex of the octahedron: two triangles more
+  {
+    const RotationSystem octa = from_ops(known("octahedron"));
+    const Dart out = octa.first_dart(VertexId{0});
+    const Dart d1 = out.rev(), d2 = octa.next(octa.next(out)).rev();  // two edges apart at v0
+    EXPECT_EQ(to_string(counts_after(known("octahedron"),
+                                     op2(K::vertex_split, Operand::dart(d1), Operand::dart(d2)))),
+              "V=7 E=15 F=10 C=1 G=0");
+  }
   // two cubes glued along a face each: one component, no handle
   const Script again = parse_ops("topofuzz-ops 1\n" + cube, "t").script();
   CheckedMesh<BalancedFaces> both;
@@ -424,6 +544,17 @@ TEST(Composites, PreconditionsAreRejectedWithTheirReason) {
       {"V\nV\nE v0 v1\nV\nV\nE v2 v3\n",
        op2(K::join_loop, Operand::dart(P(0)), Operand::dart(P(1))), "same face on both sides"},
       {"V\nE v0 v0\nE 0+ 0-\n", op1(K::contract_face, Operand::dart(P(0))), "both sides"},
+      {"V\nV\nE v0 v1\n", op1(K::split_edge_and_faces, Operand::edge(EdgeId{0})),
+       "same face on both sides"},
+      {"V\nV\nE v0 v1\nE 0+ 0-\n", op1(K::split_edge_and_faces, Operand::edge(EdgeId{0})),
+       "fewer than three sides"},
+      {"V\nE v0 v0\nE 0+ 0-\n", op2(K::vertex_split, Operand::dart(P(0)), Operand::dart(P(1))),
+       "self-loop"},
+      {"V\nV\nE v0 v1\nV\nE 0- v2\n",
+       op2(K::vertex_split, Operand::dart(P(0)), Operand::dart(M(1))), "one face"},
+      {"V\nV\nE v0 v1\nV\nE 0- v2\n",
+       op2(K::vertex_split, Operand::dart(P(0)), Operand::dart(P(0))), "are one"},
+      {"V\n", op1(K::remove_vertex_and_faces, Operand::vertex(VertexId{0})), "isolated"},
   };
   for (const Case& c : cases) {
     const RotationSystem rs = from_ops(c.body);
@@ -524,10 +655,11 @@ TEST(CompositeRules, ProgramRuns) {
   int calls = 0;
   try {
     HoleFlags holes;
-    apply_composite(m, op1(CompositeKind::split_edge, Operand::edge(EdgeId{0})), holes, [&](const Op& o) {
-      if (++calls == 2) throw TopologyError(ErrorCode::no_such_edge, "planted");
-      apply_op(m, o);
-    });
+    apply_composite(m, op1(CompositeKind::split_edge, Operand::edge(EdgeId{0})), holes,
+                    [&](const Op& o) {
+                      if (++calls == 2) throw TopologyError(ErrorCode::no_such_edge, "planted");
+                      apply_op(m, o);
+                    });
     ADD_FAILURE() << "a program that breaks down was accepted";
   } catch (const OracleFailure& e) {
     EXPECT_EQ(e.violation().to_string(),

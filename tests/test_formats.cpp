@@ -10,8 +10,8 @@
 
 #include "test_helpers.hpp"
 #include "topofuzz/formats/export.hpp"
-#include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/holes.hpp"
+#include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/formats/repair.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
@@ -39,7 +39,10 @@ int error_line(const std::string& text) {
 // ---- .ops -------------------------------------------------------------------------------
 
 TEST(OpsFormat, ParsesEveryStatement) {
-  const auto p = parse_ops("topofuzz-ops 1  # header\n\nV\nV\nE v0 v1\nE 0+ 0-\n? V=2 E=2 F=2 C=1 G=0 chi=2\nD 1\nX v1 # no: v1 has darts\n", "t.ops");
+  const auto p = parse_ops(
+      "topofuzz-ops 1  # header\n\nV\nV\nE v0 v1\nE 0+ 0-\n? V=2 E=2 F=2 C=1 G=0 chi=2\nD 1\nX v1 "
+      "# no: v1 has darts\n",
+      "t.ops");
   ASSERT_EQ(p.statements.size(), 7u);
   EXPECT_EQ(p.statements[2].op, Op::insert_edge(at(0), at(1)));
   EXPECT_EQ(p.statements[3].op, Op::insert_edge(after(P(0)), after(M(0))));
@@ -54,18 +57,18 @@ TEST(OpsFormat, ParsesEveryStatement) {
 TEST(OpsFormat, SyntaxErrorsNameTheLine) {
   EXPECT_EQ(error_line(""), 0);
   EXPECT_EQ(error_line("# only a comment\n"), 0);
-  EXPECT_EQ(error_line("V\n"), 1);                          // no header
-  EXPECT_EQ(error_line("topofuzz-ops 3\n"), 1);             // version (1 and 2 are read)
-  EXPECT_EQ(error_line("topofuzz-ops\n"), 1);               // missing field
-  EXPECT_EQ(error_line("topofuzz-ops 1\nV\nW\n"), 3);       // unknown word
-  EXPECT_EQ(error_line("topofuzz-ops 1\nV v0\n"), 2);       // extra field
-  EXPECT_EQ(error_line("topofuzz-ops 1\nE v0\n"), 2);       // missing field
-  EXPECT_EQ(error_line("topofuzz-ops 1\nE v0 v1 v2\n"), 2); // extra field
-  EXPECT_EQ(error_line("topofuzz-ops 1\nE 0 v1\n"), 2);     // corner without sign
+  EXPECT_EQ(error_line("V\n"), 1);                           // no header
+  EXPECT_EQ(error_line("topofuzz-ops 3\n"), 1);              // version (1 and 2 are read)
+  EXPECT_EQ(error_line("topofuzz-ops\n"), 1);                // missing field
+  EXPECT_EQ(error_line("topofuzz-ops 1\nV\nW\n"), 3);        // unknown word
+  EXPECT_EQ(error_line("topofuzz-ops 1\nV v0\n"), 2);        // extra field
+  EXPECT_EQ(error_line("topofuzz-ops 1\nE v0\n"), 2);        // missing field
+  EXPECT_EQ(error_line("topofuzz-ops 1\nE v0 v1 v2\n"), 2);  // extra field
+  EXPECT_EQ(error_line("topofuzz-ops 1\nE 0 v1\n"), 2);      // corner without sign
   EXPECT_EQ(error_line("topofuzz-ops 1\nE x+ v1\n"), 2);
   EXPECT_EQ(error_line("topofuzz-ops 1\nE -1+ v1\n"), 2);
   EXPECT_EQ(error_line("topofuzz-ops 1\nE 99999999999+ v1\n"), 2);
-  EXPECT_EQ(error_line("topofuzz-ops 1\nX 3\n"), 2);        // vertex without v
+  EXPECT_EQ(error_line("topofuzz-ops 1\nX 3\n"), 2);  // vertex without v
   EXPECT_EQ(error_line("topofuzz-ops 1\nX v\n"), 2);
   EXPECT_EQ(error_line("topofuzz-ops 1\nD +3\n"), 2);
   EXPECT_EQ(error_line("topofuzz-ops 1\n?\n"), 2);
@@ -90,7 +93,8 @@ TEST(OpsFormat, RoundTrip) {
 
 TEST(OpsFormat, WorkedExamplesHoldTheirExpectations) {
   // docs/examples/: the worked examples of the .ops format, kept in the repository
-  const std::filesystem::path dir = std::filesystem::path(TOPOFUZZ_SOURCE_DIR) / "docs" / "examples";
+  const std::filesystem::path dir =
+      std::filesystem::path(TOPOFUZZ_SOURCE_DIR) / "docs" / "examples";
   ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -104,7 +108,8 @@ TEST(OpsFormat, WorkedExamplesHoldTheirExpectations) {
         EXPECT_EQ(expectation_mismatch(st.expect, expectation_of(m.mesh().rotations(), holes)), "")
             << entry.path() << ":" << st.line;
       } else if (st.hole != HoleStatement::none) {
-        ASSERT_TRUE(m.mesh().rotations().has_edge(st.hole_dart.edge())) << entry.path() << ":" << st.line;
+        ASSERT_TRUE(m.mesh().rotations().has_edge(st.hole_dart.edge()))
+            << entry.path() << ":" << st.line;
         holes.set_face(m.mesh().rotations(), st.hole_dart, st.hole == HoleStatement::mark);
       } else if (st.is_composite) {
         apply_composite(m, st.composite, holes);
@@ -145,7 +150,8 @@ RotationSnapshot renamed(const RotationSystem& rs, const std::vector<Index>& vma
     if (vmap[v] == kNoIndex) continue;
     std::vector<Index> r;
     rs.for_each_dart_at(VertexId{v}, [&](Dart d) {
-      const bool flip = std::find(reversed.begin(), reversed.end(), d.edge().value) != reversed.end();
+      const bool flip =
+          std::find(reversed.begin(), reversed.end(), d.edge().value) != reversed.end();
       r.push_back(2 * emap[d.edge().value] + ((d.value & 1u) ^ (flip ? 1u : 0u)));
     });
     if (!r.empty()) std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
@@ -198,7 +204,8 @@ TEST(Readers, Off) {
   EXPECT_EQ(s.face_lines[0], 12);
   const Soup t = read_off("OFF\n3 1 0\n0 0 0 1 1 1\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off");
   EXPECT_EQ(t.faces.size(), 1u);
-  const Soup u = read_off("COFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "u.off");  // counts on the header
+  const Soup u =
+      read_off("COFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "u.off");  // counts on the header
   EXPECT_EQ(u.faces.size(), 1u);
   auto line = [](const char* text) {
     try {
@@ -208,7 +215,7 @@ TEST(Readers, Off) {
     }
     return -1;
   };
-  EXPECT_EQ(line("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n"), 4);  // short vertex
+  EXPECT_EQ(line("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n"), 4);    // short vertex
   EXPECT_EQ(line("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"), 6);  // short face
   EXPECT_EQ(line("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), 2);  // too few lines
   EXPECT_EQ(line("OFF\nx 1 0\n"), 2);
@@ -271,14 +278,18 @@ TEST(Readers, Ply) {
   truncated.resize(truncated.size() - 7);
   EXPECT_THROW(read_ply(truncated, "t.ply"), FormatError);
   EXPECT_THROW(read_ply("ply\nformat binary_big_endian 1.0\nend_header\n", "t.ply"), FormatError);
-  EXPECT_THROW(read_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n", "t.ply"),
-               FormatError);  // no y, z
+  EXPECT_THROW(
+      read_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n",
+               "t.ply"),
+      FormatError);  // no y, z
 }
 
 TEST(Readers, StlWeldsIdenticalCoordinates) {
   const Soup a = read_stl(
-      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
-      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex -0 0 1\nendloop\nendfacet\nendsolid t\n",
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 "
+      "0\nendloop\nendfacet\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex -0 0 "
+      "1\nendloop\nendfacet\nendsolid t\n",
       "a.stl");
   EXPECT_EQ(a.positions.size(), 4u);
   ASSERT_EQ(a.faces.size(), 2u);
@@ -287,7 +298,8 @@ TEST(Readers, StlWeldsIdenticalCoordinates) {
   std::string bin(80, ' ');
   const std::uint32_t n = 2;
   bin.append(reinterpret_cast<const char*>(&n), 4);
-  const float tri[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1}};
+  const float tri[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0},
+                            {0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1}};
   for (auto& t : tri) {
     bin.append(reinterpret_cast<const char*>(t), sizeof t);
     bin.append(2, '\0');
@@ -333,15 +345,16 @@ TEST(StrictReading, EveryProblemWithItsLine) {
   EXPECT_EQ(kinds(analyse_soup(soup(3, {{0, 1, 2, 0}}))), "repeated_consecutive_vertex@10 ");
   EXPECT_EQ(kinds(analyse_soup(soup(3, {{}}))), "empty_face@10 ");
   // three triangles on one edge 0-1
-  EXPECT_EQ(kinds(analyse_soup(soup(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}))), "non_manifold_edge@12 ");
+  EXPECT_EQ(kinds(analyse_soup(soup(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}))),
+            "non_manifold_edge@12 ");
   // two faces using 0->1
   EXPECT_EQ(kinds(analyse_soup(soup(4, {{0, 1, 2}, {0, 1, 3}}))), "inconsistent_orientation@11 ");
   // two triangles touching at vertex 0 only: two boundary gaps there
   const auto bowtie = analyse_soup(soup(5, {{0, 1, 2}, {0, 3, 4}}));
   EXPECT_EQ(kinds(bowtie), "non_manifold_vertex@10 ");
   // two closed tetrahedra sharing vertex 0: two fans, no gap
-  const auto tetras = analyse_soup(soup(7, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2},
-                                             {0, 4, 5}, {0, 6, 4}, {0, 5, 6}, {4, 6, 5}}));
+  const auto tetras = analyse_soup(soup(
+      7, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}, {0, 4, 5}, {0, 6, 4}, {0, 5, 6}, {4, 6, 5}}));
   EXPECT_EQ(kinds(tetras), "non_manifold_vertex@10 ");
   // several problems are all reported, in line order
   const auto many = analyse_soup(soup(4, {{0, 1, 9}, {2, 2, 3}, {0, 1, 2}}));
@@ -381,12 +394,15 @@ TEST(Builders, BulkAndOperatorOnlyAgree) {
   for (const char* name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"}) {
     soups.emplace_back(name, platonic_soup(name));
   }
-  soups.emplace_back("open cube", soup(8, {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
+  soups.emplace_back(
+      "open cube", soup(8, {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
   soups.emplace_back("two triangles and a point", soup(7, {{0, 1, 2}, {3, 4, 5}}));
   soups.emplace_back("a strip", soup(6, {{0, 1, 4, 3}, {1, 2, 5, 4}}));
+  // the real meshes; under the sanitizers only those below 300 KB (112 of the 143 files)
   if (const char* dir = std::getenv("TOPOFUZZ_CGAL_MESHES"))
     for (const auto& entry : std::filesystem::directory_iterator(dir))
-      if (entry.path().extension() == ".off")
+      if (entry.path().extension() == ".off" &&
+          (!test_scale::kSanitized || entry.file_size() < 300000))
         soups.emplace_back(entry.path().filename().string(), read_soup_file(entry.path().string()));
   std::size_t compared = 0;
   for (const auto& [name, s] : soups) {
@@ -402,15 +418,19 @@ TEST(Builders, BulkAndOperatorOnlyAgree) {
   }
   EXPECT_GE(compared, 8u);
   if (std::getenv("TOPOFUZZ_CGAL_MESHES")) {
-    EXPECT_GE(compared, 100u);
+    EXPECT_GE(compared, test_scale::kSanitized ? 80u : 100u);
   }
 }
 
 TEST(Builders, BulkRejectsWhatIsNotARotationSystem) {
-  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 0}, {0, 0}), std::invalid_argument);     // not a permutation
-  EXPECT_THROW(RotationSystem::from_arrays(2, {0, 1}, {1, 0}), std::invalid_argument);     // leaves the vertex
-  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 0, 0, 0}, {1, 0, 3, 2}), std::invalid_argument);  // two cycles
-  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 5}, {0, 1}), std::invalid_argument);     // missing vertex
+  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 0}, {0, 0}),
+               std::invalid_argument);  // not a permutation
+  EXPECT_THROW(RotationSystem::from_arrays(2, {0, 1}, {1, 0}),
+               std::invalid_argument);  // leaves the vertex
+  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 0, 0, 0}, {1, 0, 3, 2}),
+               std::invalid_argument);  // two cycles
+  EXPECT_THROW(RotationSystem::from_arrays(1, {0, 5}, {0, 1}),
+               std::invalid_argument);                                       // missing vertex
   const RotationSystem rs = RotationSystem::from_arrays(2, {0, 1}, {0, 1});  // the line
   EXPECT_EQ(count_faces(rs), 1u);
 }
@@ -456,7 +476,8 @@ ImplicitMesh repaired(const Soup& s, RepairResult* out = nullptr) {
   }
   EXPECT_EQ(m.vertex_count(), s.positions.size());  // every vertex kept
   for (Index e = 0; e < m.rotations().edge_id_bound(); ++e) {
-    EXPECT_NE(m.rotations().origin(Dart::plus(EdgeId{e})), m.rotations().origin(Dart::minus(EdgeId{e})))
+    EXPECT_NE(m.rotations().origin(Dart::plus(EdgeId{e})),
+              m.rotations().origin(Dart::minus(EdgeId{e})))
         << "a self-loop";
   }
   if (out) *out = r;
@@ -507,7 +528,7 @@ std::pair<std::size_t, std::vector<std::vector<Index>>> kept_and_new(
 // specified; this reader picks a valid interpretation of the same kind, deterministically.
 TEST(ManifoldReader, Figure19_1) {
   const std::vector<std::vector<long long>> faces = {
-      {3, 2, 1, 4}, {7, 8, 9, 10}, {2, 3, 6}, {4, 1, 5}, {6, 9, 8},
+      {3, 2, 1, 4}, {7, 8, 9, 10}, {2, 3, 6},    {4, 1, 5},    {6, 9, 8},
       {5, 7, 10},   {6, 5, 10, 9}, {5, 6, 3, 4}, {6, 8, 7, 5}, {1, 2, 6, 5}};
   const Soup s = book(10, faces);
   RepairResult r;
@@ -531,15 +552,25 @@ TEST(ManifoldReader, Figure9_3) {
   EXPECT_EQ(kept, 8u);
   ASSERT_EQ(fresh.size(), 1u);
   // one of the three hexagons the book shows for this shape
-  std::vector<std::vector<Index>> book_hexagons = {{2, 3, 5, 8, 7, 5}, {1, 2, 5, 8, 7, 5}, {4, 1, 5, 8, 7, 5}};
-  for (auto& h : book_hexagons) std::rotate(h.begin(), std::min_element(h.begin(), h.end()), h.end());
+  std::vector<std::vector<Index>> book_hexagons = {
+      {2, 3, 5, 8, 7, 5}, {1, 2, 5, 8, 7, 5}, {4, 1, 5, 8, 7, 5}};
+  for (auto& h : book_hexagons)
+    std::rotate(h.begin(), std::min_element(h.begin(), h.end()), h.end());
   EXPECT_NE(std::find(book_hexagons.begin(), book_hexagons.end(), fresh[0]), book_hexagons.end());
 }
 
 TEST(ManifoldReader, Figure9_4PrismWithAnInnerFace) {
-  const Soup s = book(12, {{4, 3, 2, 1}, {9, 10, 11, 12}, {7, 8, 12, 11}, {3, 4, 8, 7},
-                           {4, 1, 5, 8}, {8, 5, 9, 12}, {2, 3, 7, 6}, {6, 7, 11, 10},
-                           {1, 2, 6, 5}, {5, 6, 10, 9}, {5, 6, 7, 8}});
+  const Soup s = book(12, {{4, 3, 2, 1},
+                           {9, 10, 11, 12},
+                           {7, 8, 12, 11},
+                           {3, 4, 8, 7},
+                           {4, 1, 5, 8},
+                           {8, 5, 9, 12},
+                           {2, 3, 7, 6},
+                           {6, 7, 11, 10},
+                           {1, 2, 6, 5},
+                           {5, 6, 10, 9},
+                           {5, 6, 7, 8}});
   const auto m = repaired(s);
   // "our algorithm simply eliminates the face f10"
   EXPECT_EQ(counts_of(m.rotations()), (Counts{12, 20, 10, 1, 0}));
@@ -571,7 +602,8 @@ TEST(Export, RoundTripThroughOffObjPly) {
   const PolygonExport extra{open_cube.positions, m.hole_dart};
   auto polygons_of = [](const Soup& s) {
     std::vector<std::vector<long long>> p = s.faces;
-    for (auto& face : p) std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+    for (auto& face : p)
+      std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
     std::sort(p.begin(), p.end());
     return p;
   };
@@ -656,8 +688,10 @@ TEST(OpsNumbers, TheLastNumberEndsWithTheText) {
 // PLY names a vertex's coordinates by property name, in any order
 TEST(PlyProperties, CoordinatesInAnyOrder) {
   const Soup s = read_ply(
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float x\nproperty float z\n"
-      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 1 0\n1 0 0\n3 0 1 2\n",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float x\nproperty float "
+      "z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 1 0\n1 0 0\n3 "
+      "0 1 2\n",
       "yxz.ply");
   ASSERT_EQ(s.positions.size(), 3u);
   EXPECT_EQ(s.positions[1][0], 1.0);  // x of the second vertex, given second on its line

@@ -23,7 +23,8 @@ std::vector<std::pair<std::string, AdapterFactory>> libraries() {
   // with the workarounds: OpenMesh's remove_edge on a boundary edge aborts (a known bug, kept
   // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
   return {{"cgal", [] { return cgal::make_adapter(true); }},
-          {"openmesh", [] { return openmesh::make_adapter(true); }}};
+          {"openmesh", [] { return openmesh::make_adapter(true); }},
+          {"openmesh-tri", [] { return openmesh::make_tri_adapter(true); }}};
 }
 
 diff::NativeOptions quick() {
@@ -49,15 +50,19 @@ TEST(NativeLockstep, EveryNativeOperatorIsAppliedAndAgrees) {
       EXPECT_EQ(c.stats.at(op).route, n.route) << name << " " << op;
       EXPECT_EQ(c.stats.at(op).failures, 0u) << name << " " << op;
       for (const auto& reason : c.stats.at(op).outside_reasons)  // rules, not instances
-        EXPECT_EQ(reason.first.find_first_of("0123456789"), std::string::npos) << name << " " << reason.first;
+        EXPECT_EQ(reason.first.find_first_of("0123456789"), std::string::npos)
+            << name << " " << reason.first;
     }
     // CGAL: Surface_mesh::collect_garbage() after about a quarter of the operators that leave
     // removed elements, the id maps carried through it and compared after the step.
     std::uint64_t collected = 0;
     for (const auto& [op, s] : c.stats)
-      if (s.calls.count("Surface_mesh::collect_garbage")) collected += s.calls.at("Surface_mesh::collect_garbage");
-    if (name == "cgal") EXPECT_GT(collected, 100u);
-    else EXPECT_EQ(collected, 0u);
+      if (s.calls.count("Surface_mesh::collect_garbage"))
+        collected += s.calls.at("Surface_mesh::collect_garbage");
+    if (name == "cgal")
+      EXPECT_GT(collected, 100u);
+    else
+      EXPECT_EQ(collected, 0u);
   }
 }
 
@@ -102,8 +107,8 @@ class Twisted final : public Forwarding {
   std::vector<diff::NativeOperator> native_operators() const override {
     std::vector<diff::NativeOperator> out;
     for (const diff::NativeOperator& n : in_->native_operators())
-      if (n.kind == (how_ == How::other_face ? CompositeKind::add_center_vertex
-                                             : CompositeKind::split_face))
+      if (n.kind ==
+          (how_ == How::other_face ? CompositeKind::add_center_vertex : CompositeKind::split_face))
         out.push_back(n);
     return out;
   }
@@ -177,7 +182,8 @@ diff::NativeOptions robust() {
   return o;
 }
 
-std::uint64_t total(const diff::NativeCampaign& c, std::uint64_t diff::NativeOperatorStats::*field) {
+std::uint64_t total(const diff::NativeCampaign& c,
+                    std::uint64_t diff::NativeOperatorStats::*field) {
   std::uint64_t n = 0;
   for (const auto& [op, s] : c.stats) n += s.*field;
   return n;
@@ -188,7 +194,9 @@ std::uint64_t total(const diff::NativeCampaign& c, std::uint64_t diff::NativeOpe
 // inside the domain; one that changes its mesh before it throws has an outside_domain finding.
 TEST(NativeRobustness, ACleanRefusalIsNoFindingADirtyOneIs) {
   const AdapterFactory cgal = [] { return cgal::make_adapter(true); };
-  const AdapterFactory clean = [&] { return std::make_unique<Guarded>(cgal(), Guarded::How::clean); };
+  const AdapterFactory clean = [&] {
+    return std::make_unique<Guarded>(cgal(), Guarded::How::clean);
+  };
   const diff::NativeCampaign c = diff::run_native_campaign(clean, robust(), 40, 0);
   for (const diff::Finding& f : c.findings) ADD_FAILURE() << f.id << " " << f.event.actual;
   EXPECT_GT(total(c, &diff::NativeOperatorStats::outside_applied), 100u);
@@ -196,7 +204,9 @@ TEST(NativeRobustness, ACleanRefusalIsNoFindingADirtyOneIs) {
             total(c, &diff::NativeOperatorStats::outside_applied));
   EXPECT_GT(total(c, &diff::NativeOperatorStats::applied), 20u);  // the fall-back steps inside
 
-  const AdapterFactory dirty = [&] { return std::make_unique<Guarded>(cgal(), Guarded::How::dirty); };
+  const AdapterFactory dirty = [&] {
+    return std::make_unique<Guarded>(cgal(), Guarded::How::dirty);
+  };
   const diff::NativeCampaign d = diff::run_native_campaign(dirty, robust(), 5, 0);
   ASSERT_FALSE(d.findings.empty());
   for (const diff::Finding& f : d.findings) {
@@ -247,6 +257,11 @@ TEST(NativeRobustness, CrashesOutsideTheDomainAreAFindingOfTheirOwnKind) {
 // its darts the other way round is not a finding.
 TEST(NativeLockstep, ComparesUpToTheRenamingOfWhatTheOperatorTouched) {
   for (const auto& [name, make] : libraries()) {
+    const auto natives = make()->native_operators();
+    if (std::none_of(natives.begin(), natives.end(), [](const diff::NativeOperator& n) {
+          return n.kind == CompositeKind::split_face;
+        }))
+      continue;  // OpenMesh's TriMesh: no split_face (it would leave a quadrilateral)
     const AdapterFactory swapped = [make = make] {
       return std::make_unique<Twisted>(make(), Twisted::How::swapped_corners);
     };

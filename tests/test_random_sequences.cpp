@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 
+#include "test_helpers.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 
@@ -15,17 +16,7 @@ namespace {
 
 // 10^5 operators per policy; a quarter of that under ASan + UBSan (the debug preset), where
 // every operator costs about 30 times more and the release and clang runs cover the rest.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr std::uint64_t kOperators = 25000;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr std::uint64_t kOperators = 25000;
-#else
-constexpr std::uint64_t kOperators = 100000;
-#endif
-#else
-constexpr std::uint64_t kOperators = 100000;
-#endif
+constexpr std::uint64_t kOperators = test_scale::kSanitized ? 25000 : 100000;
 /// Each case must occur at least this often: 1000 in 10^5 operators.
 constexpr std::uint64_t kEachCase = kOperators / 100;
 // Ids are never reused, so arrays grow with a mesh's history; sequences restart from the
@@ -75,7 +66,8 @@ Tally run(std::uint64_t seed, std::uint64_t operators) {
       for (std::size_t k = history.size() > 30 ? history.size() - 30 : 0; k < history.size(); ++k)
         trail += "  " + to_string(history[k]) + "\n";
       ADD_FAILURE() << "seed " << seed << " step " << i << ": " << to_string(op) << "\n"
-                    << f.what() << "\nstatements of this sequence so far (last 30):\n" << trail;
+                    << f.what() << "\nstatements of this sequence so far (last 30):\n"
+                    << trail;
       return t;
     }
     if (!invalid) history.push_back(op);
@@ -105,7 +97,7 @@ TEST(RandomSequences, HybridPolicy100kOperators) { run_policy<HybridFaces>(); }
 TEST(RandomSequences, HybridThreshold4Policy100kOperators) { run_policy<HybridFaces4>(); }
 
 TEST(RandomSequences, ManySeedsShortRuns) {
-  for (std::uint64_t seed = 1; seed <= 40 * kOperators / 100000; ++seed) {
+  for (std::uint64_t seed = 1; seed <= (test_scale::kSanitized ? 5u : 40u); ++seed) {
     run<LinearFaces>(seed, 500);
     run<ImplicitFaces>(seed, 500);
     run<BalancedFaces>(seed, 500);

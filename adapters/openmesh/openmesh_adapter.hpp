@@ -25,6 +25,11 @@ namespace topofuzz::openmesh {
 /// (reports/findings/findings.md): remove_edge is not used on a self-loop.
 std::unique_ptr<diff::Adapter> make_adapter(bool workarounds = false);
 
+/// The TriMesh adapter ("openmesh-tri", openmesh_tri.cpp): TriConnectivity's flip, split
+/// (edge 2-to-4 and face 1-to-3), collapse and vertex_split on triangle meshes, for `topofuzz
+/// native` (Capabilities::triangles_only). Its minimal operators are the PolyMesh adapter's.
+std::unique_ptr<diff::Adapter> make_tri_adapter(bool workarounds = false);
+
 /// OpenMesh::IO::read_mesh into a PolyMesh, as a neutral view (border half-edges have face
 /// kBorder; no id maps). Throws std::runtime_error when OpenMesh cannot read the file.
 diff::HalfEdgeView read_view(const std::string& path);

@@ -68,7 +68,18 @@ constexpr CompositeSpec kCatalog[] = {
      false},
     {CompositeKind::contract_face, "contract_face", "d",
      "§18.1 (EDGE COLLAPSE repeated round a face; Combinatorial_map's contract_cell<2>)",
-     "the face of d and its edges shrink to origin(d): its other vertices merge into it",
+     "the face of d and its edges shrink to origin(d): its other vertices merge into it", false},
+    {CompositeKind::split_edge_and_faces, "split_edge_and_faces", "e",
+     "§11.5.1 (SUBDIV) and §5.2 (INSERTEDGE inside a face): the edge split of Loop's scheme; "
+     "OpenMesh TriConnectivity::split(EdgeHandle, VertexHandle), the 2-to-4 split",
+     "split_edge, then in each face beside the edge that is not a hole an edge from the new "
+     "vertex to the corner two steps along the face (a triangle's opposite corner)",
+     false},
+    {CompositeKind::vertex_split, "vertex_split", "d d",
+     "§18.1 (VERTEX SPLIT of progressive meshes, the inverse of EDGE COLLAPSE on a "
+     "triangulated surface; OpenMesh TriConnectivity::vertex_split)",
+     "split_vertex d1 d2, then the faces of d1 and d2 each cut so that the new edge has a "
+     "triangle on both sides: contract_edge undone",
      false},
     {CompositeKind::make_hole, "make_hole", "d",
      "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
@@ -76,7 +87,8 @@ constexpr CompositeSpec kCatalog[] = {
     {CompositeKind::fill_hole, "fill_hole", "d",
      "§2.3 and §3.2 (a surface with boundary as a closed one with marked faces)",
      "the hole of d becomes a face: no operator, one flag", false},
-    {CompositeKind::remove_face, "remove_face", "d", "§5.2 (DELETEEDGE repeated, then DELETEVERTEX)",
+    {CompositeKind::remove_face, "remove_face", "d",
+     "§5.2 (DELETEEDGE repeated, then DELETEVERTEX)",
      "the face of d becomes a hole; its edges with a hole on both sides and the vertices they "
      "leave alone go",
      false},
@@ -88,6 +100,16 @@ constexpr CompositeSpec kCatalog[] = {
      "§5.2 (CREATEVERTEX, then INSERTEDGE twice inside a hole)",
      "a new vertex in the hole joined to target(d1) and target(d2); the part of d2 becomes a "
      "face",
+     false},
+    {CompositeKind::remove_edge_and_faces, "remove_edge_and_faces", "e",
+     "§5.2 (DELETEEDGE repeated, then DELETEVERTEX; OpenMesh PolyConnectivity::delete_edge)",
+     "the faces on both sides of e become holes (remove_face on each): e and every other edge "
+     "left with a hole on both sides go, and the vertices they leave alone",
+     false},
+    {CompositeKind::remove_vertex_and_faces, "remove_vertex_and_faces", "v",
+     "§5.2 (DELETEEDGE repeated, then DELETEVERTEX; OpenMesh PolyConnectivity::delete_vertex)",
+     "every face at v becomes a hole (remove_face on each): v's edges and every other edge left "
+     "with a hole on both sides go, v and the vertices they leave alone too",
      false},
 };
 static_assert(std::size(kCatalog) == kCompositeKinds);
@@ -401,8 +423,9 @@ std::pair<std::vector<Dart>, std::vector<Dart>> loops_to_join(const RotationSyst
     }
   std::sort(seen.begin(), seen.end());
   if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
-    fail(op, "a vertex is twice on the two faces (each face must pass n distinct vertices, "
-             "the two none in common)");
+    fail(op,
+         "a vertex is twice on the two faces (each face must pass n distinct vertices, "
+         "the two none in common)");
   return {std::move(a), std::move(b)};
 }
 
@@ -461,16 +484,18 @@ std::array<std::pair<Dart, Dart>, 3> loop_to_split(const RotationSystem& rs, con
                                                    Dart d1, Dart d2, Dart d3) {
   if (rs.target(d1) != rs.origin(d2) || rs.target(d2) != rs.origin(d3) ||
       rs.target(d3) != rs.origin(d1))
-    fail(op, "the darts do not form a cycle (target(d1) = origin(d2), target(d2) = origin(d3), "
-             "target(d3) = origin(d1))");
+    fail(op,
+         "the darts do not form a cycle (target(d1) = origin(d2), target(d2) = origin(d3), "
+         "target(d3) = origin(d1))");
   const VertexId u = rs.origin(d1), v = rs.origin(d2), w = rs.origin(d3);
   if (u == v || v == w || w == u) fail(op, "the cycle passes a vertex twice");
   std::vector<Index> faces;
   for (Dart x : {d1, d2, d3, d1.rev(), d2.rev(), d3.rev()}) faces.push_back(face_key(rs, x));
   std::sort(faces.begin(), faces.end());
   if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
-    fail(op, "two of the six faces on the sides of the cycle are one (CGAL: \"The six faces "
-             "incident to h1, h2, and h3 are all distinct.\")");
+    fail(op,
+         "two of the six faces on the sides of the cycle are one (CGAL: \"The six faces "
+         "incident to h1, h2, and h3 are all distinct.\")");
   return {{{d1, d2}, {d2, d3}, {d3, d1}}};
 }
 
@@ -486,7 +511,8 @@ Script expand_split_loop(const RotationSystem& rs, const CompositeOp& op, Dart d
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b] = ends[i];
     const Dart last = r.rs().prev(b);  // the last dart of the side that moves
-    const CompositeOp split{CompositeKind::split_vertex, {Operand::dart(a), Operand::dart(last.rev())}};
+    const CompositeOp split{CompositeKind::split_vertex,
+                            {Operand::dart(a), Operand::dart(last.rev())}};
     k[i] = EdgeId{r.rs().edge_id_bound()};
     r.replay(expand_split_vertex(r.rs(), split, a, last.rev()));
   }
@@ -549,34 +575,71 @@ void require_one_hole(const RotationSystem& rs, const CompositeOp& op, const Hol
 
 /// The edges remove_face deletes: those of the face of d with a hole on the other side (the
 /// face of d itself counting as one), each once, in the order of the face from d.
-std::vector<EdgeId> removed_by_remove_face(const RotationSystem& rs, const HoleFlags& holes,
-                                           Dart d) {
-  const Index key = face_key(rs, d);
-  std::vector<EdgeId> out;
-  for (Dart x : face_darts(rs, d))
-    if ((holes.is_hole(x.rev()) || face_key(rs, x.rev()) == key) &&
-        std::find(out.begin(), out.end(), x.edge()) == out.end())
-      out.push_back(x.edge());
+/// The faces that remove_face (d), remove_edge_and_faces (the sides of e) and
+/// remove_vertex_and_faces (the faces at v) make holes: one dart on each, none a hole, each
+/// face once.
+std::vector<Dart> faces_to_remove(const RotationSystem& rs, const HoleFlags& holes,
+                                  const CompositeOp& op) {
+  std::vector<Dart> around;
+  switch (op.kind) {
+    case CompositeKind::remove_edge_and_faces:
+      around = {Dart::plus(op.args[0].as_edge()), Dart::minus(op.args[0].as_edge())};
+      break;
+    case CompositeKind::remove_vertex_and_faces:
+      rs.for_each_dart_at(op.args[0].as_vertex(), [&](Dart x) { around.push_back(x); });
+      break;
+    default: around = {op.args[0].as_dart()};
+  }
+  std::vector<Dart> out;
+  std::vector<Index> keys;
+  for (Dart x : around) {
+    if (holes.is_hole(x)) continue;
+    const Index k = face_key(rs, x);
+    if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
+    keys.push_back(k);
+    out.push_back(x);
+  }
   return out;
 }
 
-Script expand_remove_face(const RotationSystem& rs, const HoleFlags& holes, Dart d) {
+/// The edges that go when the faces of `faces` become holes: those of their edges with a hole
+/// or one of them on the other side, in face order.
+std::vector<EdgeId> removed_with_faces(const RotationSystem& rs, const HoleFlags& holes,
+                                       const std::vector<Dart>& faces) {
+  std::vector<Index> keys;
+  for (Dart f : faces) keys.push_back(face_key(rs, f));
+  std::vector<EdgeId> out;
+  for (Dart f : faces)
+    for (Dart x : face_darts(rs, f))
+      if ((holes.is_hole(x.rev()) ||
+           std::find(keys.begin(), keys.end(), face_key(rs, x.rev())) != keys.end()) &&
+          std::find(out.begin(), out.end(), x.edge()) == out.end())
+        out.push_back(x.edge());
+  return out;
+}
+
+/// remove_face and its kin: the faces of `faces` become holes (the marks, from the
+/// prediction); each edge left with a hole on both sides goes, then each of their vertices
+/// left without edges.
+Script expand_remove_faces(const RotationSystem& rs, const HoleFlags& holes,
+                           const std::vector<Dart>& faces) {
   Recorder r(rs);
-  std::vector<VertexId> on_face;
-  for (Dart x : face_darts(rs, d))
-    if (std::find(on_face.begin(), on_face.end(), rs.origin(x)) == on_face.end())
-      on_face.push_back(rs.origin(x));
-  std::vector<EdgeId> removed = removed_by_remove_face(rs, holes, d);
+  std::vector<VertexId> on_faces;
+  for (Dart f : faces)
+    for (Dart x : face_darts(rs, f))
+      if (std::find(on_faces.begin(), on_faces.end(), rs.origin(x)) == on_faces.end())
+        on_faces.push_back(rs.origin(x));
+  std::vector<EdgeId> removed = removed_with_faces(rs, holes, faces);
   if (TOPOFUZZ_MUTANT(48) && !removed.empty()) removed.pop_back();
   if (TOPOFUZZ_MUTANT(49))  // every edge of the face, a face across it or not
-    for (Dart x : face_darts(rs, d))
+    for (Dart x : face_darts(rs, faces.front()))
       if (std::find(removed.begin(), removed.end(), x.edge()) == removed.end()) {
         removed.push_back(x.edge());
         break;
       }
   for (EdgeId e : removed) r.delete_edge(e);
   bool kept_one = false;
-  for (VertexId v : on_face)
+  for (VertexId v : on_faces)
     if (r.rs().is_isolated(v)) {
       if (TOPOFUZZ_MUTANT(47) && !kept_one) {
         kept_one = true;
@@ -599,6 +662,54 @@ Script expand_add_vertex_and_face_to_border(const RotationSystem& rs, Dart d1, D
 }
 
 /// The ops of `op`, every precondition checked (the hole ones on `holes`).
+/// split_edge_and_faces e: split_edge, then per side of e that is not a hole an edge from the
+/// new vertex x to the corner two steps along that face from x.
+Script expand_split_edge_and_faces(const RotationSystem& rs, const HoleFlags& holes,
+                                   const CompositeOp& op, EdgeId e) {
+  const Dart plus = Dart::plus(e), minus = Dart::minus(e);
+  if (face_key(rs, plus) == face_key(rs, minus))
+    fail(op, "the edge has the same face on both sides");
+  for (Dart side : {plus, minus})
+    if (!holes.is_hole(side) && face_darts(rs, side).size() < 3)
+      fail(op, "the face of " + to_string(side) +
+                   " has fewer than three sides: no corner two steps along it from the new vertex");
+  Recorder r(rs);
+  const std::vector<EdgeId> made = r.replay(expand_split_edge(rs, e));
+  // e+ is now a+ b+ (b+ leaves x), e- is b- a- (a- leaves x)
+  const std::array<std::pair<Dart, Dart>, 2> sides{
+      {{plus, Dart::plus(made[1])}, {minus, Dart::minus(made[0])}}};
+  for (const auto& [side, leaving] : sides) {
+    if (holes.is_hole(side)) continue;
+    const Dart far = TOPOFUZZ_MUTANT(68) ? r.rs().phi(leaving) : r.rs().phi(r.rs().phi(leaving));
+    r.insert_edge(corner_before(r.rs(), leaving), corner_before(r.rs(), far));
+  }
+  return r.take();
+}
+
+/// vertex_split d1 d2: split_vertex d1 d2 (new vertex w, edge k from v to w), then the face of
+/// d1 (vl, v, w, ...) cut between w and vl, and the face of d2 (vr, w, v, ...) between v and vr.
+Script expand_vertex_split(const RotationSystem& rs, const HoleFlags& holes, const CompositeOp& op,
+                           Dart d1, Dart d2) {
+  if (rs.target(d1) != rs.target(d2))
+    fail(op, "the two darts enter different vertices (" + to_string(rs.target(d1)) + " and " +
+                 to_string(rs.target(d2)) + ")");
+  if (d1 == d2) fail(op, "the two darts are one");
+  for (Dart d : {d1, d2}) {
+    if (rs.origin(d) == rs.target(d)) fail(op, to_string(d) + " is on a self-loop");
+    if (holes.is_hole(d)) fail(op, "the face of " + to_string(d) + " is a hole");
+  }
+  if (face_key(rs, d1) == face_key(rs, d2)) fail(op, "the two darts are on one face");
+  const CompositeOp split{CompositeKind::split_vertex, {Operand::dart(d1), Operand::dart(d2)}};
+  Recorder r(rs);
+  const EdgeId k = r.replay(expand_split_vertex(rs, split, d1, d2)).front();
+  const Dart kp = Dart::plus(k), km = Dart::minus(k);
+  r.insert_edge(corner_before(r.rs(), r.rs().phi(kp)), corner_before(r.rs(), d1));
+  if (!TOPOFUZZ_MUTANT(69))
+    r.insert_edge(corner_before(r.rs(), r.rs().phi(km)),
+                  corner_before(r.rs(), r.rs().phi_inverse(km)));
+  return r.take();
+}
+
 Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes);
 
 // ---- predictions ------------------------------------------------------------------------
@@ -719,19 +830,39 @@ Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFla
       return expand_split_loop(rs, op, a.as_dart(), b.as_dart(), op.args[2].as_dart());
     case CompositeKind::cut: return expand_cut(rs, holes, op, a.as_dart());
     case CompositeKind::contract_face: return expand_contract_face(rs, op, a.as_dart());
+    case CompositeKind::split_edge_and_faces:
+      return expand_split_edge_and_faces(rs, holes, op, a.as_edge());
+    case CompositeKind::vertex_split:
+      return expand_vertex_split(rs, holes, op, a.as_dart(), b.as_dart());
     case CompositeKind::make_hole:
-      if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
+      if (holes.is_hole(a.as_dart()))
+        fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
       return {};
     case CompositeKind::fill_hole:
-      if (!holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is not a hole");
+      if (!holes.is_hole(a.as_dart()))
+        fail(op, "the face of " + to_string(a.as_dart()) + " is not a hole");
       return {};
     case CompositeKind::remove_face:
-      if (holes.is_hole(a.as_dart())) fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
-      return expand_remove_face(rs, holes, a.as_dart());
+      if (holes.is_hole(a.as_dart()))
+        fail(op, "the face of " + to_string(a.as_dart()) + " is a hole already");
+      return expand_remove_faces(rs, holes, {a.as_dart()});
+    case CompositeKind::remove_edge_and_faces:
+    case CompositeKind::remove_vertex_and_faces: {
+      const bool at_vertex = op.kind == CompositeKind::remove_vertex_and_faces;
+      if (at_vertex && rs.is_isolated(a.as_vertex()))
+        fail(op, to_string(a.as_vertex()) + " is isolated (a point-sphere: no face but its own)");
+      const std::vector<Dart> faces = faces_to_remove(rs, holes, op);
+      if (faces.empty())
+        fail(op, at_vertex ? "every face at " + to_string(a.as_vertex()) + " is a hole already"
+                           : "both sides of edge " + std::to_string(a.as_edge().value) +
+                                 " are holes already");
+      return expand_remove_faces(rs, holes, faces);
+    }
     case CompositeKind::add_face_to_border:
       require_one_hole(rs, op, holes, a.as_dart(), b.as_dart());
-      return {Op::insert_edge(Corner::after(a.as_dart().rev()),
-                              Corner::after(TOPOFUZZ_MUTANT(50) ? b.as_dart() : b.as_dart().rev()))};
+      return {
+          Op::insert_edge(Corner::after(a.as_dart().rev()),
+                          Corner::after(TOPOFUZZ_MUTANT(50) ? b.as_dart() : b.as_dart().rev()))};
     case CompositeKind::add_vertex_and_face_to_border:
       require_one_hole(rs, op, holes, a.as_dart(), b.as_dart());
       return expand_add_vertex_and_face_to_border(rs, a.as_dart(), b.as_dart());
@@ -742,7 +873,8 @@ Script program_of(const RotationSystem& rs, const CompositeOp& op, const HoleFla
 bool makes_holes(CompositeKind k) {
   return k == CompositeKind::make_hole || k == CompositeKind::fill_hole ||
          k == CompositeKind::remove_face || k == CompositeKind::add_face_to_border ||
-         k == CompositeKind::add_vertex_and_face_to_border;
+         k == CompositeKind::add_vertex_and_face_to_border ||
+         k == CompositeKind::remove_edge_and_faces || k == CompositeKind::remove_vertex_and_faces;
 }
 
 /// The vertex cycle of the face of d (its hole flag not set).
@@ -824,8 +956,9 @@ std::vector<VertexCycle> predicted_faces(const RotationSystem& before, const Hol
 Script expand(const RotationSystem& rs, const CompositeOp& op) {
   Expansion x = expand(rs, op, HoleFlags{});
   if (!x.marks.empty())
-    fail(op, "it changes hole flags, which a script of minimal operators cannot hold (in .ops "
-             "version 2 they are H and U statements)");
+    fail(op,
+         "it changes hole flags, which a script of minimal operators cannot hold (in .ops "
+         "version 2 they are H and U statements)");
   return std::move(x.ops);
 }
 
@@ -1098,7 +1231,8 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
       }
       break;
     }
-    case CompositeKind::split_vertex: {
+    case CompositeKind::split_vertex:
+    case CompositeKind::vertex_split: {
       // Every face through v = target(d1) keeps v at each of its corners there, but: the
       // corner after rev(d1) becomes v then w (the face goes from v to w along the new edge),
       // the corner after rev(d2) becomes w then v, and a corner between two moved darts is w.
@@ -1116,15 +1250,27 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
       p.new_vertices = 1;
       p.new_edges = 1;
       for (Dart y : moved)
-        if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) == p.removed_edges.end()) {
+        if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) ==
+            p.removed_edges.end()) {
           p.removed_edges.push_back(y.edge());
           ++p.new_edges;
         }
+      // vertex_split then cuts the face of d1, (vl, v, w, ...), into (vl, v, w) and
+      // (vl, w, ...), and the face of d2, (vr, w, v, ...), into (vr, w, v) and (vr, v, ...)
+      const bool vs = op.kind == CompositeKind::vertex_split;
+      const Index key1 = face_key(rs, a.as_dart()), key2 = face_key(rs, b.as_dart());
+      if (vs) {
+        p.de = 3;
+        p.df = 2;
+        p.new_edges += 2;
+      }
       std::vector<Index> faces_seen;
-      rs.for_each_dart_at(v, [&](Dart y) {
-        const Index key = face_key(rs, y);
+      rs.for_each_dart_at(v, [&](Dart y0) {
+        const Index key = face_key(rs, y0);
         if (std::find(faces_seen.begin(), faces_seen.end(), key) != faces_seen.end()) return;
         faces_seen.push_back(key);
+        const bool cut = vs && (key == key1 || key == key2);
+        const Dart y = !cut ? y0 : key == key1 ? a.as_dart() : b.as_dart();
         p.replaced_faces.push_back(y);
         std::vector<Index> cycle;
         rs.for_each_dart_of_face(y, [&](Dart z) {
@@ -1144,9 +1290,47 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
             cycle.push_back(goes ? x : v.value);
           }
         });
+        if (cut) {  // cycle = (vl, v, w, ...) or (vr, w, v, ...): the triangle and the rest
+          const std::size_t at = TOPOFUZZ_MUTANT(71) && key == key2 ? 1 : 2;
+          std::vector<Index> rest{cycle[0]};
+          rest.insert(rest.end(), cycle.begin() + static_cast<std::ptrdiff_t>(at), cycle.end());
+          p.made_faces.push_back(vertex_cycle({cycle[0], cycle[1], cycle[2]}));
+          p.made_faces.push_back(vertex_cycle(rest));
+          return;
+        }
         p.made_faces.push_back(vertex_cycle(cycle));
         p.made_faces.back().hole = hole(y);
       });
+      break;
+    }
+    case CompositeKind::split_edge_and_faces: {
+      // split_edge's faces, each side that is no hole, (p, x, q, c, ...) from the side's dart p ->
+      // q, cut from x to c: (x, q, c) and (c, ..., p, x)
+      const EdgeId e = a.as_edge();
+      p.dv = 1;
+      p.de = 1;
+      p.removed_edges = {e};
+      p.new_vertices = 1;
+      p.new_edges = 2;
+      for (Dart side : {Dart::plus(e), Dart::minus(e)}) {
+        p.replaced_faces.push_back(side);
+        const std::vector<Index> f = origins(rs, face_darts(rs, side));  // p, q, c, ...
+        if (hole(side) || TOPOFUZZ_MUTANT(70)) {
+          std::vector<Index> cycle{f[0], x};
+          cycle.insert(cycle.end(), f.begin() + 1, f.end());
+          p.made_faces.push_back(vertex_cycle(cycle));
+          p.made_faces.back().hole = hole(side);
+          continue;
+        }
+        ++p.de;
+        ++p.df;
+        ++p.new_edges;
+        std::vector<Index> rest(f.begin() + 2, f.end());
+        rest.push_back(f[0]);
+        rest.push_back(x);
+        p.made_faces.push_back(vertex_cycle({x, f[1], f[2]}));
+        p.made_faces.push_back(vertex_cycle(rest));
+      }
       break;
     }
     case CompositeKind::join_loop: {
@@ -1187,8 +1371,8 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
       p.df = 2;
       p.new_vertices = 3;
       std::map<Index, Index> copy_of;  // a vertex of the cycle -> its copy's id
-      std::set<Index> left_gap;         // darts whose following gap is on the copy's side
-      std::set<Index> moved;            // darts that leave a copy
+      std::set<Index> left_gap;        // darts whose following gap is on the copy's side
+      std::set<Index> moved;           // darts that leave a copy
       for (std::size_t i = 0; i < 3; ++i) {
         const Dart in = c[i], out = c[(i + 1) % 3];
         copy_of[rs.target(in).value] = x + static_cast<Index>(i);
@@ -1196,7 +1380,8 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
         for (Dart y = rs.next(in.rev()); y != out; y = rs.next(y)) {
           left_gap.insert(y.value);
           moved.insert(y.value);
-          if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) == p.removed_edges.end())
+          if (std::find(p.removed_edges.begin(), p.removed_edges.end(), y.edge()) ==
+              p.removed_edges.end())
             p.removed_edges.push_back(y.edge());
         }
       }
@@ -1329,16 +1514,39 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
       all_made(op.kind == CompositeKind::make_hole);
       break;
     }
-    case CompositeKind::remove_face: {
+    case CompositeKind::remove_face:
+    case CompositeKind::remove_edge_and_faces:
+    case CompositeKind::remove_vertex_and_faces: {
       // Traced on the state before, independently of the program: the edges with a hole on
-      // both sides (the face of d counting as one) are masked out of every rotation, and the
-      // faces they bounded are traced again with phi'(z) = next'(rev z).
-      const Dart d = a.as_dart();
-      const Index key = face_key(rs, d);
+      // both sides (the removed faces counting as holes) are masked out of every rotation, and
+      // the faces they bounded are traced again with phi'(z) = next'(rev z). The removed
+      // faces: d's; the sides of e that are no hole; the faces at v that are no hole.
+      std::vector<Dart> removed_faces;
+      std::vector<Index> keys;
+      {
+        std::vector<Dart> around;
+        if (op.kind == CompositeKind::remove_face) around = {a.as_dart()};
+        if (op.kind == CompositeKind::remove_edge_and_faces)
+          around = {Dart::plus(a.as_edge()), Dart::minus(a.as_edge())};
+        if (op.kind == CompositeKind::remove_vertex_and_faces)
+          rs.for_each_dart_at(a.as_vertex(), [&](Dart y) { around.push_back(y); });
+        for (Dart y : around)
+          if (!hole(y) && std::find(keys.begin(), keys.end(), face_key(rs, y)) == keys.end()) {
+            keys.push_back(face_key(rs, y));
+            removed_faces.push_back(y);
+          }
+      }
+      const auto removed_or_hole = [&](Dart y) {
+        return hole(y) || std::find(keys.begin(), keys.end(), face_key(rs, y)) != keys.end();
+      };
       std::vector<char> gone(rs.dart_id_bound(), 0);
-      const std::vector<Dart> f = face_darts(rs, d);
+      std::vector<Dart> f;  // the darts of the removed faces
+      for (Dart r : removed_faces) {
+        const std::vector<Dart> fr = face_darts(rs, r);
+        f.insert(f.end(), fr.begin(), fr.end());
+      }
       for (Dart y : f)
-        if (hole(y.rev()) || face_key(rs, y.rev()) == key) gone[y.value] = gone[y.rev().value] = 1;
+        if (removed_or_hole(y.rev())) gone[y.value] = gone[y.rev().value] = 1;
       for (Index e = 0; e < rs.edge_id_bound(); ++e)
         if (rs.has_edge(EdgeId{e}) && gone[Dart::plus(EdgeId{e}).value])
           p.removed_edges.push_back(EdgeId{e});
@@ -1355,10 +1563,10 @@ CompositePrediction predict(const RotationSystem& rs, const CompositeOp& op,
         } while (z != y);
         if (alone) p.removed_vertices.push_back(v);
       }
-      std::vector<Index> keys{key};
-      p.replaced_faces = {d};
+      p.replaced_faces = removed_faces;
       for (Dart y : f)
-        if (gone[y.value] && std::find(keys.begin(), keys.end(), face_key(rs, y.rev())) == keys.end()) {
+        if (gone[y.value] &&
+            std::find(keys.begin(), keys.end(), face_key(rs, y.rev())) == keys.end()) {
           keys.push_back(face_key(rs, y.rev()));
           p.replaced_faces.push_back(y.rev());
         }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "internal.hpp"
+#include "topofuzz/composite/draw.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/kernel/builders.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
@@ -97,6 +98,14 @@ std::size_t face_degree(const RotationSystem& rs, Dart d) {
     x = rs.phi(x);
   } while (x != d && n <= rs.dart_id_bound());
   return n;
+}
+
+std::string triangle_mesh_problem(const RotationSystem& rs, const HoleFlags& holes) {
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && !holes.is_hole(Dart{d}) && face_degree(rs, Dart{d}) != 3)
+      return fmt::format("a face of {} sides (through {})", face_degree(rs, Dart{d}),
+                         to_string(Dart{d}));
+  return "";
 }
 
 std::size_t faces_beyond_star(const RotationSystem& rs, VertexId v) {
@@ -199,8 +208,16 @@ const std::vector<StartMesh>& native_start_meshes() {
       open_mesh("open prism (a tube: two border loops)", 6,
                 {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}),
       open_mesh("a cube and an open cube (two components)", 16,
-                {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7},
-                 {12, 13, 14, 15}, {8, 9, 13, 12}, {9, 10, 14, 13}, {10, 11, 15, 14},
+                {{0, 3, 2, 1},
+                 {4, 5, 6, 7},
+                 {0, 1, 5, 4},
+                 {1, 2, 6, 5},
+                 {2, 3, 7, 6},
+                 {3, 0, 4, 7},
+                 {12, 13, 14, 15},
+                 {8, 9, 13, 12},
+                 {9, 10, 14, 13},
+                 {10, 11, 15, 14},
                  {11, 8, 12, 15}}),
   };
   return meshes;
@@ -225,7 +242,8 @@ std::vector<Dart> start_mesh_holes(const StartMesh& m) {
     for (Index d = 0; d < rs.dart_id_bound() && !found.valid(); ++d)
       if (rs.has_dart(Dart{d}) && rs.origin(Dart{d}).value == h[0] &&
           rs.target(Dart{d}).value == h[1] && rs.phi(Dart{d}) != Dart{d} &&
-          rs.origin(rs.phi(Dart{d})).value == h[1] && rs.target(rs.phi(Dart{d})).value == h[2 % h.size()])
+          rs.origin(rs.phi(Dart{d})).value == h[1] &&
+          rs.target(rs.phi(Dart{d})).value == h[2 % h.size()])
         found = Dart{d};
     if (!found.valid()) throw std::logic_error(m.name + ": a border loop has no dart");
     out.push_back(found);
@@ -239,141 +257,6 @@ using Rng = std::mt19937_64;
 
 Index pick(Rng& rng, std::size_t n) {
   return static_cast<Index>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
-}
-
-/// The live darts and vertices of a state, which the draws of one step pick from.
-struct LiveElements {
-  std::vector<Dart> darts;
-  std::vector<Dart> hole_darts;  ///< the darts on holes
-  std::vector<VertexId> vertices;
-  LiveElements(const RotationSystem& rs, const HoleFlags& holes) {
-    for (Index d = 0; d < rs.dart_id_bound(); ++d)
-      if (rs.has_dart(Dart{d})) {
-        darts.push_back(Dart{d});
-        if (holes.is_hole(Dart{d})) hole_darts.push_back(Dart{d});
-      }
-    for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-      if (rs.has_vertex(VertexId{v})) vertices.push_back(VertexId{v});
-  }
-};
-
-/// An instance of `kind` with operands drawn from the live elements `live` of `rs` (both
-/// corners of a split_face on one face). nullopt when there is nothing to draw from.
-std::optional<CompositeOp> draw(Rng& rng, const RotationSystem& rs, const LiveElements& live,
-                                CompositeKind kind) {
-  const std::vector<Dart>& darts = live.darts;
-  const std::vector<VertexId>& vertices = live.vertices;
-  CompositeOp op;
-  op.kind = kind;
-  const CompositeSpec& spec = spec_of(kind);
-  if (kind == CompositeKind::fill_hole ||
-      kind == CompositeKind::add_face_to_border ||
-      kind == CompositeKind::add_vertex_and_face_to_border) {
-    // on a hole: d1 there, d2 a few steps further along it
-    if (live.hole_darts.empty()) return std::nullopt;
-    const Dart d1 = live.hole_darts[pick(rng, live.hole_darts.size())];
-    Dart d2 = d1;
-    for (Index k = 1 + pick(rng, 5); k > 0; --k) d2 = rs.phi(d2);
-    op.args[0] = Operand::dart(d1);
-    op.args[1] = Operand::dart(d2);
-    return op;
-  }
-  if (kind == CompositeKind::split_vertex) {
-    // two darts into one vertex: d1, then d2 among the other darts into target(d1)
-    if (darts.empty()) return std::nullopt;
-    const Dart d1 = darts[pick(rng, darts.size())];
-    std::vector<Dart> into;
-    rs.for_each_dart_at(rs.target(d1), [&](Dart x) {
-      if (x.rev() != d1) into.push_back(x.rev());
-    });
-    if (into.empty()) return std::nullopt;
-    op.args[0] = Operand::dart(d1);
-    op.args[1] = Operand::dart(into[pick(rng, into.size())]);
-    return op;
-  }
-  if (kind == CompositeKind::split_loop) {
-    // a 3-cycle: d1, d2 leaving target(d1), d3 from target(d2) back to origin(d1)
-    if (darts.empty()) return std::nullopt;
-    const Dart d1 = darts[pick(rng, darts.size())];
-    std::vector<std::pair<Dart, Dart>> closing;
-    rs.for_each_dart_at(rs.target(d1), [&](Dart d2) {
-      rs.for_each_dart_at(rs.target(d2), [&](Dart d3) {
-        if (rs.target(d3) == rs.origin(d1)) closing.emplace_back(d2, d3);
-      });
-    });
-    if (closing.empty()) return std::nullopt;
-    const auto [d2, d3] = closing[pick(rng, closing.size())];
-    op.args = {Operand::dart(d1), Operand::dart(d2), Operand::dart(d3)};
-    return op;
-  }
-  if (kind == CompositeKind::join_loop) {
-    // d1, then d2 on another face of the same degree that shares no vertex with d1's (the
-    // catalog's precondition; most pairs on a small mesh share one), preferably at distance 3
-    // or more (no vertex of one face or a neighbour of it is a vertex or a neighbour of the
-    // other), where the glue makes neither a self-loop nor parallel edges (CGAL's domain)
-    if (darts.empty()) return std::nullopt;
-    const Dart d1 = darts[pick(rng, darts.size())];
-    std::size_t degree1 = 0;
-    std::set<Index> at1, near1;
-    const auto around = [&](Dart face, std::set<Index>& at, std::set<Index>& near) {
-      rs.for_each_dart_of_face(face, [&](Dart x) {
-        at.insert(rs.origin(x).value);
-        near.insert(rs.origin(x).value);
-        rs.for_each_dart_at(rs.origin(x), [&](Dart y) { near.insert(rs.target(y).value); });
-      });
-    };
-    around(d1, at1, near1);
-    rs.for_each_dart_of_face(d1, [&](Dart) { ++degree1; });
-    std::vector<Dart> apart, far;
-    for (Dart x : darts) {
-      std::size_t degree = 0;
-      rs.for_each_dart_of_face(x, [&](Dart) { ++degree; });
-      if (degree != degree1) continue;
-      std::set<Index> at, near;
-      around(x, at, near);
-      const auto meets = [](const std::set<Index>& a, const std::set<Index>& b) {
-        for (Index v : a)
-          if (b.count(v)) return true;
-        return false;
-      };
-      if (meets(at, at1)) continue;
-      apart.push_back(x);
-      if (!meets(near, near1)) far.push_back(x);
-    }
-    const std::vector<Dart>& from = far.empty() ? apart : far;
-    if (from.empty()) return std::nullopt;
-    op.args[0] = Operand::dart(d1);
-    op.args[1] = Operand::dart(from[pick(rng, from.size())]);
-    return op;
-  }
-  if (kind == CompositeKind::split_face) {
-    if (darts.empty()) return std::nullopt;
-    // The corner after x lies on the face of rev(x): two corners on the face of f.
-    const Dart f = darts[pick(rng, darts.size())];
-    Dart g = f;
-    for (Index k = 1 + pick(rng, 6); k > 0; --k) g = rs.phi(g);
-    op.args[0] = Operand::corner(Corner::after(f.rev()));
-    op.args[1] = Operand::corner(Corner::after(g.rev()));
-    return op;
-  }
-  for (std::size_t i = 0; i < spec.arity(); ++i) {
-    switch (spec.operand(i)) {
-      case OperandKind::edge:
-        if (darts.empty()) return std::nullopt;
-        op.args[i] = Operand::edge(darts[pick(rng, darts.size())].edge());
-        break;
-      case OperandKind::dart:
-      case OperandKind::corner:
-        if (darts.empty()) return std::nullopt;
-        op.args[i] = Operand::dart(darts[pick(rng, darts.size())]);
-        break;
-      case OperandKind::vertex:
-        if (vertices.empty()) return std::nullopt;
-        op.args[i] = Operand::vertex(vertices[pick(rng, vertices.size())]);
-        break;
-    }
-  }
-  return op;
 }
 
 /// A reason without its element names ("v3", "4+", "edge 7" become "v#", "#", "edge #"), so
@@ -392,7 +275,6 @@ std::string reason_class(const std::string& why) {
   return out;
 }
 
-
 /// Where a run's steps come from: drawn from a seed, or given.
 struct StepSource {
   Rng* rng = nullptr;
@@ -401,8 +283,7 @@ struct StepSource {
 
 /// Told each step before the library applies it (`outside`: the documented rule it breaks,
 /// empty inside the domain), and again (declined true) if the library declines or refuses it.
-using StepHook =
-    std::function<void(const CompositeOp&, bool declined, const std::string& outside)>;
+using StepHook = std::function<void(const CompositeOp&, bool declined, const std::string& outside)>;
 
 std::string one_line(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
@@ -442,6 +323,12 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
     r.stopped = "the start has holes and the adapter holds closed surfaces only";
     return r;
   }
+  if (adapter.capabilities().triangles_only) {
+    if (const std::string p = triangle_mesh_problem(ref.rotations(), holes); !p.empty()) {
+      r.stopped = "the adapter holds triangle meshes only, and the start has " + p;
+      return r;
+    }
+  }
   adapter.clear();
   std::set<std::string> seen;
   const std::string lib = adapter.name();
@@ -476,8 +363,9 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
     const LiveElements live(rs, holes);  // once per step, for every draw of it
     for (unsigned attempt = 0; attempt < (src.given ? 1u : o.draws_per_step); ++attempt) {
       std::optional<CompositeOp> op =
-          src.given ? std::optional<CompositeOp>((*src.given)[step])
-                    : draw(*src.rng, rs, live, natives[pick(*src.rng, natives.size())].kind);
+          src.given
+              ? std::optional<CompositeOp>((*src.given)[step])
+              : draw_composite(*src.rng, rs, live, natives[pick(*src.rng, natives.size())].kind);
       if (!op) break;
       NativeOperatorStats& st = r.stats[std::string(spec_of(op->kind).name)];
       if (st.route.empty()) st.route = route_of.count(op->kind) ? route_of[op->kind] : "";
@@ -487,7 +375,8 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
         apply_composite(next, *op, next_holes);
       } catch (const TopologyError& e) {
         ++st.outside_reference;
-        if (src.given) r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), e.what());
+        if (src.given)
+          r.stopped = fmt::format("step {} ({}): {}", step + 1, to_string(*op), e.what());
         continue;
       } catch (const OracleFailure& e) {  // the catalog's own program is wrong
         Event ev;
@@ -542,14 +431,15 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
     at.op = to_string(*chosen);
     at.route = st.route;
     if (outside) {
-      at.expected = fmt::format(
-          "outside the library's documented domain ({}): a refusal, or a valid mesh", chosen_outside);
+      at.expected =
+          fmt::format("outside the library's documented domain ({}): a refusal, or a valid mesh",
+                      chosen_outside);
       ++st.outside_applied;
     }
     Applied done;
     try {
-      done = adapter.apply_native(*chosen, Surface{rs, holes},
-                                  Surface{next.rotations(), next_holes});
+      done =
+          adapter.apply_native(*chosen, Surface{rs, holes}, Surface{next.rotations(), next_holes});
     } catch (const std::exception& ex) {
       if (outside) {
         // A library that checks its preconditions and throws behaves well if its mesh is left
@@ -751,7 +641,6 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
   return r;
 }
 
-
 }  // namespace
 
 namespace {
@@ -760,10 +649,21 @@ namespace {
 std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const NativeOptions& o) {
   Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
   std::vector<const StartMesh*> meshes;
-  for (const StartMesh& m : native_start_meshes())
-    if (o.open_meshes || m.holes.empty()) meshes.push_back(&m);
+  for (const StartMesh& m : native_start_meshes()) {
+    const bool triangles = std::all_of(m.faces.begin(), m.faces.end(),
+                                       [](const std::vector<Index>& f) { return f.size() == 3; });
+    if ((o.open_meshes || m.holes.empty()) && (triangles || !o.triangles_only))
+      meshes.push_back(&m);
+  }
   const StartMesh* m = meshes[pick(rng, meshes.size())];
   return {rng, m};
+}
+
+/// `o` with what the adapter's capabilities ask: its triangle start meshes only.
+NativeOptions for_adapter(const NativeOptions& o, const Capabilities& caps) {
+  NativeOptions x = o;
+  x.triangles_only = o.triangles_only || caps.triangles_only;
+  return x;
 }
 
 }  // namespace
@@ -778,19 +678,24 @@ std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, 
   HoleFlags holes;
   apply_script(ref, start_mesh_script(m));
   for (Dart d : start_mesh_holes(m)) holes.set_face(ref.rotations(), d, true);
-  static constexpr CompositeKind kinds[] = {
-      CompositeKind::split_face,         CompositeKind::join_face,
-      CompositeKind::split_edge,         CompositeKind::collapse_edge,
-      CompositeKind::flip_edge,          CompositeKind::add_center_vertex,
-      CompositeKind::remove_center_vertex, CompositeKind::triangulate_face,
-      CompositeKind::make_hole,          CompositeKind::fill_hole,
-      CompositeKind::remove_face,        CompositeKind::add_face_to_border,
-      CompositeKind::add_vertex_and_face_to_border};
+  static constexpr CompositeKind kinds[] = {CompositeKind::split_face,
+                                            CompositeKind::join_face,
+                                            CompositeKind::split_edge,
+                                            CompositeKind::collapse_edge,
+                                            CompositeKind::flip_edge,
+                                            CompositeKind::add_center_vertex,
+                                            CompositeKind::remove_center_vertex,
+                                            CompositeKind::triangulate_face,
+                                            CompositeKind::make_hole,
+                                            CompositeKind::fill_hole,
+                                            CompositeKind::remove_face,
+                                            CompositeKind::add_face_to_border,
+                                            CompositeKind::add_vertex_and_face_to_border};
   for (unsigned step = 0; step < steps; ++step) {
     const LiveElements live(ref.rotations(), holes);
     for (unsigned attempt = 0; attempt < 24; ++attempt) {
       const std::optional<CompositeOp> op =
-          draw(rng, ref.rotations(), live, kinds[pick(rng, std::size(kinds))]);
+          draw_composite(rng, ref.rotations(), live, kinds[pick(rng, std::size(kinds))]);
       if (!op) continue;
       LinearMesh next = ref;
       HoleFlags next_holes = holes;
@@ -808,7 +713,8 @@ std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, 
   return {ref.rotations(), holes};
 }
 
-NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o) {
+NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& options) {
+  const NativeOptions o = for_adapter(options, adapter.capabilities());
   auto [rng, start] = sequence_start(index, o);
   const StartMesh& m = *start;
   StepSource src;
@@ -827,7 +733,9 @@ NativeRun replay_native(Adapter& adapter, const Script& start,
 }
 
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
-                                       const NativeOptions& o) {
+                                       const NativeOptions& options) {
+  const NativeOptions o =
+      options.triangles_only ? options : for_adapter(options, make()->capabilities());
   const StartMesh& m = *sequence_start(index, o).second;
   const Script start = start_mesh_script(m);  // once, for the parent and the worker
   const std::vector<Dart> holes = start_mesh_holes(m);
@@ -930,6 +838,7 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     c.adapter = a->name();
     c.version = a->version();
     o.open_meshes = options.open_meshes && a->capabilities().borders;
+    o.triangles_only = options.triangles_only || a->capabilities().triangles_only;
   }
   std::set<std::string> signatures;
   for (std::uint64_t seq = 0; sequences == 0 || seq < sequences; ++seq) {
@@ -944,8 +853,8 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     // Shrink: drop the steps after the failing one, then each earlier step while the same
     // signature still comes out.
     const auto shrink_start = Clock::now();
-    std::vector<CompositeOp> steps(r.steps.begin(),
-                                   r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1));
+    std::vector<CompositeOp> steps(
+        r.steps.begin(), r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1));
     Event event = *fatal;
     auto fails = [&](const std::vector<CompositeOp>& candidate) -> std::optional<Event> {
       const NativeRun x = replay_native_isolated(make, r.start, r.start_holes, candidate, o);
@@ -1014,8 +923,10 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
         c.adapter, c.version, c.sequences, c.seconds, applied,
         o.robustness ? fmt::format(" and {} outside it", outside) : std::string(),
         c.seconds > 0 ? (applied + outside) / c.seconds : 0.0, c.findings.size());
-    md += "| operator | library function | applied | outside the catalog's preconditions | "
-          "outside the library's documented domain | declined | failed |\n|---|---|---|---|---|---|---|\n";
+    md +=
+        "| operator | library function | applied | outside the catalog's preconditions | "
+        "outside the library's documented domain | declined | failed "
+        "|\n|---|---|---|---|---|---|---|\n";
     for (const auto& [name, s] : c.stats)
       md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} | {} |\n", name, s.route, s.applied,
                         s.outside_reference, s.outside_library, s.declined, s.failures);
@@ -1028,15 +939,17 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
                                   "values and compared after the step"
                                 : "");
     if (o.robustness) {
-      md += "\nRobustness mode: instances outside the library's documented domain given to it "
-            "anyway. *refused*: it threw and left its mesh as it was; *agreed*: it did what the "
-            "catalog does; *diverged*: it made another valid surface (the sequence ends there); "
-            "*failed*: a crash, an abort, a hang or a broken structure (a finding classified "
-            "`outside_domain`).\n\n| operator | outside instances applied | refused | agreed | "
-            "diverged | failed |\n|---|---|---|---|---|---|\n";
+      md +=
+          "\nRobustness mode: instances outside the library's documented domain given to it "
+          "anyway. *refused*: it threw and left its mesh as it was; *agreed*: it did what the "
+          "catalog does; *diverged*: it made another valid surface (the sequence ends there); "
+          "*failed*: a crash, an abort, a hang or a broken structure (a finding classified "
+          "`outside_domain`).\n\n| operator | outside instances applied | refused | agreed | "
+          "diverged | failed |\n|---|---|---|---|---|---|\n";
       for (const auto& [name, s] : c.stats)
-        md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", name, s.outside_applied,
-                          s.outside_refused, s.outside_agreed, s.outside_diverged, s.outside_failed);
+        md +=
+            fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", name, s.outside_applied,
+                        s.outside_refused, s.outside_agreed, s.outside_diverged, s.outside_failed);
     }
     bool any = false;
     for (const auto& [name, s] : c.stats)
@@ -1051,13 +964,15 @@ std::string native_report_md(const std::vector<NativeCampaign>& runs, const Nati
       for (const Finding& f : c.findings) {
         if (outside_domain_kind(f.event.kind) != apart) continue;
         if (apart && !heading)
-          md += "\n### Outside the documented domain (a lower kind: the instance breaks the "
-                "library's documented preconditions)\n";
+          md +=
+              "\n### Outside the documented domain (a lower kind: the instance breaks the "
+              "library's documented preconditions)\n";
         heading = true;
-        md += fmt::format("\n### `{}` ({})\n\n{} {} {} at `{}` (route `{}`)\n\n- expected: {}\n- "
-                          "actual: {}\n\n```\n{}```\n",
-                          f.id, f.classification, f.event.kind, f.event.check, f.event.rule,
-                          f.event.op, f.event.route, f.event.expected, f.event.actual, f.ops);
+        md += fmt::format(
+            "\n### `{}` ({})\n\n{} {} {} at `{}` (route `{}`)\n\n- expected: {}\n- "
+            "actual: {}\n\n```\n{}```\n",
+            f.id, f.classification, f.event.kind, f.event.check, f.event.rule, f.event.op,
+            f.event.route, f.event.expected, f.event.actual, f.ops);
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -23,9 +24,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "topofuzz/composite/draw.hpp"
 #include "topofuzz/fuzz/crash_names.hpp"
 #include "topofuzz/fuzz/shares.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
 
 namespace topofuzz::gen {
 
@@ -129,23 +132,66 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
   return Op::insert_edge(c1, corners[c.second % corners.size()]);
 }
 
+std::string to_string(const Statement& s) {
+  return s.composite ? to_string(*s.composite) : to_string(s.op);
+}
+
 namespace {
 
-/// The operators a choice list makes; every statement is decoded, and applied unless it is
+/// The composite statement a choice asks for, when its draw meets the catalog's
+/// preconditions and keeps the mesh within the campaign's bounds.
+std::optional<CompositeOp> composite_of(const Choice& c, const RotationSystem& rs,
+                                        const HoleFlags& holes, const CampaignOptions& o) {
+  std::mt19937_64 rng(splitmix((std::uint64_t{c.first} << 32) ^ (std::uint64_t{c.second} << 16) ^
+                               (std::uint64_t{c.how} << 8) ^ c.steps));
+  return draw_applicable(rng, rs, holes, composite_catalog()[c.second % kCompositeKinds].kind,
+                         o.max_vertices, o.max_edges);
+}
+
+}  // namespace
+
+Statement decode_statement(const Choice& c, const RotationSystem& rs, const HoleFlags& holes,
+                           const CampaignOptions& o, bool* must_reject) {
+  const OperatorMix& w = o.mix;
+  const unsigned four = w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge;
+  if (w.composite > 0 && c.invalid % 16 != 15 && c.kind % (four + w.composite) >= four)
+    if (std::optional<CompositeOp> op = composite_of(c, rs, holes, o)) {
+      if (must_reject) *must_reject = false;
+      return Statement{Op{}, *op};
+    }
+  return Statement{decode(c, rs, o, must_reject), std::nullopt};
+}
+
+namespace {
+
+/// Applies a statement to `m`, whose hole flags are `holes`.
+template <class M>
+void apply_statement(M& m, const Statement& s, HoleFlags& holes) {
+  if (s.composite)
+    (void)apply_composite(m, *s.composite, holes);
+  else
+    holes.apply(m, s.op);
+}
+
+/// The statements a choice list makes; every statement is decoded, and applied unless it is
 /// the last and `apply_last` is false (the last statement of a crash or a hang is the one that
 /// crashed or hung: the campaign's own process never runs it).
-Script decode_choices(const std::vector<Choice>& choices, const CampaignOptions& o,
-                      bool apply_last) {
+std::vector<Statement> decode_choices(const std::vector<Choice>& choices, const CampaignOptions& o,
+                                      bool apply_last) {
   ImplicitMesh m;
-  Script s;
+  HoleFlags holes;
+  std::vector<Statement> s;
   for (std::size_t i = 0; i < choices.size(); ++i) {
     bool reject = false;
-    s.push_back(decode(choices[i], m.rotations(), o, &reject));
+    s.push_back(decode_statement(choices[i], m.rotations(), holes, o, &reject));
     if (i + 1 == choices.size() && !apply_last) break;
     try {
-      apply_op(m, s.back());
+      apply_statement(m, s.back(), holes);
     } catch (const TopologyError&) {
       // a statement meant to be rejected stays in the reproducer
+    } catch (const OracleFailure&) {
+      // a composite whose postcondition fails (the finding itself, or one before it): its
+      // program ran, as it did in the run that failed
     }
   }
   return s;
@@ -153,7 +199,7 @@ Script decode_choices(const std::vector<Choice>& choices, const CampaignOptions&
 
 }  // namespace
 
-Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) {
+std::vector<Statement> decode_all(const std::vector<Choice>& choices, const CampaignOptions& o) {
   return decode_choices(choices, o, true);
 }
 
@@ -185,6 +231,7 @@ std::optional<Failure> run_checked(const std::vector<Choice>& choices, const Cam
   std::optional<CheckedMesh<LinearFaces>> b;
   std::optional<CheckedMesh<BalancedFaces>> c;
   std::optional<CheckedMesh<HybridFaces4>> h;
+  HoleFlags holes_a, holes_b, holes_c, holes_h;  // each policy carries its own flags
   if (wants("implicit")) a.emplace();
   if (wants("linear")) b.emplace();
   if (wants("balanced")) c.emplace();
@@ -195,13 +242,15 @@ std::optional<Failure> run_checked(const std::vector<Choice>& choices, const Cam
                                : b ? b->mesh().rotations()
                                : c ? c->mesh().rotations()
                                    : h->mesh().rotations();
+    const HoleFlags& holes = a ? holes_a : b ? holes_b : c ? holes_c : holes_h;
     bool must_reject = false;
-    const Op op = decode(choices[i], rs, o, &must_reject);
+    const Statement op = decode_statement(choices[i], rs, holes, o, &must_reject);
     // CheckedMesh checks that the model gives the same verdict and that a rejection changes
-    // nothing; here each policy must reject exactly the operators meant to be rejected.
-    auto run = [&](auto& checked) -> std::optional<Failure> {
+    // nothing; here each policy must reject exactly the operators meant to be rejected. A
+    // composite statement runs its program under the same oracles, then its postcondition.
+    auto run = [&](auto& checked, HoleFlags& flags) -> std::optional<Failure> {
       try {
-        apply_op(checked, op);
+        apply_statement(checked, op, flags);
         if (must_reject)
           return Failure{i, "lockstep/rejects_invalid",
                          to_string(op) + " was accepted but must be rejected"};
@@ -213,13 +262,13 @@ std::optional<Failure> run_checked(const std::vector<Choice>& choices, const Cam
     };
     try {
       if (a)
-        if (auto f = run(*a)) return f;
+        if (auto f = run(*a, holes_a)) return f;
       if (b)
-        if (auto f = run(*b)) return f;
+        if (auto f = run(*b, holes_b)) return f;
       if (c)
-        if (auto f = run(*c)) return f;
+        if (auto f = run(*c, holes_c)) return f;
       if (h)
-        if (auto f = run(*h)) return f;
+        if (auto f = run(*h, holes_h)) return f;
     } catch (const OracleFailure& f) {
       return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
     }
@@ -826,18 +875,20 @@ CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq
                                      std::uint64_t seed, const Found& f, bool shrunk,
                                      const std::string& note) {
   const bool died = f.failure.kind != FailureKind::oracle;
-  const Script script = decode_choices(f.choices, o, !died);
-  std::string ops = "topofuzz-ops 1\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) +
-                    " (sequence " + std::to_string(seq) + ", sequence seed " +
-                    std::to_string(seed) + ")\n# " + f.failure.oracle + ": " + f.failure.message +
-                    "\n";
+  const std::vector<Statement> script = decode_choices(f.choices, o, !died);
+  const bool composites = std::any_of(script.begin(), script.end(),
+                                      [](const Statement& st) { return st.composite.has_value(); });
+  std::string ops = std::string(composites ? "topofuzz-ops 2" : "topofuzz-ops 1") +
+                    "\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) + " (sequence " +
+                    std::to_string(seq) + ", sequence seed " + std::to_string(seed) + ")\n# " +
+                    f.failure.oracle + ": " + f.failure.message + "\n";
   if (died && !script.empty())
     ops += std::string(f.failure.kind == FailureKind::crash ? "# crash: " : "# hang: ") +
            "the worker " + f.how + " in the last statement (" + to_string(script.back()) +
            "); topofuzz replay runs it in-process\n";
   if (!shrunk) ops += "# shrinking stopped at its time limit: this list may not be minimal\n";
   if (!note.empty()) ops += "# " + note + "\n";
-  for (const Op& op : script) ops += to_string(op) + "\n";
+  for (const Statement& st : script) ops += to_string(st) + "\n";
   CampaignResult::Finding out;
   out.sequence = seq;
   out.sequence_seed = seed;

@@ -35,20 +35,25 @@ enum class CompositeKind : std::uint8_t {
   triangulate_face,      ///< d: a fan of chords from origin(d) across d's face
   create_pipe,           ///< d1 d2: a tube of quadrilaterals between two faces of one degree
   contract_edge,         ///< d: collapse_edge, then each 2-gon it makes merged away
-  split_vertex,          ///< d1 d2: darts into one vertex; a new vertex takes the darts after d1 up to d2
-  join_loop,             ///< d1 d2: the faces of d1 and d2 glued edge to edge; d2's side goes
-  split_loop,            ///< d1 d2 d3: the surface cut along the 3-cycle d1 d2 d3, both sides sealed
-  cut,                   ///< d: the ring of quadrilaterals through d's edge cut off (CREATEPIPE undone)
-  contract_face,         ///< d: the face of d and its edges shrunk to origin(d)
+  split_vertex,   ///< d1 d2: darts into one vertex; a new vertex takes the darts after d1 up to d2
+  join_loop,      ///< d1 d2: the faces of d1 and d2 glued edge to edge; d2's side goes
+  split_loop,     ///< d1 d2 d3: the surface cut along the 3-cycle d1 d2 d3, both sides sealed
+  cut,            ///< d: the ring of quadrilaterals through d's edge cut off (CREATEPIPE undone)
+  contract_face,  ///< d: the face of d and its edges shrunk to origin(d)
+  split_edge_and_faces,  ///< e: split_edge, then each face beside it (not a hole) cut from the new
+                         ///< vertex
+  vertex_split,  ///< d1 d2: split_vertex, then the faces of d1 and d2 cut: a triangle each side
   // ---- holes (borders): faces flagged as holes, kernel/holes.hpp ----
   make_hole,                      ///< d: the face of d becomes a hole
   fill_hole,                      ///< d: the hole of d becomes a face
   remove_face,                    ///< d: make_hole, then edges with a hole on both sides go
   add_face_to_border,             ///< d1 d2: an edge across a hole; the part of d2 a face
   add_vertex_and_face_to_border,  ///< d1 d2: a vertex in a hole joined to two corners
+  remove_edge_and_faces,          ///< e: remove_face on each side of e that is no hole
+  remove_vertex_and_faces,        ///< v: remove_face on each face at v that is no hole
 };
 
-inline constexpr std::size_t kCompositeKinds = 20;
+inline constexpr std::size_t kCompositeKinds = 24;
 
 /// What an operand names, as written in .ops: an edge `k`, a dart `k+` / `k-`, a corner
 /// (`k+` / `k-`: the corner after that dart, or `v<i>`: an isolated vertex), a vertex `v<i>`.

@@ -60,6 +60,11 @@ struct Capabilities {
   // operator feature: the native lockstep starts sequences from open meshes only for such an
   // adapter (off by default, so an adapter of closed surfaces needs no change).
   bool borders = false;
+  // Triangle meshes only (OpenMesh's TriMesh): the native lockstep starts such an adapter
+  // from the start meshes whose faces are all triangles (holes of any length), and its
+  // documented domain asks every face of a result to be a triangle. `diff` and `exhaust`,
+  // whose minimal operators make faces of any length, do not take it.
+  bool triangles_only = false;
   // CREATEVERTEX makes a point-sphere (an isolated vertex with one face). Nothing can be
   // built with the minimal operators without it, so every adapter must represent one.
 };
@@ -173,8 +178,9 @@ struct PolygonSoup {
 
 /// One way the library builds a mesh from a soup.
 struct SoupBuilder {
-  std::string name;         ///< e.g. "Surface_mesh::add_face", "OpenMesh::IO::read_mesh (OFF)"
-  bool reads_file = false;  ///< a file reader (reads PolygonSoup::off_path) or a face-by-face builder
+  std::string name;  ///< e.g. "Surface_mesh::add_face", "OpenMesh::IO::read_mesh (OFF)"
+  bool reads_file =
+      false;  ///< a file reader (reads PolygonSoup::off_path) or a face-by-face builder
 };
 
 /// What a builder made of a soup.
@@ -182,7 +188,7 @@ struct SoupBuild {
   /// A face-by-face builder: per face of the soup, in order, whether the library made it (it
   /// adds the soup's vertices first, in order, so its vertex i is the soup's vertex i).
   std::vector<bool> added;
-  bool read = true;  ///< a reader: whether it reported success
+  bool read = true;   ///< a reader: whether it reported success
   HalfEdgeView mesh;  ///< what the library holds afterwards (the id maps empty)
   std::vector<LibraryVerdict> verdicts;
 };
@@ -239,8 +245,9 @@ class Adapter {
   /// Whether `op`, whose reference preconditions hold on `before` and which takes the
   /// reference to `after`, is inside the library's documented domain: its function's
   /// preconditions on `before`, and the kind of mesh the library holds for `after` (no
-  /// parallel edges in a CGAL HalfedgeGraph, say), holes being the library's borders. "" when it is, else the documented rule it
-  /// breaks (the adapter quotes the documentation). apply_native() is called only inside.
+  /// parallel edges in a CGAL HalfedgeGraph, say), holes being the library's borders. "" when it
+  /// is, else the documented rule it breaks (the adapter quotes the documentation). apply_native()
+  /// is called only inside.
   [[nodiscard]] virtual std::string native_precondition(const Surface& before,
                                                         const CompositeOp& op,
                                                         const Surface& after) const {
@@ -251,8 +258,7 @@ class Adapter {
   }
   /// Applies `op` with the library's own function. `before` and `after` are the reference
   /// around it; the adapter then maps the ids the operator made and renamed (IdMaps::rebind).
-  virtual Applied apply_native(const CompositeOp& op, const Surface& before,
-                               const Surface& after) {
+  virtual Applied apply_native(const CompositeOp& op, const Surface& before, const Surface& after) {
     (void)op;
     (void)before;
     (void)after;

@@ -29,6 +29,9 @@ struct NativeOptions {
   /// Start sequences from open meshes too (run_native_campaign clears it for an adapter
   /// without Capabilities::borders).
   bool open_meshes = true;
+  /// Start sequences only from the start meshes whose faces are all triangles (set for an
+  /// adapter with Capabilities::triangles_only by every run_native_* function).
+  bool triangles_only = false;
   unsigned timeout_seconds = 20;
   /// Robustness mode: each step prefers an instance inside the catalog's preconditions but
   /// outside the library's documented domain, and gives it to the library. A refusal (an
@@ -41,8 +44,8 @@ struct NativeOptions {
 
 /// What happened to the draws of one native operator.
 struct NativeOperatorStats {
-  std::string route;                ///< the library function
-  std::uint64_t applied = 0;        ///< applied by the library and compared
+  std::string route;                    ///< the library function
+  std::uint64_t applied = 0;            ///< applied by the library and compared
   std::uint64_t outside_reference = 0;  ///< the catalog's own precondition fails
   std::uint64_t outside_library = 0;    ///< outside the library's documented domain
   std::uint64_t declined = 0;           ///< the adapter declined it after all
@@ -71,6 +74,9 @@ struct NativeOperatorStats {
 /// edge)", "v3 on two border loops (a pinched, non-manifold vertex)"; a hole is a simple
 /// polygon as a face is. So the domain is a 2-manifold with boundary.
 std::string polygon_mesh_problem(const RotationSystem& rs, const HoleFlags& holes = HoleFlags{});
+/// "" when every face of `rs` that is not a hole is a triangle (what a TriMesh holds), else
+/// the first other one: "a face of 4 sides (through 3+)".
+std::string triangle_mesh_problem(const RotationSystem& rs, const HoleFlags& holes = HoleFlags{});
 /// The number of darts on the face of `d`.
 std::size_t face_degree(const RotationSystem& rs, Dart d);
 /// How many distinct faces outside the faces around `v` share an edge with one of them.
@@ -117,8 +123,7 @@ struct NativeRun {
 NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const NativeOptions& o);
 /// A given program: the start, then each step as written; a step outside a domain (or whose
 /// operands are gone) ends the run, and `stopped` says why.
-NativeRun replay_native(Adapter& adapter, const Script& start,
-                        const std::vector<Dart>& start_holes,
+NativeRun replay_native(Adapter& adapter, const Script& start, const std::vector<Dart>& start_holes,
                         const std::vector<CompositeOp>& steps, const NativeOptions& o);
 /// The same two in a forked worker (with o.isolate): a crash, an abort, a sanitizer report or
 /// a timeout becomes the fatal event of the step it happened in.

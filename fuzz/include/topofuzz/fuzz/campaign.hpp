@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "topofuzz/composite/composite.hpp"
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/kernel.hpp"
 
 namespace topofuzz::gen {
@@ -35,9 +37,23 @@ struct Choice {
   bool operator==(const Choice&) const = default;
 };
 
-/// Relative weights of the four operators.
+/// One decoded statement: a minimal operator, or a composite statement (`composite` set; `op`
+/// unused then).
+struct Statement {
+  Op op;
+  std::optional<CompositeOp> composite;
+  bool operator==(const Statement&) const = default;
+};
+/// The .ops line: `E 0+ v1`, `split_edge 3`.
+[[nodiscard]] std::string to_string(const Statement& s);
+
+/// Relative weights of the four operators and of composite statements (docs/composites.md):
+/// a composite statement is one of the catalog's entries with operands drawn as the native
+/// lockstep draws them (composite/draw.hpp); when the draw's precondition fails, or the result
+/// would pass max_vertices or max_edges, the statement is a minimal operator instead.
 struct OperatorMix {
   unsigned create_vertex = 2, delete_vertex = 1, insert_edge = 6, delete_edge = 3;
+  unsigned composite = 3;
 };
 
 /// Relative weights of the ways the second corner of an INSERTEDGE is drawn: the same gap as
@@ -87,7 +103,8 @@ struct CampaignOptions {
   /// Test hook (planted faults): called after every statement of every run, in the worker
   /// when isolated, with the statement's index, its operator and the mesh after it. An
   /// OracleFailure it throws is a failure of that statement, as an oracle's would be.
-  std::function<void(std::size_t statement, const Op& op, const RotationSystem& rs)> after_operator;
+  std::function<void(std::size_t statement, const Statement& s, const RotationSystem& rs)>
+      after_operator;
 };
 
 /// The operator a choice makes on `rs`. When `c.invalid % 16 == 15` it is one that must be
@@ -95,6 +112,13 @@ struct CampaignOptions {
 /// deleted or never-created edge), and `*must_reject` is set.
 Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o,
           bool* must_reject = nullptr);
+
+/// The statement a choice makes on `rs` with hole flags `holes`: with weight
+/// `o.mix.composite` among the operators' weights a composite statement (its kind
+/// `c.second % kCompositeKinds`, its operands drawn from a generator seeded by the other
+/// fields) whose preconditions hold, else decode()'s minimal operator.
+Statement decode_statement(const Choice& c, const RotationSystem& rs, const HoleFlags& holes,
+                           const CampaignOptions& o, bool* must_reject = nullptr);
 
 /// What failed: an oracle or lockstep check, or (isolated runs only) a crash or a hang of the
 /// code under test.
@@ -118,8 +142,8 @@ std::uint64_t sequence_seed(std::uint64_t seed, std::uint64_t seq);
 std::vector<Choice> random_choices(std::uint64_t sequence_seed, unsigned length,
                                    bool allow_invalid = true);
 
-/// The operators a choice list makes (decoded on a plain mesh).
-Script decode_all(const std::vector<Choice>& choices, const CampaignOptions& o);
+/// The statements a choice list makes (decoded on a plain mesh with hole flags).
+std::vector<Statement> decode_all(const std::vector<Choice>& choices, const CampaignOptions& o);
 
 /// Delta debugging over statements, then over choice values, keeping `fails` true.
 std::vector<Choice> shrink(std::vector<Choice> choices,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "topofuzz/composite/composite.hpp"
+#include "topofuzz/composite/draw.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/kernel/builders.hpp"
@@ -36,12 +37,13 @@ inline std::vector<Fixture> fixtures() {
   std::vector<Fixture> out;
   for (const KnownMesh& km : known_meshes()) out.push_back({km.name, km.script, {}});
   auto add = [&](const char* name, const char* body, std::vector<Dart> holes = {}) {
-    out.push_back({name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script(),
-                   std::move(holes)});
+    out.push_back(
+        {name, parse_ops(std::string("topofuzz-ops 1\n") + body, name).script(), std::move(holes)});
   };
   auto script_of = [](const std::string& known) {
     for (const KnownMesh& km : known_meshes())
-      if (km.name == known) return write_ops(km.script).substr(std::string("topofuzz-ops 1\n").size());
+      if (km.name == known)
+        return write_ops(km.script).substr(std::string("topofuzz-ops 1\n").size());
     return std::string();
   };
   const std::string tet = script_of("tetrahedron"), cube = script_of("cube");
@@ -68,7 +70,9 @@ inline std::vector<Fixture> fixtures() {
         triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
         triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
       }
-    out.push_back({"3x3 triangulated torus", script_from_rotations(rotations_from_polygons(9, triangles)), {}});
+    out.push_back({"3x3 triangulated torus",
+                   script_from_rotations(rotations_from_polygons(9, triangles)),
+                   {}});
   }
   return out;
 }
@@ -104,16 +108,9 @@ inline std::vector<CompositeOp> instances(const RotationSystem& rs, CompositeKin
   if (s.arity() == 3) {  // split_loop: the 3-cycles d1 d2 d3 (a triple of darts otherwise
                          // almost never is one), spread as the pairs are
     std::vector<CompositeOp> all;
-    for (const Operand& a : darts) {
-      const Dart d1 = a.as_dart();
-      rs.for_each_dart_at(rs.target(d1), [&](Dart d2) {
-        if (rs.is_isolated(rs.target(d2))) return;
-        rs.for_each_dart_at(rs.target(d2), [&](Dart d3) {
-          if (rs.target(d3) == rs.origin(d1))
-            all.push_back(CompositeOp{kind, {a, Operand::dart(d2), Operand::dart(d3)}});
-        });
-      });
-    }
+    for (const Operand& a : darts)
+      for (const auto& [d1, d2, d3] : three_cycles_from(rs, a.as_dart()))
+        all.push_back(CompositeOp{kind, {Operand::dart(d1), Operand::dart(d2), Operand::dart(d3)}});
     const std::size_t step = all.size() > max_pairs ? all.size() / max_pairs + 1 : 1;
     for (std::size_t i = 0; i < all.size(); i += step) out.push_back(all[i]);
     return out;
