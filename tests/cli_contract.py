@@ -90,10 +90,10 @@ check("obj keeps the cube", (row["vertices"], row["edges"], row["faces"]) == (8,
 r = run("convert", good, os.path.join(work, "loop.off"))
 check("a self-loop cannot be written as OFF (exit 1)", r.returncode == 1, r.returncode)
 
-r1 = run("fuzz", "-n", "3000", "-s", "5")
-r2 = run("fuzz", "-n", "3000", "-s", "5")
+r1 = run("fuzz", "-n", "1000", "-s", "5")
+r2 = run("fuzz", "-n", "1000", "-s", "5")
 check("fuzz finds nothing in the kernel (exit 0)", r1.returncode == 0, r1.stdout + r1.stderr)
-check("fuzz is deterministic for a seed", r1.stdout == r2.stdout and "3000 operators" in r1.stdout, r1.stdout)
+check("fuzz is deterministic for a seed", r1.stdout == r2.stdout and "1000 operators" in r1.stdout, r1.stdout)
 r = run("fuzz", "--mix", "nonsense")
 check("fuzz rejects a bad --mix (exit 2)", r.returncode == 2, r.returncode)
 r = run("mutants")

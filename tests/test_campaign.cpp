@@ -132,12 +132,12 @@ TEST(Campaign, ShrinkerFindsTheMinimalPair) {
 TEST(Campaign, DeterministicForASeed) {
   CampaignOptions o;
   o.seed = 9;
-  o.max_operators = 2000;
+  o.max_operators = test_scale::kSanitized ? 600 : 2000;
   const auto a = run_campaign(o), b = run_campaign(o);
   EXPECT_EQ(a.operators, b.operators);
   EXPECT_EQ(a.sequences, b.sequences);
   EXPECT_EQ(a.failures, 0u);
-  EXPECT_GE(a.operators, 2000u);
+  EXPECT_GE(a.operators, o.max_operators);
 }
 
 }  // namespace
