@@ -40,16 +40,6 @@ const std::vector<std::pair<std::string, diff::AdapterFactory>>& peers() {
   return p;
 }
 
-template <class P>
-double visits_of(const Mesh<P>& m) {
-  if constexpr (requires { m.faces().counters(); }) {
-    const CostCounters& c = m.faces().counters();
-    return static_cast<double>(c.darts_visited + c.tree_nodes_visited);
-  } else {
-    return 0;
-  }
-}
-
 void per_op(benchmark::State& state, double visits, Index s) {
   const double ops = 2.0 * static_cast<double>(state.iterations());
   state.counters["visits"] = visits / ops;
@@ -74,7 +64,7 @@ void pair_on_policy(benchmark::State& state, bool handle) {
     benchmark::DoNotOptimize(r);
     m.delete_edge(r.edge);
   }
-  per_op(state, visits_of(m), s);
+  per_op(state, bench::visits_of(m), s);
 }
 
 void pair_on_peer(benchmark::State& state, const diff::AdapterFactory& make, bool handle) {
@@ -126,7 +116,7 @@ void small_faces_on_policy(benchmark::State& state, bool triangles) {
     apply_op(m, script[i + 1]);
     i += 2;
   }
-  per_op(state, visits_of(m), 4);
+  per_op(state, bench::visits_of(m), 4);
 }
 
 void small_faces_on_peer(benchmark::State& state, const diff::AdapterFactory& make,

@@ -11,6 +11,18 @@
 
 namespace topofuzz::bench {
 
+/// The darts and tree nodes a face policy stepped over since its counters were reset (0 for a
+/// policy without counters): the benchmarks' deterministic `visits`.
+template <class P>
+double visits_of(const Mesh<P>& m) {
+  if constexpr (requires { m.faces().counters(); }) {
+    const CostCounters& c = m.faces().counters();
+    return static_cast<double>(c.darts_visited + c.tree_nodes_visited);
+  } else {
+    return 0;
+  }
+}
+
 /// A rotation system from per-vertex dart lists.
 inline RotationSystem from_target(const RotationTarget& t) {
   std::vector<Index> origin(2 * std::size_t{t.edge_count}), next(2 * std::size_t{t.edge_count});

@@ -5,14 +5,18 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <exception>
 #include <iostream>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "topofuzz/diff/adapter.hpp"
+#include "topofuzz/diff/plugin.hpp"
 #ifdef TOPOFUZZ_HAVE_ADAPTERS
 #include "cgal_adapter.hpp"
+#include "polyhedron_adapter.hpp"
 #include "openmesh_adapter.hpp"
 #endif
 
@@ -33,11 +37,16 @@ inline NamedAdapters adapter_registry(bool workarounds) {
 }
 
 /// The adapters of `topofuzz native`: every one of adapter_registry(), and those that drive
-/// only native operators (OpenMesh's TriMesh, whose minimal operators would make faces that
-/// are no triangles).
+/// only native operators (CGAL's Polyhedron_3, which holds no isolated vertex, with its own
+/// operators and with CGAL::Euler; OpenMesh's TriMesh, whose minimal operators would make faces
+/// that are no triangles).
 inline NamedAdapters native_adapter_registry(bool workarounds) {
   NamedAdapters r = adapter_registry(workarounds);
 #ifdef TOPOFUZZ_HAVE_ADAPTERS
+  r.emplace_back("cgal-polyhedron",
+                 [workarounds] { return cgal_polyhedron::make_adapter(workarounds); });
+  r.emplace_back("cgal-polyhedron-euler",
+                 [workarounds] { return cgal_polyhedron::make_euler_adapter(workarounds); });
   r.emplace_back("openmesh-tri", [workarounds] { return openmesh::make_tri_adapter(workarounds); });
 #endif
   return r;
@@ -63,6 +72,44 @@ inline bool choose_adapters(const NamedAdapters& all, const std::vector<std::str
                                fmt::join(names, ", "));
       return false;
     }
+  }
+  return true;
+}
+
+/// Shell-quotes `text` when it holds anything but plain path characters.
+inline std::string shell_word(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_./:+=,@%-") == std::string::npos)
+    return text;
+  std::string quoted = "'";
+  for (char ch : text) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return quoted + "'";
+}
+
+/// Loads each adapter plugin of `specs` (`--adapter PATH[:OPTIONS]`, diff/plugin.hpp), adds it to
+/// `chosen` and its replay arguments ("--adapter PATH[:OPTIONS]") to `replay_args`. False, with
+/// a message naming `command` on stderr, when one does not load or its name is taken.
+inline bool add_adapter_plugins(const std::vector<std::string>& specs, const char* command,
+                                NamedAdapters& chosen,
+                                std::map<std::string, std::string>& replay_args) {
+  for (const std::string& spec : specs) {
+    diff::LoadedAdapter plugin;
+    try {
+      plugin = diff::load_adapter_plugin(spec);
+    } catch (const std::exception& e) {
+      std::cerr << command << ": " << e.what() << "\n";
+      return false;
+    }
+    if (std::any_of(chosen.begin(), chosen.end(),
+                    [&](const auto& x) { return x.first == plugin.name; })) {
+      std::cerr << fmt::format("{}: two adapters are named '{}' ({} and an earlier one)\n",
+                               command, plugin.name, plugin.path);
+      return false;
+    }
+    replay_args[plugin.name] =
+        "--adapter " +
+        shell_word(plugin.path + (plugin.options.empty() ? "" : ":" + plugin.options));
+    chosen.emplace_back(plugin.name, plugin.make);
   }
   return true;
 }

@@ -98,7 +98,7 @@ struct BenchOptions {
 
 /// The executables `bench` runs.
 struct BenchPrograms {
-  fs::path faces, import, cli;
+  fs::path faces, import, native, cli;
 };
 
 /// Checks the options and the programs before anything runs, then creates --out. Returns a
@@ -140,14 +140,16 @@ std::string report_hint(const std::string& out) {
 int run_bench(const BenchOptions& o) {
   const fs::path bench = self_dir().parent_path() / "bench";
   const BenchPrograms programs{bench / "topofuzz_bench_faces", bench / "topofuzz_bench_import",
-                               self_dir() / "topofuzz"};
+                               bench / "topofuzz_bench_native", self_dir() / "topofuzz"};
   if (const std::string problem = check_options(o, programs); !problem.empty()) {
     std::cerr << "bench: " << problem << "\n";
     return 2;
   }
   const bool with_import = o.full && fs::exists(programs.import);
+  const bool with_native = fs::exists(programs.native);
   std::vector<std::string> outputs = {"faces.json", "fuzz.json"};
   if (with_import) outputs.insert(outputs.begin() + 1, "import.json");
+  if (with_native) outputs.insert(outputs.begin() + 1, "native.json");
   const auto [host, os] = host_and_os();
   nlohmann::json record = {
       {"mode", o.full ? "full" : "quick"},
@@ -172,6 +174,10 @@ int run_bench(const BenchOptions& o) {
   int rc = run_shell(
       fmt::format("{} {}{} --benchmark_out={}/faces.json --benchmark_out_format=json",
                   shell_quote(programs.faces.string()), o.full ? "" : "--quick", filter, out));
+  if (rc == 0 && with_native)
+    rc = run_shell(fmt::format(
+        "{} {}{} --benchmark_out={}/native.json --benchmark_out_format=json",
+        shell_quote(programs.native.string()), o.full ? "" : "--quick", filter, out));
   if (rc == 0 && with_import)
     rc = run_shell(fmt::format(
         "{} --benchmark_repetitions=3 --benchmark_out={}/import.json --benchmark_out_format=json",

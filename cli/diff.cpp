@@ -96,40 +96,10 @@ int run_replay(const DiffCommand& c,
   return code;
 }
 
-/// Shell-quotes `text` when it holds anything but plain path characters.
-std::string shell_word(const std::string& text) {
-  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                              "0123456789_./:+=,@%-") == std::string::npos)
-    return text;
-  std::string quoted = "'";
-  for (char ch : text) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return quoted + "'";
-}
-
 /// Adds the --adapter plugins to `chosen`, with their replay arguments; false (after a
 /// message) when one does not load or its name is taken.
-bool add_plugins(DiffCommand& c,
-                 std::vector<std::pair<std::string, diff::AdapterFactory>>& chosen) {
-  for (const std::string& spec : c.plugins) {
-    diff::LoadedAdapter plugin;
-    try {
-      plugin = diff::load_adapter_plugin(spec);
-    } catch (const std::exception& e) {
-      std::cerr << "diff: " << e.what() << "\n";
-      return false;
-    }
-    if (std::any_of(chosen.begin(), chosen.end(),
-                    [&](const auto& x) { return x.first == plugin.name; })) {
-      std::cerr << fmt::format("diff: two adapters are named '{}' ({} and an earlier one)\n",
-                               plugin.name, plugin.path);
-      return false;
-    }
-    c.options.replay_args[plugin.name] =
-        "--adapter " +
-        shell_word(plugin.path + (plugin.options.empty() ? "" : ":" + plugin.options));
-    chosen.emplace_back(plugin.name, plugin.make);
-  }
-  return true;
+bool add_plugins(DiffCommand& c, NamedAdapters& chosen) {
+  return add_adapter_plugins(c.plugins, "diff", chosen, c.options.replay_args);
 }
 
 int run_diff(DiffCommand& c) {

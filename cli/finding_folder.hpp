@@ -52,8 +52,9 @@ inline std::size_t write_finding_folder(
 
 /// The options every adapter campaign (`native`, `builders`) has: --against, --seed, --seconds.
 inline void add_campaign_options(CLI::App& cmd, std::vector<std::string>& against,
-                                 std::uint64_t& seed, double& seconds) {
-  cmd.add_option("-a,--against", against, "adapters: cgal, openmesh or all")
+                                 std::uint64_t& seed, double& seconds,
+                                 const char* adapters = "adapters: cgal, openmesh or all") {
+  cmd.add_option("-a,--against", against, adapters)
       ->delimiter(',')
       ->capture_default_str();
   cmd.add_option("-s,--seed", seed, "seed (the campaign is deterministic for a seed)")

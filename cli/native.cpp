@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -27,6 +28,8 @@ namespace fs = std::filesystem;
 struct NativeCommand {
   diff::NativeOptions options;
   std::vector<std::string> against = {"all"};
+  std::vector<std::string> plugins;  ///< --adapter PATH[:OPTIONS]
+  std::map<std::string, std::string> replay_args;  ///< per adapter: how a replay names it
   std::uint64_t sequences = 0;
   double seconds = 0;
   std::string out = "build/reports/native";
@@ -100,12 +103,15 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
 
 int run_native(NativeCommand& c) {
   const NamedAdapters all = native_adapter_registry(false);
-  if (all.empty()) {
+  if (all.empty() && !c.against.empty()) {
     std::cerr << "native: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
   }
   NamedAdapters chosen;
   if (!choose_adapters(all, c.against, "native", chosen)) return 2;
+  for (const auto& a : chosen) c.replay_args[a.first] = "--against " + a.first;
+  // a plugin's native operators (Adapter::native_operators) are driven like the built-in ones
+  if (!add_adapter_plugins(c.plugins, "native", chosen, c.replay_args)) return 2;
   c.options.isolate = !c.no_isolate;
   c.options.library_verdicts = !c.no_verdicts;
   if (!c.replay.empty()) return replay_files(c, chosen);
@@ -155,8 +161,9 @@ int run_native(NativeCommand& c) {
   for (const diff::NativeCampaign& r : runs)
     for (const diff::Finding& f : r.findings)
       std::cout << fmt::format(
-          "  {} ({}): {} {} at `{}`\n    replay: topofuzz native --against {}{} --replay {}/{}\n",
-          f.id, f.classification, f.event.kind, f.event.check, f.event.op, f.library,
+          "  {} ({}): {} {} at `{}`\n    replay: topofuzz native {}{} --replay {}/{}\n",
+          f.id, f.classification, f.event.kind, f.event.check, f.event.op,
+          c.replay_args.count(f.library) ? c.replay_args.at(f.library) : "--against " + f.library,
           c.options.robustness ? " --robustness" : "", c.out, f.reproducer);
   return finding_status("native", findings, fresh, c.baseline);
 }
@@ -167,9 +174,11 @@ void add_native(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<NativeCommand>();
   auto* cmd = app.add_subcommand(
       "native",
-      "The libraries' own composite operators (CGAL::Euler, OpenMesh's PolyConnectivity) "
+      "The libraries' own composite operators (CGAL::Euler, Polyhedron_3, OpenMesh's PolyConnectivity and TriConnectivity) "
       "against the catalog's minimal-operator programs, inside each library's documented domain");
-  add_campaign_options(*cmd, o->against, o->options.seed, o->seconds);
+  add_campaign_options(*cmd, o->against, o->options.seed, o->seconds,
+                       "adapters: cgal, openmesh, cgal-polyhedron, cgal-polyhedron-euler, "
+                       "openmesh-tri or all");
   cmd->add_option("-n,--sequences", o->sequences, "sequences per adapter")
       ->check(whole_number_in(1, 1ull << 40));
   cmd->add_option("--steps", o->options.steps, "composite operators per sequence")
@@ -180,6 +189,10 @@ void add_native(CLI::App& app, int& exit_code) {
       ->check(whole_number_in(1, 86400));
   cmd->add_option("-o,--out", o->out, "folder for native.md and the reproducers")
       ->capture_default_str();
+  cmd->add_option("--adapter", o->plugins,
+                  "a topofuzz adapter plugin (.so) built against this topofuzz, as "
+                  "PATH[:OPTIONS] (repeatable): its native operators are driven like the "
+                  "built-in ones; with --adapter and no --against, only the plugins run");
   cmd->add_option("--replay", o->replay,
                   "replay .ops v2 programs (a start of minimal operators, then composite "
                   "statements) natively instead of a campaign")
@@ -195,7 +208,10 @@ void add_native(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Exit status: 0 no finding (a replay: every state agrees), 1 a finding, 2 usage "
       "or input error.");
-  cmd->callback([o, &exit_code] { exit_code = run_native(*o); });
+  cmd->callback([o, cmd, &exit_code] {
+    if (!o->plugins.empty() && cmd->count("--against") == 0) o->against.clear();
+    exit_code = run_native(*o);
+  });
 }
 
 }  // namespace topofuzz::cli

@@ -2,7 +2,8 @@
 """Adapter plugins (`topofuzz diff --adapter PATH[:OPTIONS]`, diff/plugin.hpp): the CGAL and
 OpenMesh plugins replay the committed findings exactly like the compiled-in adapters (the CGAL
 one reproduces), their "workarounds" option avoids them, and plugins that cannot be used are
-refused with exit 2 and a message that says why.
+refused with exit 2 and a message that says why. `topofuzz native --adapter` drives a plugin's
+native operators like the compiled-in adapter's.
 
 usage: plugin_check.py TOPOFUZZ CGAL_PLUGIN OPENMESH_PLUGIN WRONG_ABI_PLUGIN WRONG_BUILD_PLUGIN
                        NOT_A_PLUGIN PROJECT_DIR
@@ -109,6 +110,43 @@ r = diff("--adapter", missing, "--replay", repro)
 check("missing plugin: exit 2", r.returncode == 2, r.returncode)
 check("missing plugin: names the path",
       r.stderr.startswith("diff: ") and missing in r.stderr and "No such file" in r.stderr, r.stderr)
+
+# (e) `topofuzz native --adapter`: a plugin's native operators are driven like the compiled-in
+# adapter's (the same sequences, the same counts), and its known bug replays from the committed
+# reproducer (exit 1) and is avoided with the "workarounds" option
+
+
+def native(*args):
+    return subprocess.run([TOPOFUZZ, "native", *args], capture_output=True, text=True)
+
+
+def operator_lines(stdout):
+    """The per-operator lines of a campaign (the first line holds the elapsed time)."""
+    return [line for line in stdout.splitlines() if line.startswith("  ") and " applied " in line]
+
+
+builtin = native("--against", "cgal", "--sequences", "120", "--seed", "3", "--out",
+                 os.path.join(work, "native-builtin"))
+loaded = native("--adapter", CGAL, "--sequences", "120", "--seed", "3", "--out",
+                os.path.join(work, "native-plugin"))
+check("native --adapter: the same exit status as --against",
+      loaded.returncode == builtin.returncode and loaded.returncode in (0, 1),
+      builtin.stdout + builtin.stderr + loaded.stdout + loaded.stderr)
+check("native --adapter: the same operators applied as --against",
+      operator_lines(loaded.stdout) == operator_lines(builtin.stdout)
+      and len(operator_lines(loaded.stdout)) >= 10, loaded.stdout + "\n---\n" + builtin.stdout)
+crash = os.path.join(PROJECT, "reports", "native", "cgal-native-crash-26bfac80.ops")
+r = native("--adapter", CGAL, "--replay", crash)
+check("native --adapter replays the committed crash (exit 1)",
+      r.returncode == 1 and "crash" in r.stdout, r.stdout + r.stderr)
+r = native("--adapter", CGAL + ":workarounds", "--replay", crash)
+# the step is outside the adapter's domain now: the replay stops there (exit 2), naming the rule
+check("native --adapter PATH:workarounds avoids it",
+      r.returncode == 2 and "avoided (workarounds)" in r.stderr and "crash" not in r.stdout,
+      r.stdout + r.stderr)
+r = native("--adapter", WRONG_ABI, "--sequences", "1", "--out", os.path.join(work, "native-bad"))
+check("native --adapter of another ABI: exit 2 naming the file",
+      r.returncode == 2 and r.stderr.startswith("native: ") and WRONG_ABI in r.stderr, r.stderr)
 
 shutil.rmtree(work)
 finish("plugin_check")

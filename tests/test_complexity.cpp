@@ -1,12 +1,17 @@
 // The complexity gate: the book's Theorems 6.2.1 and 6.3.1 on deterministic cost counters
 // (darts and tree nodes a policy steps over), never on time. One chord (or handle) is
 // inserted and deleted on a two-sided s-gon for s = 2^4 … 2^16, and the counters are fitted.
+// The same for the native-operator benchmark's rounds (bench/native_rounds.hpp): program
+// lengths and visits per composite operator on large faces and at high-valence vertices.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "fixtures.hpp"
+#include "native_rounds.hpp"
 
 namespace topofuzz {
 namespace {
@@ -118,6 +123,69 @@ TEST(ComplexityGate, HybridPolicyIsLinearBelowItsThresholdAndLogarithmicAbove) {
   EXPECT_EQ(below.y, linear.y);  // plain cycles: the very same work as LinearFaces
   const Sweep above = sweep<HybridFaces>(chord, 8, 16);
   EXPECT_LT(loglog_slope(above.s, above.y), 0.45);
+}
+
+/// Per composite operator of `rounds` rounds of a native workload at `size`, replayed on P
+/// after a first round: {minimal operators, visits}.
+template <class P>
+std::pair<double, double> per_composite(const std::string& workload, Index size,
+                                        std::size_t rounds = 4) {
+  const bench::NativeWorkload w = bench::native_workload(workload, size, rounds);
+  Mesh<P> m{RotationSystem(w.mesh)};
+  for (const Op& o : w.rounds[0]) apply_op(m, o);
+  m.reset_cost_counters_if_any();
+  double ops = 0;
+  for (std::size_t r = 1; r < rounds; ++r) {
+    for (const Op& o : w.rounds[r]) apply_op(m, o);
+    ops += static_cast<double>(w.rounds[r].size());
+  }
+  const double visits = bench::visits_of(m);
+  const double composites = 2.0 * static_cast<double>(rounds - 1);
+  return {ops / composites, visits / composites};
+}
+
+template <class P>
+Sweep native_sweep(const std::string& workload, int from, int to, bool visits) {
+  Sweep w;
+  for (int k = from; k <= to; ++k) {
+    w.s.push_back(std::ldexp(1.0, k));
+    const auto [ops, v] = per_composite<P>(workload, Index{1} << k);
+    w.y.push_back(visits ? v : ops);
+  }
+  return w;
+}
+
+// split_edge + collapse_edge on the two-sided s-gon: a program of constant length whose every
+// face split or merge has a side of at most two darts (the new vertex's), so that a linear face
+// policy, which relabels the smaller side, does constant work whatever s is; the implicit one
+// none; the hybrid one its trees' log s above its threshold.
+TEST(ComplexityGate, SplitAndCollapseOnLargeFacesCostNoWalkAroundTheFace) {
+  const Sweep ops = native_sweep<ImplicitFaces>("split_collapse", 4, 12, false);
+  for (double y : ops.y) EXPECT_EQ(y, ops.y.front());
+  EXPECT_LE(ops.y.front(), 6.0);
+  for (double y : native_sweep<ImplicitFaces>("split_collapse", 4, 12, true).y) EXPECT_EQ(y, 0.0);
+  const Sweep linear = native_sweep<LinearFaces>("split_collapse", 4, 12, true);
+  for (double y : linear.y) EXPECT_EQ(y, linear.y.front());
+  EXPECT_LE(linear.y.front(), 16.0);
+  const Sweep hybrid = native_sweep<HybridFaces>("split_collapse", 8, 12, true);
+  EXPECT_LT(loglog_slope(hybrid.s, hybrid.y), 0.45);
+  EXPECT_GT(hybrid.y.back(), linear.y.back());  // the trees cost, where a plain cycle does not
+}
+
+// split_vertex + collapse_edge at a vertex of valence k: the program moves half of the k darts
+// and back (linear in k), each minimal operator on triangles and quadrilaterals (constant
+// visits per operator); flip_edge at that vertex: two minimal operators whatever k is.
+TEST(ComplexityGate, VertexSplitsGrowWithTheValenceFlipsDoNot) {
+  const Sweep ops = native_sweep<LinearFaces>("split_vertex_join", 3, 9, false);
+  const double slope = loglog_slope(ops.s, ops.y);
+  EXPECT_GT(slope, 0.9);
+  EXPECT_LT(slope, 1.1);
+  const Sweep visits = native_sweep<LinearFaces>("split_vertex_join", 3, 9, true);
+  for (std::size_t i = 0; i < visits.y.size(); ++i) EXPECT_LE(visits.y[i] / ops.y[i], 8.0);
+  const Sweep flips = native_sweep<LinearFaces>("flip_flip", 3, 9, false);
+  for (double y : flips.y) EXPECT_EQ(y, 2.0);
+  const Sweep flip_visits = native_sweep<LinearFaces>("flip_flip", 3, 9, true);
+  for (double y : flip_visits.y) EXPECT_EQ(y, flip_visits.y.front());
 }
 
 }  // namespace

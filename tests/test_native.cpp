@@ -2,15 +2,23 @@
 // catalog's programs, the renaming it allows, what it catches, and its .ops programs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <functional>
 #include <memory>
+#include <set>
+#include <stdexcept>
 
 #include "cgal_adapter.hpp"
 #include "openmesh_adapter.hpp"
+#include "native_rounds.hpp"
+#include "polyhedron_adapter.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/native.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/kernel/builders.hpp"
+#include "test_helpers.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
 
 namespace topofuzz {
@@ -24,7 +32,20 @@ std::vector<std::pair<std::string, AdapterFactory>> libraries() {
   // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
   return {{"cgal", [] { return cgal::make_adapter(true); }},
           {"openmesh", [] { return openmesh::make_adapter(true); }},
-          {"openmesh-tri", [] { return openmesh::make_tri_adapter(true); }}};
+          {"openmesh-tri", [] { return openmesh::make_tri_adapter(true); }},
+          {"cgal-polyhedron", [] { return cgal_polyhedron::make_adapter(true); }},
+          {"cgal-polyhedron-euler", [] { return cgal_polyhedron::make_euler_adapter(true); }}};
+}
+
+/// The adapters of libraries(), with or without the workarounds of known bugs.
+AdapterFactory factory(const std::string& name, bool workarounds) {
+  if (name == "cgal") return [=] { return cgal::make_adapter(workarounds); };
+  if (name == "openmesh") return [=] { return openmesh::make_adapter(workarounds); };
+  if (name == "openmesh-tri") return [=] { return openmesh::make_tri_adapter(workarounds); };
+  if (name == "cgal-polyhedron") return [=] { return cgal_polyhedron::make_adapter(workarounds); };
+  if (name == "cgal-polyhedron-euler")
+    return [=] { return cgal_polyhedron::make_euler_adapter(workarounds); };
+  throw std::invalid_argument("no adapter " + name);
 }
 
 diff::NativeOptions quick() {
@@ -251,6 +272,85 @@ TEST(NativeRobustness, CrashesOutsideTheDomainAreAFindingOfTheirOwnKind) {
   const diff::NativeRun inside = diff::replay_native_isolated(om, start, holes, steps, quick());
   EXPECT_EQ(inside.fatal(), nullptr) << f.ops;
   EXPECT_NE(inside.stopped, "") << f.ops;
+}
+
+// Every bug of the committed native report (reports/native/) still reproduces from its
+// reproducer with its signature, and the adapter's workarounds keep the same program clean: the
+// standalone programs show the bugs with the library alone, this shows that the reproducers and
+// the workarounds stay true to them.
+TEST(NativeLockstep, CommittedBugReproducersReplayAndTheWorkaroundsAvoidThem) {
+  const std::string folder = std::string(TOPOFUZZ_SOURCE_DIR) + "/reports/native/";
+  std::ifstream index(folder + "native.md");
+  ASSERT_TRUE(index) << folder;
+  // the findings table of native.md: "### `id` (bug)"
+  std::vector<std::string> bugs;
+  for (std::string line; std::getline(index, line);)
+    if (line.rfind("### `", 0) == 0 && line.find("` (bug)") != std::string::npos)
+      bugs.push_back(line.substr(5, line.find('`', 5) - 5));
+  ASSERT_GE(bugs.size(), 7u);
+  const std::set<std::string> known = diff::read_baseline(folder + "index.json");
+  for (const std::string& id : bugs) {
+    const std::string library = id.substr(0, id.find("-native-"));
+    Script start;
+    std::vector<Dart> holes;
+    std::vector<CompositeOp> steps;
+    const std::string file = folder + id + ".ops";
+    diff::split_native_program(read_ops_file(file), file, start, holes, steps);
+    diff::NativeOptions o = quick();
+    o.isolate = true;
+    const diff::NativeRun bare = diff::replay_native_isolated(factory(library, false), start, holes, steps, o);
+    ASSERT_NE(bare.fatal(), nullptr) << id;
+    // under a sanitizer a crash is its report and CGAL's assertions are on: another signature
+    if (!test_scale::kSanitized) {
+      EXPECT_EQ(known.count(bare.fatal()->signature(library)), 1u)
+          << id << ": " << bare.fatal()->signature(library);
+    }
+    const diff::NativeRun avoided =
+        diff::replay_native_isolated(factory(library, true), start, holes, steps, o);
+    EXPECT_EQ(avoided.fatal(), nullptr) << id << ": " << avoided.fatal()->actual;
+  }
+}
+
+// The benchmark's rounds (bench/native_rounds.hpp, Adapter::native_round) give the surface back:
+// the reference's programs keep the counts and the valences, and each library's own calls keep
+// its counts and its checkers' verdicts, round after round.
+TEST(NativeRounds, EveryRoundGivesTheSurfaceBack) {
+  auto valences = [](const RotationSystem& rs) {
+    std::vector<std::size_t> out;
+    for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+      if (rs.has_vertex(VertexId{v})) out.push_back(rs.valence(VertexId{v}));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  std::size_t offered = 0;
+  for (const std::string workload : bench::kNativeWorkloads) {
+    const bench::NativeWorkload w = bench::native_workload(workload, 8, 6);
+    ImplicitMesh m{RotationSystem(w.mesh)};
+    for (const Script& round : w.rounds) {
+      for (const Op& o : round) apply_op(m, o);
+      EXPECT_EQ(m.rotations().vertex_count(), w.mesh.vertex_count()) << workload;
+      EXPECT_EQ(m.rotations().edge_count(), w.mesh.edge_count()) << workload;
+      EXPECT_EQ(valences(m.rotations()), valences(w.mesh)) << workload;
+    }
+    for (const auto& [name, make] : libraries()) {
+      auto a = make();
+      a->load(w.mesh);
+      const diff::HalfEdgeView start = a->view();
+      const std::function<void()> round = a->native_round(workload, w.a, w.b);
+      if (!round) continue;
+      ++offered;
+      for (int r = 0; r < 6; ++r) {
+        round();
+        const diff::HalfEdgeView now = a->view();
+        EXPECT_EQ(now.vertex_out.size(), start.vertex_out.size()) << name << " " << workload;
+        EXPECT_EQ(now.origin.size(), start.origin.size()) << name << " " << workload;
+        EXPECT_EQ(now.face_halfedge.size(), start.face_halfedge.size()) << name << " " << workload;
+        for (const diff::LibraryVerdict& v : a->verdicts())
+          EXPECT_TRUE(v.valid) << name << " " << workload << ": " << v.check << " " << v.message;
+      }
+    }
+  }
+  EXPECT_GE(offered, 10u);  // every CGAL adapter all three, OpenMesh's split_collapse and flip_flip
 }
 
 // The comparison is up to a renaming of what the operator touched: the same edge made with

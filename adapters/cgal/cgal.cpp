@@ -11,7 +11,10 @@
 #include <stdexcept>
 
 #include "cgal_adapter.hpp"
+#include "captured_output.hpp"
 #include "cgal_io.hpp"
+#include "euler_calls.hpp"
+#include "euler_preconditions.hpp"
 #include "topofuzz/diff/builders.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/halfedge_ops.hpp"
@@ -58,34 +61,6 @@ struct LowLevel {
   std::size_t halfedge_bound() const { return m.num_halfedges(); }
 };
 static_assert(diff::LowLevelHalfEdges<LowLevel>);
-
-/// Runs `f` with std::cout and std::cerr captured; returns what they got.
-template <class Fn>
-std::string captured(Fn&& f) {
-  std::ostringstream sink;
-  auto* out = std::cout.rdbuf(sink.rdbuf());
-  auto* err = std::cerr.rdbuf(sink.rdbuf());
-  try {
-    f();
-  } catch (...) {
-    std::cout.rdbuf(out);
-    std::cerr.rdbuf(err);
-    throw;
-  }
-  std::cout.rdbuf(out);
-  std::cerr.rdbuf(err);
-  // Keep what went wrong: drop the checkers' "… is valid." progress lines and "NOT VALID"
-  // summaries.
-  std::istringstream lines(sink.str());
-  std::string s, line;
-  while (std::getline(lines, line)) {
-    if (line.empty() || line.find("is valid.") != std::string::npos ||
-        line.find("NOT VALID") != std::string::npos)
-      continue;
-    s += (s.empty() ? "" : "\n") + line;
-  }
-  return s;
-}
 
 std::vector<diff::LibraryVerdict> verdicts_of(const SM& m) {
   std::vector<diff::LibraryVerdict> out;
@@ -263,23 +238,7 @@ class CgalAdapter final : public diff::Adapter {
 
   // ---- CGAL's own operators (CGAL/boost/graph/Euler_operations.h of the installed CGAL) ---
   std::vector<diff::NativeOperator> native_operators() const override {
-    return {{CompositeKind::split_face, "CGAL::Euler::split_face"},
-            {CompositeKind::join_face, "CGAL::Euler::join_face"},
-            {CompositeKind::split_edge, "CGAL::Euler::split_edge"},
-            {CompositeKind::collapse_edge, "CGAL::Euler::join_vertex"},
-            {CompositeKind::contract_edge, "CGAL::Euler::collapse_edge"},
-            {CompositeKind::split_vertex, "CGAL::Euler::split_vertex"},
-            {CompositeKind::join_loop, "CGAL::Euler::join_loop"},
-            {CompositeKind::split_loop, "CGAL::Euler::split_loop"},
-            {CompositeKind::flip_edge, "CGAL::Euler::flip_edge"},
-            {CompositeKind::add_center_vertex, "CGAL::Euler::add_center_vertex"},
-            {CompositeKind::remove_center_vertex, "CGAL::Euler::remove_center_vertex"},
-            {CompositeKind::make_hole, "CGAL::Euler::make_hole"},
-            {CompositeKind::fill_hole, "CGAL::Euler::fill_hole"},
-            {CompositeKind::remove_face, "CGAL::Euler::remove_face"},
-            {CompositeKind::add_face_to_border, "CGAL::Euler::add_face_to_border"},
-            {CompositeKind::add_vertex_and_face_to_border,
-             "CGAL::Euler::add_vertex_and_face_to_border"}};
+    return euler_native_operators();
   }
   void load_with_holes(const RotationSystem& rs, const HoleFlags& holes) override {
     const diff::HalfEdgeView v = diff::reference_view(rs, holes);  // holes: null faces
@@ -306,205 +265,22 @@ class CgalAdapter final : public diff::Adapter {
   }
   /// The function's own documented preconditions on `before` ("" when they hold).
   std::string function_precondition(const diff::Surface& before, const CompositeOp& op) const {
-    const RotationSystem& rs = before.rs;
-    const Dart d = op.args[0].as_dart();
-    // the functions that speak of "the faces incident to h": a border half-edge has none
-    auto on_border = [&](std::initializer_list<Dart> ds) {
-      for (Dart x : ds)
-        if (before.hole(x)) return true;
-      return false;
-    };
-    switch (op.kind) {
-      case CompositeKind::split_face: {
-        // "\pre h1 and h2 are incident to the same face", "\pre next(h1,g) != h2 and
-        // next(h2,g) != h1 (no loop)", h1, h2 the half-edges entering the two corners.
-        const Dart in1 = op.args[0].as_corner().dart().rev(), in2 = op.args[1].as_corner().dart().rev();
-        if (on_border({in1}))
-          return "split_face: \"\\pre h1 and h2 are incident to the same face\" (a border loop is no face)";
-        if (in1 == in2 || rs.phi(in1) == in2 || rs.phi(in2) == in1)
-          return "split_face: \"\\pre h1 != h2\" and \"next(h1,g) != h2 and next(h2,g) != h1 (no loop)\"";
-        return "";
-      }
-      case CompositeKind::join_face: {
-        const EdgeId e = op.args[0].as_edge();
-        if (on_border({Dart::plus(e), Dart::minus(e)}))
-          return "join_face: \"joins the two faces incident to h and opposite(h,g)\" (a border half-edge has none)";
-        if (rs.valence(rs.origin(Dart::plus(e))) < 3 || rs.valence(rs.origin(Dart::minus(e))) < 3)
-          return "join_face: \"\\pre out_degree(source(h,g)), g)) >= 3\" and \"out_degree(target(h,g)) >= 3\"";
-        return "";
-      }
-      case CompositeKind::collapse_edge:
-        if (on_border({d, d.rev()}) || diff::face_degree(rs, d) < 4 || diff::face_degree(rs, d.rev()) < 4)
-          return "join_vertex: \"\\pre The size of the faces incident to h and opposite(h,g) is at least 4.\" (a border half-edge has none)";
-        return "";
-      case CompositeKind::contract_edge: {
-        // "\pre g must be a triangulated graph", "\pre does_satisfy_link_condition(e,g) == true";
-        // border half-edges are handled ("If h is not a border halfedge, ...").
-        for (Index x = 0; x < rs.dart_id_bound(); ++x)
-          if (rs.has_dart(Dart{x}) && !before.hole(Dart{x}) && diff::face_degree(rs, Dart{x}) != 3)
-            return "collapse_edge: \"\\pre g must be a triangulated graph\"";
-        if (!CGAL::Euler::does_satisfy_link_condition(m_.edge(ids_.darts.at(d.value)), m_))
-          return "collapse_edge: \"\\pre does_satisfy_link_condition(e,g) == true\"";
-        return "";
-      }
-      case CompositeKind::flip_edge: {
-        const EdgeId e = op.args[0].as_edge();
-        if (on_border({Dart::plus(e), Dart::minus(e)}) || diff::face_degree(rs, Dart::plus(e)) != 3 ||
-            diff::face_degree(rs, Dart::minus(e)) != 3)
-          return "flip_edge: \"\\pre Both faces incident to h are triangles.\"";
-        return "";
-      }
-      case CompositeKind::remove_center_vertex: {
-        // "\pre None of the incident faces of target(h,g) is a hole. There are at least two
-        // distinct faces incident to the faces that are incident to target(h,g)."
-        bool hole = false;
-        rs.for_each_dart_at(op.args[0].as_vertex(), [&](Dart x) { hole = hole || before.hole(x); });
-        if (hole) return "remove_center_vertex: \"\\pre None of the incident faces of target(h,g) is a hole.\"";
-        if (diff::faces_beyond_star(rs, op.args[0].as_vertex()) < 2)
-          return "remove_center_vertex: \"\\pre ... There are at least two distinct faces incident to "
-                 "the faces that are incident to target(h,g).\"";
-        return "";
-      }
-      case CompositeKind::add_center_vertex:
-        if (on_border({d})) return "add_center_vertex: \"\\pre h is not a border halfedge.\"";
-        return "";
-      case CompositeKind::split_edge:  // no precondition documented; border edges are fine
-        return "";
-      case CompositeKind::split_vertex:
-        // "\pre target(h1, g) == target(h2, g)", "\pre h1 != h2, that is no antennas": the
-        // reference's own; border halfedges are not excluded.
-        return "";
-      case CompositeKind::join_loop:
-        // "\pre The faces incident to h and g are different and have equal number of edges."
-        // (and CGAL_precondition(is_border(h1,g) || face(h1, g) != face(h2, g))): the
-        // reference's own, which also asks the two loops to share no vertex. A border beside
-        // h2's loop is allowed by the documentation but crashes: finding
-        // cgal-native-crash-26bfac80, avoided with workarounds
-        if (workarounds_) {
-          bool border = false;
-          rs.for_each_dart_of_face(op.args[1].as_dart(), [&](Dart x) { border = border || before.hole(x.rev()); });
-          if (border) return "join_loop with a border beside h2's loop: a known CGAL bug, avoided (workarounds)";
-        }
-        return "";
-      case CompositeKind::split_loop:
-        // "\pre h1, h2, and h3 denote distinct, consecutive halfedges of the graph and form a
-        // cycle", "\pre The six faces incident to h1, h2, and h3 are all distinct.": the
-        // reference's own, but a border half-edge has no face (null faces are not distinct)
-        for (const Operand& x : op.args)
-          if (on_border({x.as_dart(), x.as_dart().rev()}))
-            return "split_loop: \"\\pre The six faces incident to h1, h2, and h3 are all distinct.\" (a border half-edge has none)";
-        return "";
-      case CompositeKind::make_hole: {
-        bool border = false;
-        rs.for_each_dart_of_face(d, [&](Dart x) { border = border || before.hole(x.rev()); });
-        if (border) return "make_hole: \"\\pre None of the incident edges of the face is a border edge.\"";
-        return "";
-      }
-      case CompositeKind::fill_hole:    // "\pre h must be a border halfedge": the reference's own
-      case CompositeKind::remove_face:  // "\pre h is not a border halfedge": the reference's own
-        return "";
-      case CompositeKind::add_face_to_border:
-        // "\pre h1 and h2 are border halfedges, h1 != h2, next(h1,g) != h2, h1 and h2 are on the
-        // same border": all but next(h1) != h2 are the reference's own
-        if (rs.phi(d) == op.args[1].as_dart())
-          return "add_face_to_border: \"\\pre next(h1,g) != h2\"";
-        return "";
-      case CompositeKind::add_vertex_and_face_to_border:
-        // "\pre h1 and h2 are border halfedges, h1 != h2, h1 and h2 are on the same border"
-        return "";
-      default: return "not a native operator of this adapter";
-    }
+    return euler_precondition(before, op, workarounds_, [&](Dart d) {
+      return CGAL::Euler::does_satisfy_link_condition(m_.edge(ids_.darts.at(d.value)), m_);
+    });
   }
   diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
                              const diff::Surface& after) override {
     auto h = [&](Dart d) { return ids_.darts.at(d.value); };
-    std::string route;
-    switch (op.kind) {
-      case CompositeKind::split_face:  // the new edge runs from target(h1) to target(h2)
-        CGAL::Euler::split_face(h(op.args[0].as_corner().dart().rev()),
-                                h(op.args[1].as_corner().dart().rev()), m_);
-        route = "CGAL::Euler::split_face";
-        break;
-      case CompositeKind::join_face:
-        CGAL::Euler::join_face(h(Dart::plus(op.args[0].as_edge())), m_);
-        route = "CGAL::Euler::join_face";
-        break;
-      case CompositeKind::split_edge:
-        CGAL::Euler::split_edge(h(Dart::plus(op.args[0].as_edge())), m_);
-        route = "CGAL::Euler::split_edge";
-        break;
-      case CompositeKind::collapse_edge:  // "removes source(h,g)": h enters origin(d)
-        CGAL::Euler::join_vertex(h(op.args[0].as_dart().rev()), m_);
-        route = "CGAL::Euler::join_vertex";
-        break;
-      case CompositeKind::contract_edge:  // which end survives is CGAL's choice (rebind)
-        CGAL::Euler::collapse_edge(m_.edge(h(op.args[0].as_dart())), m_);
-        route = "CGAL::Euler::collapse_edge";
-        break;
-      case CompositeKind::flip_edge:
-        CGAL::Euler::flip_edge(h(Dart::plus(op.args[0].as_edge())), m_);
-        route = "CGAL::Euler::flip_edge";
-        break;
-      case CompositeKind::split_vertex:  // the halfedges after h1 up to h2 go to the new vertex
-        CGAL::Euler::split_vertex(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
-        route = "CGAL::Euler::split_vertex";
-        break;
-      case CompositeKind::join_loop:  // "The vertices in the cycle of h2 get removed."
-        CGAL::Euler::join_loop(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
-        route = "CGAL::Euler::join_loop";
-        break;
-      case CompositeKind::split_loop:  // h1, h2, h3 on the first new face, the copies on the second
-      {
-        const H h1 = h(op.args[0].as_dart()), h2 = h(op.args[1].as_dart()), h3 = h(op.args[2].as_dart());
-        CGAL::Euler::split_loop(h1, h2, h3, m_);
-        route = "CGAL::Euler::split_loop";
-        // split_loop moves halfedges to the copies but never resets halfedge(v) of the old
-        // vertices, which may name one that ends at a copy now: finding
-        // cgal-native-disagreement-3917ef70, repaired here with workarounds (a border
-        // halfedge into v first, as Surface_mesh keeps them)
-        if (workarounds_)
-          for (H x : {h1, h2, h3}) {
-            const V v = m_.target(x);
-            if (m_.target(m_.halfedge(v)) == v) continue;
-            H pick = x;
-            for (H y : CGAL::halfedges_around_target(x, m_))
-              if (m_.is_border(y)) pick = y;
-            m_.set_halfedge(v, pick);
-          }
-        break;
-      }
-      case CompositeKind::add_center_vertex:
-        CGAL::Euler::add_center_vertex(h(op.args[0].as_dart()), m_);
-        route = "CGAL::Euler::add_center_vertex";
-        break;
-      case CompositeKind::remove_center_vertex:  // removes target(h, g)
-        CGAL::Euler::remove_center_vertex(h(before.rs.first_dart(op.args[0].as_vertex()).rev()), m_);
-        route = "CGAL::Euler::remove_center_vertex";
-        break;
-      case CompositeKind::make_hole:
-        CGAL::Euler::make_hole(h(op.args[0].as_dart()), m_);
-        route = "CGAL::Euler::make_hole";
-        break;
-      case CompositeKind::fill_hole:
-        CGAL::Euler::fill_hole(h(op.args[0].as_dart()), m_);
-        route = "CGAL::Euler::fill_hole";
-        break;
-      case CompositeKind::remove_face:
-        CGAL::Euler::remove_face(h(op.args[0].as_dart()), m_);
-        route = "CGAL::Euler::remove_face";
-        break;
-      case CompositeKind::add_face_to_border:  // joins target(h2) to target(h1); the face on h2
-        CGAL::Euler::add_face_to_border(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
-        route = "CGAL::Euler::add_face_to_border";
-        break;
-      case CompositeKind::add_vertex_and_face_to_border:
-        CGAL::Euler::add_vertex_and_face_to_border(h(op.args[0].as_dart()), h(op.args[1].as_dart()), m_);
-        route = "CGAL::Euler::add_vertex_and_face_to_border";
-        break;
-      default: return diff::Applied::outside("not a native operator of this adapter");
-    }
+    const std::string route = apply_euler(op, before, m_, h, workarounds_);
+    if (route.empty()) return diff::Applied::outside("not a native operator of this adapter");
     ids_.rebind(before.rs, after.rs, Live{m_});
     return collected(diff::Applied::by(route));
+  }
+
+  std::function<void()> native_round(const std::string& workload, Dart a, Dart b) override {
+    return euler_round(workload, m_, ids_.darts.at(a.value),
+                       b.valid() ? ids_.darts.at(b.value) : SM::null_halfedge());
   }
 
   diff::HalfEdgeView view() const override {

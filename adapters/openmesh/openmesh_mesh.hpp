@@ -509,6 +509,25 @@ class OpenMeshAdapterT : public diff::Adapter {
     m_.garbage_collection(vh, hh, fh);
   }
 
+  /// PolyConnectivity's split_edge and collapse (bench/bench_native.cpp). Deleted elements are
+  /// not reused without garbage_collection(), so the arrays grow by a vertex and an edge a round.
+  std::function<void()> native_round(const std::string& workload, Dart a, Dart b) override {
+    (void)b;
+    const auto eh = m_.edge_handle(ids_.darts.at(a.value));
+    if (workload == "split_collapse")
+      return [this, eh] {
+        const V vh = m_.add_vertex(typename PM::Point(0, 0, 0));
+        m_.OpenMesh::PolyConnectivity::split_edge(eh, vh);
+        // collapse the new vertex along its other edge, so that eh stays for the next round
+        for (const H out : m_.voh_range(vh))
+          if (m_.edge_handle(out) != eh) {
+            m_.collapse(out);
+            break;
+          }
+      };
+    return {};
+  }
+
   diff::HalfEdgeView view() const override {
     std::vector<int> hi, vi;
     diff::HalfEdgeView v = view_of(m_, &hi, &vi);

@@ -38,6 +38,18 @@ class TriMeshAdapter final : public detail::OpenMeshAdapterT<TriMesh> {
     return out;
   }
 
+  /// TriConnectivity's flip (bench/bench_native.cpp); the PolyMesh rounds would leave
+  /// faces that are no triangles.
+  std::function<void()> native_round(const std::string& workload, Dart a, Dart) override {
+    const auto eh = m_.edge_handle(ids_.darts.at(a.value));
+    if (workload == "flip_flip")
+      return [this, eh] {
+        m_.flip(eh);
+        m_.flip(eh);
+      };
+    return {};
+  }
+
   std::string native_precondition(const diff::Surface& before, const CompositeOp& op,
                                   const diff::Surface& after) const override {
     if (std::string why = tri_precondition(before, op); !why.empty()) return why;

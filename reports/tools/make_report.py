@@ -5,6 +5,7 @@ Inputs under --in (default build/reports, where `topofuzz bench` writes; each op
 missing one is named in the report):
   bench/run.json        how `topofuzz bench` ran: {"mode": "quick"|"full", "date", "command", "filter", ...}
   bench/faces.json      Google Benchmark JSON of build/release/bench/topofuzz_bench_faces
+  bench/native.json     Google Benchmark JSON of build/release/bench/topofuzz_bench_native (workloads 6 to 8)
   bench/import.json     Google Benchmark JSON of build/release/bench/topofuzz_bench_import
   bench/fuzz.json       statistics of a fuzzing campaign (topofuzz fuzz --stats)
   mutants.json          topofuzz mutants
@@ -35,7 +36,8 @@ from datetime import datetime, timezone
 
 # -- what the benchmarks measure, and readable names for their ids ---------------------------
 
-STRUCTURES = ["implicit", "linear", "balanced", "hybrid", "cgal", "openmesh"]
+STRUCTURES = ["implicit", "linear", "balanced", "hybrid", "cgal", "openmesh", "cgal-polyhedron",
+              "cgal-polyhedron-euler", "openmesh-tri"]
 STRUCTURE_NAMES = {
     "implicit": "topofuzz implicit policy",
     "linear": "topofuzz linear policy",
@@ -43,6 +45,9 @@ STRUCTURE_NAMES = {
     "hybrid": "topofuzz hybrid policy",
     "cgal": "CGAL Surface_mesh",
     "openmesh": "OpenMesh PolyMesh",
+    "cgal-polyhedron": "CGAL Polyhedron_3 (its own operators)",
+    "cgal-polyhedron-euler": "CGAL Polyhedron_3 (CGAL::Euler)",
+    "openmesh-tri": "OpenMesh TriMesh",
 }
 # Plot legends also say the expected complexity.
 LEGEND_NAMES = {
@@ -52,6 +57,9 @@ LEGEND_NAMES = {
     "hybrid": "topofuzz hybrid",
     "cgal": "CGAL Surface_mesh",
     "openmesh": "OpenMesh PolyMesh",
+    "cgal-polyhedron": "CGAL Polyhedron_3",
+    "cgal-polyhedron-euler": "CGAL Polyhedron_3, CGAL::Euler",
+    "openmesh-tri": "OpenMesh TriMesh",
 }
 # Colour, marker and line style per structure: curves that overlap stay distinguishable
 # in print and for readers who do not tell the colours apart.
@@ -62,6 +70,9 @@ PLOT_STYLE = {
     "hybrid": dict(color="C3", marker="D", linestyle=":"),
     "cgal": dict(color="C4", marker="v", linestyle=(0, (5, 1.5))),
     "openmesh": dict(color="C5", marker="x", linestyle=(0, (3, 1, 1, 1, 1, 1))),
+    "cgal-polyhedron": dict(color="C6", marker="P", linestyle="-"),
+    "cgal-polyhedron-euler": dict(color="C7", marker="*", linestyle="--"),
+    "openmesh-tri": dict(color="C8", marker="X", linestyle=":"),
 }
 # workload key -> (short readable name, section title, x axis label, x column header)
 WORKLOADS = {
@@ -71,6 +82,17 @@ WORKLOADS = {
     "small_faces_tri": ("triangle torus", "Workload 3: random delete + re-insert on a triangle torus",
                         "faces", "faces"),
     "small_faces_quad": ("quad torus", "Workload 3: random delete + re-insert on a quad torus", "faces", "faces"),
+}
+# The native-operator benchmark (bench/bench_native.cpp): rounds of two composite operators.
+NATIVE_WORKLOADS = {
+    "split_collapse": ("split + collapse",
+                       "Workload 6: the libraries' own split_edge + collapse_edge on the two-sided s-gon",
+                       "face size s", "s"),
+    "split_vertex_join": ("vertex split + join",
+                          "Workload 7: the libraries' own split_vertex + join at a vertex of valence k",
+                          "valence k", "k"),
+    "flip_flip": ("flip twice", "Workload 8: the libraries' own flip_edge, twice, at a vertex of valence k",
+                  "valence k", "k"),
 }
 CHECKER_NAMES = {
     "topofuzz_half_edge": "topofuzz half-edge validator",
@@ -97,6 +119,7 @@ INPUTS = [
     ("faces", "bench/faces.json", "topofuzz bench"),
     ("import", "bench/import.json", "topofuzz bench --full"),
     ("fuzz", "bench/fuzz.json", "topofuzz bench"),
+    ("native_bench", "bench/native.json", "topofuzz bench"),
     ("mutants", "mutants.json", "build/mutants/cli/topofuzz mutants"),
     ("findings", "findings/index.json", "topofuzz diff"),
     ("exhaust", "exhaust/reference-6.json", "make exhaust"),
@@ -207,6 +230,26 @@ def parse_faces(bench):
         # two operators per iteration (insert, delete)
         pairs.setdefault(workload, {}).setdefault(structure, {})[size] = Point(t / 2, b.get("visits", 0.0), raw_id)
     return pairs, validate
+
+
+def parse_native(bench):
+    """{workload: {structure: {size: Point}}} and {workload: {structure: {size: minimal ops}}}."""
+    times, ops = {}, {}
+    for b in (bench or {}).get("benchmarks", []):
+        if b.get("run_type") == "aggregate" or b.get("error_occurred"):
+            continue
+        parts = b.get("name", "").split("/")
+        try:
+            if parts[0] not in NATIVE_WORKLOADS:
+                continue
+            workload, structure, size = parts[0], parts[1], int(parts[2])
+            t = b["real_time"] * UNIT[b.get("time_unit", "ns")]
+        except (KeyError, IndexError, ValueError):
+            continue
+        # two composite operators per round
+        times.setdefault(workload, {}).setdefault(structure, {})[size] = Point(t / 2, b.get("visits", 0.0), b["name"])
+        ops.setdefault(workload, {}).setdefault(structure, {})[size] = b.get("minimal_ops", 0.0)
+    return times, ops
 
 
 # -- quick or full ------------------------------------------------------------------------------
@@ -638,6 +681,8 @@ def write_report(src, out, inputs):
         page.dated(inputs["faces"])
         page.text("%s holds no benchmark of workloads 1 to 4%s." % (
             inputs["faces"].rel, " (filter %s)" % mode.run["filter"] if mode.run.get("filter") else ""))
+    if inputs["native_bench"].data:
+        write_native(page, inputs["native_bench"], out)
     if imp:
         write_import(page, inputs["import"], mode)
     if mutants:
@@ -781,6 +826,39 @@ def write_workloads(page, inp, pairs, validate, mode, out):
                        if x in validate[c] else "–" for c in checkers] for x in sizes]
         page.table(["faces"] + [Cell(CHECKER_NAMES.get(c, c), title=c) for c in checkers], rows,
                    "validator throughput" + quick)
+
+
+def write_native(page, inp, out):
+    """Workloads 6 to 8: the libraries' own composite operators against the catalog's programs."""
+    times, ops = parse_native(inp.data)
+    mode = inp.data.get("context", {}).get("topofuzz_mode", "unknown")
+    quick = " (quick run: indicative)" if mode != "full" else ""
+    for w, (short, title, xlabel, xhead) in NATIVE_WORKLOADS.items():
+        if w not in times:
+            continue
+        data = times[w]
+        page.section(title + quick, w)
+        page.dated(inp)
+        page.text("A round is two composite operators that give the surface back; time per composite "
+                  "operator. A topofuzz policy replays the catalog's minimal-operator programs "
+                  "(bench/native_rounds.hpp); a library calls its own functions (Adapter::native_round).")
+        present = [s for s in STRUCTURES if s in data]
+        sizes = sorted({x for d in data.values() for x in d})
+        rows = [[x] + [Cell(fmt_time(data[s][x].ns), title=data[s][x].raw_id) if x in data[s] else "–"
+                       for s in present] for x in sizes]
+        page.table([xhead] + [Cell(STRUCTURE_NAMES[s], title=s) for s in present], rows,
+                   "time per composite operator" + quick)
+        fits = []
+        for s in present:
+            name, k = complexity([(x, data[s][x].ns) for x in sorted(data[s])])
+            o = ops.get(w, {}).get(s, {})
+            lengths = "–" if not any(o.values()) else "%g – %g" % (o[min(o)], o[max(o)])
+            vk = slope([(x, data[s][x].visits) for x in sorted(data[s]) if data[s][x].visits > 0])
+            fits.append([LEGEND_NAMES[s], name, "%.2f" % k, lengths, "–" if math.isnan(vk) else "%.2f" % vk])
+        page.table(["structure", "fitted growth of time", "log-log slope of time",
+                    "minimal operators per composite (smallest – largest %s)" % xhead,
+                    "log-log slope of visits"], fits, "fitted complexity" + quick)
+        page.figure(plot_times("native_" + w, data, out, title + quick, xlabel), title + quick)
 
 
 def write_import(page, inp, mode):

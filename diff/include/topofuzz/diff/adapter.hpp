@@ -265,6 +265,24 @@ class Adapter {
     return Applied::outside("not a native operator of this adapter");
   }
 
+  // ---- benchmarks of the library's own operators (bench/bench_native.cpp) --------------
+  /// One round of a benchmark workload on the mesh load() made, with the library's own
+  /// functions; each call of the returned function applies it, and every round gives the
+  /// surface back up to a renaming (bench/README.md, "Native operators"):
+  /// - "split_collapse": split the edge of dart `a`, then join the new vertex back;
+  /// - "split_vertex_join": split the vertex that darts `a` and `b` enter (the half-edges after
+  ///   `a` up to `b` to the new vertex), then join the two vertices back;
+  /// - "flip_flip": flip the edge of dart `a` twice.
+  /// An empty function: the adapter does not offer that workload. The id maps do not follow the
+  /// rounds: load() again before any other call.
+  [[nodiscard]] virtual std::function<void()> native_round(const std::string& workload, Dart a,
+                                                           Dart b) {
+    (void)workload;
+    (void)a;
+    (void)b;
+    return {};
+  }
+
   // ---- the library's builders and readers (docs/builders.md) ---------------------------
   [[nodiscard]] virtual std::vector<SoupBuilder> soup_builders() const { return {}; }
   /// The builder's documented preconditions on `soup` ("" when they hold, else the rule it
