@@ -27,17 +27,7 @@ namespace {
 using diff::Adapter;
 using diff::AdapterFactory;
 
-std::vector<std::pair<std::string, AdapterFactory>> libraries() {
-  // with the workarounds: OpenMesh's remove_edge on a boundary edge aborts (a known bug, kept
-  // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
-  return {{"cgal", [] { return cgal::make_adapter(true); }},
-          {"openmesh", [] { return openmesh::make_adapter(true); }},
-          {"openmesh-tri", [] { return openmesh::make_tri_adapter(true); }},
-          {"cgal-polyhedron", [] { return cgal_polyhedron::make_adapter(true); }},
-          {"cgal-polyhedron-euler", [] { return cgal_polyhedron::make_euler_adapter(true); }}};
-}
-
-/// The adapters of libraries(), with or without the workarounds of known bugs.
+/// The adapters under test, with or without the workarounds of known bugs.
 AdapterFactory factory(const std::string& name, bool workarounds) {
   if (name == "cgal") return [=] { return cgal::make_adapter(workarounds); };
   if (name == "openmesh") return [=] { return openmesh::make_adapter(workarounds); };
@@ -46,6 +36,16 @@ AdapterFactory factory(const std::string& name, bool workarounds) {
   if (name == "cgal-polyhedron-euler")
     return [=] { return cgal_polyhedron::make_euler_adapter(workarounds); };
   throw std::invalid_argument("no adapter " + name);
+}
+
+std::vector<std::pair<std::string, AdapterFactory>> libraries() {
+  // with the workarounds: OpenMesh's remove_edge on a boundary edge aborts (a known bug, kept
+  // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
+  std::vector<std::pair<std::string, AdapterFactory>> out;
+  for (const char* name :
+       {"cgal", "openmesh", "openmesh-tri", "cgal-polyhedron", "cgal-polyhedron-euler"})
+    out.emplace_back(name, factory(name, true));
+  return out;
 }
 
 diff::NativeOptions quick() {

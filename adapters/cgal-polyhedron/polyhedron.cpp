@@ -416,22 +416,9 @@ std::string calls::polyhedron_operator(Poly& p, const CompositeOp& op, const dif
     case CompositeKind::split_loop: {  // "h,i,j will be incident to the first new triangle"
       const HH h1 = h(d), h2 = h(op.args[1].as_dart()), h3 = h(op.args[2].as_dart());
       calls::split_loop(p, h1, h2, h3);
-      // HalfedgeDS_decorator::split_loop moves the halfedges on one side of the cycle to the
-      // three copies (set_vertex(g, get_vertex(hnew))) and sets halfedge() of the copies only,
-      // so an old vertex may name a halfedge that ends at its copy now: the bug of
-      // CGAL::Euler::split_loop, in the older code it was written after. Repaired here with
-      // workarounds (a border halfedge into v first, as load_with_holes keeps them).
-      if (workarounds)
-        for (HH x : {h1, h2, h3}) {
-          const VH v = x->vertex();
-          if (v->halfedge()->vertex() == v) continue;
-          HH pick = x, y = x;
-          do {
-            if (y->is_border()) pick = y;
-            y = y->next()->opposite();
-          } while (y != x);
-          Items().set_vertex_halfedge(v, pick);
-        }
+      // HalfedgeDS_decorator::split_loop has the stale halfedge() of CGAL::Euler::split_loop
+      // (finding cgal-polyhedron-native-disagreement-0aa0c26d): repaired with workarounds
+      if (workarounds) cgal::repair_split_loop_halfedges(p, {h1, h2, h3});
       return "Polyhedron_3::split_loop";
     }
     case CompositeKind::flip_edge:

@@ -8,6 +8,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,23 @@ inline std::vector<diff::NativeOperator> euler_native_operators() {
       {CompositeKind::remove_face, "CGAL::Euler::remove_face"},
       {CompositeKind::add_face_to_border, "CGAL::Euler::add_face_to_border"},
       {CompositeKind::add_vertex_and_face_to_border, "CGAL::Euler::add_vertex_and_face_to_border"}};
+}
+
+/// Repairs what split_loop leaves behind (CGAL::Euler's, and HalfedgeDS_decorator's that it was
+/// written after): it moves the halfedges on one side of the cycle to the three copies but sets
+/// halfedge() of the copies only, so an old vertex of the cycle may name a halfedge that ends
+/// at its copy now. Each such vertex gets a halfedge into it, a border one first (as
+/// Surface_mesh keeps them). `cycle`: the three halfedges split_loop was given.
+template <class Graph, class H>
+void repair_split_loop_halfedges(Graph& g, std::initializer_list<H> cycle) {
+  for (H x : cycle) {
+    const auto v = target(x, g);
+    if (target(halfedge(v, g), g) == v) continue;
+    H pick = x;
+    for (H y : CGAL::halfedges_around_target(x, g))
+      if (is_border(y, g)) pick = y;
+    set_halfedge(v, pick, g);
+  }
 }
 
 /// Applies `op` to `g` with its CGAL::Euler function; `h(d)` is the halfedge_descriptor that
@@ -90,15 +108,7 @@ std::string apply_euler(const CompositeOp& op, const diff::Surface& before, Grap
       // vertices, which may name one that ends at a copy now: finding
       // cgal-native-disagreement-3917ef70, repaired here with workarounds (a border
       // halfedge into v first, as Surface_mesh keeps them)
-      if (workarounds)
-        for (H x : {h1, h2, h3}) {
-          const auto v = target(x, g);
-          if (target(halfedge(v, g), g) == v) continue;
-          H pick = x;
-          for (H y : CGAL::halfedges_around_target(x, g))
-            if (is_border(y, g)) pick = y;
-          set_halfedge(v, pick, g);
-        }
+      if (workarounds) repair_split_loop_halfedges(g, {h1, h2, h3});
       break;
     }
     case CompositeKind::add_center_vertex:
