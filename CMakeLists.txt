@@ -42,7 +42,10 @@ if(TOPOFUZZ_FUZZ AND TOPOFUZZ_FUZZ_INSTRUMENT)
 endif()
 
 if(TOPOFUZZ_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+  # -O1, as AddressSanitizer's documentation advises "to get reasonable performance": the
+  # debug preset keeps its assertions and debug information, and its tests (CGAL's templates
+  # above all) run several times faster than at -O0.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
@@ -68,6 +71,7 @@ endif()
 if(TOPOFUZZ_BUILD_ADAPTERS)
   add_subdirectory(adapters/cgal)
   add_subdirectory(adapters/cgal-polyhedron)
+  add_subdirectory(adapters/cgal-lcc)
   add_subdirectory(adapters/openmesh)
   if(NOT TOPOFUZZ_FUZZ)
     add_subdirectory(bench)

@@ -10,7 +10,7 @@ target_include_directories(topofuzz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_cli PUBLIC topofuzz::oracles topofuzz::formats topofuzz::fuzz topofuzz::diff
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PRIVATE topofuzz_warnings)
 if(TOPOFUZZ_BUILD_ADAPTERS)
-  target_link_libraries(topofuzz_cli PUBLIC topofuzz::cgal topofuzz::cgal_polyhedron topofuzz::openmesh)
+  target_link_libraries(topofuzz_cli PUBLIC topofuzz::cgal topofuzz::cgal_polyhedron topofuzz::cgal_lcc topofuzz::openmesh)
   target_compile_definitions(topofuzz_cli PRIVATE TOPOFUZZ_HAVE_ADAPTERS=1)
 endif()
 target_compile_definitions(topofuzz_cli PRIVATE TOPOFUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,8 +16,9 @@
 #include "topofuzz/diff/plugin.hpp"
 #ifdef TOPOFUZZ_HAVE_ADAPTERS
 #include "cgal_adapter.hpp"
-#include "polyhedron_adapter.hpp"
+#include "lcc_adapter.hpp"
 #include "openmesh_adapter.hpp"
+#include "polyhedron_adapter.hpp"
 #endif
 
 namespace topofuzz::cli {
@@ -39,7 +40,7 @@ inline NamedAdapters adapter_registry(bool workarounds) {
 /// The adapters of `topofuzz native`: every one of adapter_registry(), and those that drive
 /// only native operators (CGAL's Polyhedron_3, which holds no isolated vertex, with its own
 /// operators and with CGAL::Euler; OpenMesh's TriMesh, whose minimal operators would make faces
-/// that are no triangles).
+/// that are no triangles; CGAL's combinatorial map, where a vertex is an orbit of darts).
 inline NamedAdapters native_adapter_registry(bool workarounds) {
   NamedAdapters r = adapter_registry(workarounds);
 #ifdef TOPOFUZZ_HAVE_ADAPTERS
@@ -48,6 +49,7 @@ inline NamedAdapters native_adapter_registry(bool workarounds) {
   r.emplace_back("cgal-polyhedron-euler",
                  [workarounds] { return cgal_polyhedron::make_euler_adapter(workarounds); });
   r.emplace_back("openmesh-tri", [workarounds] { return openmesh::make_tri_adapter(workarounds); });
+  r.emplace_back("cgal-lcc", [workarounds] { return cgal_lcc::make_adapter(workarounds); });
 #endif
   return r;
 }
@@ -102,8 +104,8 @@ inline bool add_adapter_plugins(const std::vector<std::string>& specs, const cha
     }
     if (std::any_of(chosen.begin(), chosen.end(),
                     [&](const auto& x) { return x.first == plugin.name; })) {
-      std::cerr << fmt::format("{}: two adapters are named '{}' ({} and an earlier one)\n",
-                               command, plugin.name, plugin.path);
+      std::cerr << fmt::format("{}: two adapters are named '{}' ({} and an earlier one)\n", command,
+                               plugin.name, plugin.path);
       return false;
     }
     replay_args[plugin.name] =

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 struct NativeCommand {
   diff::NativeOptions options;
   std::vector<std::string> against = {"all"};
-  std::vector<std::string> plugins;  ///< --adapter PATH[:OPTIONS]
+  std::vector<std::string> plugins;                ///< --adapter PATH[:OPTIONS]
   std::map<std::string, std::string> replay_args;  ///< per adapter: how a replay names it
   std::uint64_t sequences = 0;
   double seconds = 0;
@@ -161,8 +161,8 @@ int run_native(NativeCommand& c) {
   for (const diff::NativeCampaign& r : runs)
     for (const diff::Finding& f : r.findings)
       std::cout << fmt::format(
-          "  {} ({}): {} {} at `{}`\n    replay: topofuzz native {}{} --replay {}/{}\n",
-          f.id, f.classification, f.event.kind, f.event.check, f.event.op,
+          "  {} ({}): {} {} at `{}`\n    replay: topofuzz native {}{} --replay {}/{}\n", f.id,
+          f.classification, f.event.kind, f.event.check, f.event.op,
           c.replay_args.count(f.library) ? c.replay_args.at(f.library) : "--against " + f.library,
           c.options.robustness ? " --robustness" : "", c.out, f.reproducer);
   return finding_status("native", findings, fresh, c.baseline);
@@ -174,11 +174,13 @@ void add_native(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<NativeCommand>();
   auto* cmd = app.add_subcommand(
       "native",
-      "The libraries' own composite operators (CGAL::Euler, Polyhedron_3, OpenMesh's PolyConnectivity and TriConnectivity) "
+      "The libraries' own composite operators (CGAL::Euler, Polyhedron_3, the combinatorial map, "
+      "OpenMesh's "
+      "PolyConnectivity and TriConnectivity) "
       "against the catalog's minimal-operator programs, inside each library's documented domain");
   add_campaign_options(*cmd, o->against, o->options.seed, o->seconds,
                        "adapters: cgal, openmesh, cgal-polyhedron, cgal-polyhedron-euler, "
-                       "openmesh-tri or all");
+                       "openmesh-tri, cgal-lcc or all");
   cmd->add_option("-n,--sequences", o->sequences, "sequences per adapter")
       ->check(whole_number_in(1, 1ull << 40));
   cmd->add_option("--steps", o->options.steps, "composite operators per sequence")

@@ -38,7 +38,7 @@ target_link_libraries(ptrmesh_adapter PRIVATE topofuzz::diff topofuzz_warnings)
 target_include_directories(topofuzz_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # bench/fixtures.hpp
 if(TOPOFUZZ_BUILD_ADAPTERS)
   target_sources(topofuzz_tests PRIVATE test_builders.cpp test_diff.cpp test_native.cpp)
-  target_link_libraries(topofuzz_tests PRIVATE topofuzz::diff topofuzz::cgal topofuzz::cgal_polyhedron topofuzz::openmesh)
+  target_link_libraries(topofuzz_tests PRIVATE topofuzz::diff topofuzz::cgal topofuzz::cgal_polyhedron topofuzz::cgal_lcc topofuzz::openmesh)
 endif()
 
 # Debian's libcgal-demo ships real meshes; they are unpacked at test time, never committed.

@@ -162,6 +162,61 @@ TEST(Composites, HoleOperatorsKnownAnswers) {
   EXPECT_THROW((void)expand(rs, op1(K::fill_hole, Operand::dart(f))), TopologyError);
 }
 
+// Hole flags follow the face, not its corners. On a stack of four 2-gons between v0 and v1 every
+// face has the same vertex cycle, so only darts tell them apart: make_hole and fill_hole flag
+// the operand's face, and collapse_edge, which moves the stack from v0 to v2 (every dart there
+// renamed), keeps the hole where it was in v1's rotation. (Found by the combinatorial-map
+// adapter, the first whose domain has parallel edges beside a hole.)
+TEST(Composites, HoleFlagsFollowTheFaceNotItsCorners) {
+  using K = CompositeKind;
+  // the stack, a pendant edge 4 from v0 to v2 (the collapse's) and 5 from v1 to v3 (an anchor)
+  LinearMesh base;
+  Script script;
+  auto add = [&](const Op& o) {
+    script.push_back(o);
+    apply_op(base, o);
+  };
+  const RotationSystem& rs = base.rotations();
+  for (int i = 0; i < 4; ++i) add(Op::create_vertex());
+  add(Op::insert_edge(Corner::at_vertex(VertexId{0}), Corner::at_vertex(VertexId{1})));
+  for (Index k = 0; k < 3; ++k)  // across the face of k-: a 2-gon more
+    add(Op::insert_edge(Corner::after(Dart::plus(EdgeId{k})),
+                        Corner::after(rs.phi(Dart::minus(EdgeId{k})).rev())));
+  add(Op::insert_edge(Corner::after(Dart::plus(EdgeId{0})), Corner::at_vertex(VertexId{2})));
+  add(Op::insert_edge(Corner::after(Dart::minus(EdgeId{0})), Corner::at_vertex(VertexId{3})));
+  ASSERT_EQ(to_string(counts_of(rs)), "V=4 E=6 F=4 C=1 G=0");
+  // v1's darts in rotation order from the anchor: the face of each is one of the stack's
+  auto corners_at_v1 = [](const RotationSystem& r, const HoleFlags& h) {
+    std::vector<bool> out;
+    Dart d = Dart::plus(EdgeId{5});
+    do {
+      out.push_back(h.is_hole(d));
+      d = r.next(d);
+    } while (d != Dart::plus(EdgeId{5}));
+    return out;
+  };
+  std::vector<Dart> faces;  // a dart of each face, leaving v1
+  for (Dart d = rs.next(Dart::plus(EdgeId{5})); d != Dart::plus(EdgeId{5}); d = rs.next(d))
+    faces.push_back(d);
+  ASSERT_EQ(faces.size(), 4u);
+  for (Dart h : faces)
+    for (Dart b : faces) {
+      if (h == b) continue;
+      CheckedMesh<LinearFaces> m;
+      apply_script(m, script);
+      HoleFlags holes;
+      apply_composite(m, op1(K::make_hole, Operand::dart(h)), holes);
+      apply_composite(m, op1(K::make_hole, Operand::dart(b)), holes);
+      for (Dart f : faces) EXPECT_EQ(holes.is_hole(f), f == h || f == b) << to_string(f);
+      apply_composite(m, op1(K::fill_hole, Operand::dart(h)), holes);
+      for (Dart f : faces) EXPECT_EQ(holes.is_hole(f), f == b) << to_string(f);
+      const std::vector<bool> before = corners_at_v1(m.mesh().rotations(), holes);
+      apply_composite(m, op1(K::collapse_edge, Operand::dart(Dart::minus(EdgeId{4}))), holes);
+      EXPECT_EQ(to_string(counts_of(m.mesh().rotations())), "V=3 E=5 F=4 C=1 G=0");
+      EXPECT_EQ(corners_at_v1(m.mesh().rotations(), holes), before) << to_string(b);
+    }
+}
+
 // remove_edge_and_faces and remove_vertex_and_faces are remove_face on each of their faces in
 // turn: on every fixture, holes included, for every edge and every vertex where they apply,
 // the faces and their hole flags come out the same.

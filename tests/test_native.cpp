@@ -10,15 +10,16 @@
 #include <stdexcept>
 
 #include "cgal_adapter.hpp"
-#include "openmesh_adapter.hpp"
+#include "lcc_adapter.hpp"
 #include "native_rounds.hpp"
+#include "openmesh_adapter.hpp"
 #include "polyhedron_adapter.hpp"
+#include "test_helpers.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/native.hpp"
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/kernel/builders.hpp"
-#include "test_helpers.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
 
 namespace topofuzz {
@@ -35,6 +36,7 @@ AdapterFactory factory(const std::string& name, bool workarounds) {
   if (name == "cgal-polyhedron") return [=] { return cgal_polyhedron::make_adapter(workarounds); };
   if (name == "cgal-polyhedron-euler")
     return [=] { return cgal_polyhedron::make_euler_adapter(workarounds); };
+  if (name == "cgal-lcc") return [=] { return cgal_lcc::make_adapter(workarounds); };
   throw std::invalid_argument("no adapter " + name);
 }
 
@@ -43,7 +45,7 @@ std::vector<std::pair<std::string, AdapterFactory>> libraries() {
   // in reports/findings/standalone/openmesh-native-crash-e8a38862.cpp)
   std::vector<std::pair<std::string, AdapterFactory>> out;
   for (const char* name :
-       {"cgal", "openmesh", "openmesh-tri", "cgal-polyhedron", "cgal-polyhedron-euler"})
+       {"cgal", "openmesh", "openmesh-tri", "cgal-polyhedron", "cgal-polyhedron-euler", "cgal-lcc"})
     out.emplace_back(name, factory(name, true));
   return out;
 }
@@ -298,7 +300,8 @@ TEST(NativeLockstep, CommittedBugReproducersReplayAndTheWorkaroundsAvoidThem) {
     diff::split_native_program(read_ops_file(file), file, start, holes, steps);
     diff::NativeOptions o = quick();
     o.isolate = true;
-    const diff::NativeRun bare = diff::replay_native_isolated(factory(library, false), start, holes, steps, o);
+    const diff::NativeRun bare =
+        diff::replay_native_isolated(factory(library, false), start, holes, steps, o);
     ASSERT_NE(bare.fatal(), nullptr) << id;
     // under a sanitizer a crash is its report and CGAL's assertions are on: another signature
     if (!test_scale::kSanitized) {
@@ -420,6 +423,9 @@ TEST(NativeLockstep, TheDomainRuleNamesWhatFallsOutsideIt) {
     holes.set_face(m.rotations(), dart_from_to(m.rotations(), 0, 1), true);  // face (v0 v1 v2)
     EXPECT_NE(diff::polygon_mesh_problem(m.rotations(), holes).find("with a border on both sides"),
               std::string::npos);
+    // a 2-map has no dart on such an edge (v1 lies on holes only), and v0 is on the border twice
+    EXPECT_EQ(cgal_lcc::combinatorial_map_problem(m.rotations(), holes),
+              "v0 on a border 2 times (its darts would be 2 vertices)");
   }
   {
     const diff::StartMesh torus = start("3x3 quadrilateral torus");
@@ -431,7 +437,27 @@ TEST(NativeLockstep, TheDomainRuleNamesWhatFallsOutsideIt) {
     holes.set_face(m.rotations(), dart_from_to(m.rotations(), 4, 7), true);
     EXPECT_EQ(diff::polygon_mesh_problem(m.rotations(), holes),
               "v4 on two border loops (a pinched, non-manifold vertex)");
+    // its darts would fall into two orbits, two vertices of the map
+    EXPECT_EQ(cgal_lcc::combinatorial_map_problem(m.rotations(), holes),
+              "v4 on a border 2 times (its darts would be 2 vertices)");
   }
+  // The combinatorial map's domain is wider than the polygon meshes': self-loops, 1-gons,
+  // 2-gons and parallel edges are 2-maps; an isolated vertex (no dart) is not.
+  auto map_problem = [](const std::string& mesh) {
+    for (const KnownMesh& k : known_meshes())
+      if (k.name == mesh) {
+        LinearMesh m;
+        apply_script(m, k.script);
+        return cgal_lcc::combinatorial_map_problem(m.rotations(), HoleFlags{});
+      }
+    ADD_FAILURE() << "no known mesh " << mesh;
+    return std::string();
+  };
+  EXPECT_EQ(map_problem("self-loop"), "");
+  EXPECT_EQ(map_problem("two-sided 2-gon"), "");
+  EXPECT_EQ(map_problem("line"), "");
+  EXPECT_EQ(map_problem("tetrahedron from point-spheres"), "");
+  EXPECT_EQ(map_problem("point-sphere"), "v0 isolated (a vertex with no dart)");
 }
 
 // Holes are compared: a library that holds a hole as a face, or a face as a border loop, is

@@ -206,9 +206,14 @@ diff::LibraryVerdict verdict_of(const char* name, Check&& check) {
   return diff::LibraryVerdict{name, ok, ok ? std::string() : message};
 }
 
-class PolyhedronAdapter final : public diff::Adapter {
+class PolyhedronAdapter final : public diff::NativeOnlyAdapter {
  public:
-  PolyhedronAdapter(bool euler, bool workarounds) : euler_(euler), workarounds_(workarounds) {}
+  PolyhedronAdapter(bool euler, bool workarounds)
+      : NativeOnlyAdapter(
+            "Polyhedron_3 cannot hold an isolated vertex: its adapters drive native operators "
+            "only"),
+        euler_(euler),
+        workarounds_(workarounds) {}
   std::string name() const override { return euler_ ? "cgal-polyhedron-euler" : "cgal-polyhedron"; }
   std::string version() const override {
     return std::string("CGAL ") + CGAL_STR(CGAL_VERSION) +
@@ -232,12 +237,6 @@ class PolyhedronAdapter final : public diff::Adapter {
     build(p_, v, hs, vs);
     ids_.adopt(v, hs, vs);
   }
-
-  // The minimal operators: declined (the header says why).
-  diff::Applied create_vertex(VertexId) override { return declined(); }
-  diff::Applied delete_vertex(VertexId) override { return declined(); }
-  diff::Applied insert_edge(EdgeId, Corner, Corner) override { return declined(); }
-  diff::Applied delete_edge(EdgeId) override { return declined(); }
 
   std::vector<diff::NativeOperator> native_operators() const override {
     if (euler_) return cgal::euler_native_operators();
@@ -334,11 +333,6 @@ class PolyhedronAdapter final : public diff::Adapter {
   }
 
  private:
-  static diff::Applied declined() {
-    return diff::Applied::outside(
-        "Polyhedron_3 cannot hold an isolated vertex: its adapters drive native operators only");
-  }
-
   /// The documented preconditions of the operator's function on `before` ("" when they hold).
   std::string function_precondition(const diff::Surface& before, const CompositeOp& op) const {
     if (euler_)

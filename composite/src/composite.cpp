@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <utility>
 
 #include "topofuzz/kernel/error.hpp"
@@ -218,7 +219,10 @@ Script expand_split_edge(const RotationSystem& rs, EdgeId e) {
   return r.take();
 }
 
-Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dart d) {
+/// `renamed` (when given) receives, per moved dart, {the new dart, the dart it replaces}: the
+/// faces collapse_edge keeps, with their hole flags, are the ones these darts lie on.
+Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dart d,
+                            std::vector<std::pair<Dart, Dart>>* renamed = nullptr) {
   if (rs.origin(d) == rs.target(d)) fail(op, "the edge is a self-loop (it has one vertex)");
   // Every dart at t = target(d) but rev(d), in rotation order from next(rev(d)), is moved to
   // s = origin(d) in d's place: its edge is inserted anew from s, next to its other end, and
@@ -236,6 +240,10 @@ Script expand_collapse_edge(const RotationSystem& rs, const CompositeOp& op, Dar
     const Corner at_y = Corner::after(r.rs().prev(back));
     const EdgeId n = r.insert_edge(Corner::after(anchor), at_y);
     if (r.rs().origin(back) == t) moved[back.value] = Dart::minus(n);
+    if (renamed) {
+      renamed->emplace_back(Dart::plus(n), x);
+      renamed->emplace_back(Dart::minus(n), back);
+    }
     r.delete_edge(x.edge());
     if (!TOPOFUZZ_MUTANT(38)) anchor = Dart::plus(n);
   }
@@ -897,12 +905,40 @@ Expansion expand(const RotationSystem& rs, const CompositeOp& op, const HoleFlag
   // its face first, so that its deletions merge holes).
   Mesh<ImplicitFaces> m(rs);
   HoleFlags carried = holes;
-  if (op.kind == CompositeKind::remove_face) {
-    x.marks.push_back(HoleMark{0, op.args[0].as_dart(), true});
-    carried.set_face(rs, op.args[0].as_dart(), true);
+  // make_hole and fill_hole flag their face, by its dart: the matching by vertex cycle below
+  // cannot tell the face from another with the same corners (a 2-gon beside a 2-gon hole).
+  if (op.kind == CompositeKind::remove_face || op.kind == CompositeKind::make_hole ||
+      op.kind == CompositeKind::fill_hole) {
+    const bool hole = op.kind != CompositeKind::fill_hole;
+    x.marks.push_back(HoleMark{0, op.args[0].as_dart(), hole});
+    carried.set_face(rs, op.args[0].as_dart(), hole);
   }
   for (const Op& o : x.ops) carried.apply(m, o);
   const RotationSystem& after = m.rotations();
+  if (op.kind == CompositeKind::collapse_edge && holes.any()) {
+    // collapse_edge keeps every face (less d's edge), its moved darts renamed: each face takes
+    // the flag of the dart it came from. The kernel's rules do not carry flags through a move
+    // (its insertion splits the face on one side, its deletion merges the piece into the
+    // other), and faces with the same vertex cycle (2-gons on the same two vertices, one a
+    // hole) cannot be told apart by the matching below.
+    std::vector<std::pair<Dart, Dart>> renamed;
+    (void)expand_collapse_edge(rs, op, op.args[0].as_dart(), &renamed);
+    std::unordered_map<Index, Dart> origin_of;  // a renamed dart: the dart of `rs` it replaces
+    for (const auto& [now, was] : renamed) {
+      const auto it = origin_of.find(was.value);
+      origin_of[now.value] = it == origin_of.end() ? was : it->second;
+    }
+    std::vector<char> done(after.dart_id_bound(), 0);
+    for (Index i = 0; i < after.dart_id_bound(); ++i) {
+      if (!after.has_dart(Dart{i}) || done[i]) continue;
+      after.for_each_dart_of_face(Dart{i}, [&](Dart y) { done[y.value] = 1; });
+      const auto it = origin_of.find(i);
+      const bool hole = holes.is_hole(it == origin_of.end() ? Dart{i} : it->second);
+      if (carried.is_hole(Dart{i}) == hole) continue;
+      carried.set_face(after, Dart{i}, hole);
+      x.marks.push_back(HoleMark{x.ops.size(), Dart{i}, hole});
+    }
+  }
   std::vector<char> seen(after.dart_id_bound(), 0);
   for (Index i = 0; i < after.dart_id_bound(); ++i) {
     if (!after.has_dart(Dart{i}) || seen[i]) continue;

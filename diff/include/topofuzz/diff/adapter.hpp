@@ -313,6 +313,21 @@ class Adapter {
 };
 
 /// Makes a fresh adapter (one per worker process).
+/// An adapter of `topofuzz native` only, for a library that cannot hold what the minimal
+/// operators make (an isolated vertex, say): the four are declined with `why`, so `diff` and
+/// `exhaust` skip every sequence on it.
+class NativeOnlyAdapter : public Adapter {
+ public:
+  explicit NativeOnlyAdapter(std::string why) : why_(std::move(why)) {}
+  Applied create_vertex(VertexId) override { return Applied::outside(why_); }
+  Applied delete_vertex(VertexId) override { return Applied::outside(why_); }
+  Applied insert_edge(EdgeId, Corner, Corner) override { return Applied::outside(why_); }
+  Applied delete_edge(EdgeId) override { return Applied::outside(why_); }
+
+ private:
+  std::string why_;
+};
+
 using AdapterFactory = std::function<std::unique_ptr<Adapter>()>;
 
 }  // namespace topofuzz::diff

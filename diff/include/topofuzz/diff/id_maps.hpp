@@ -7,11 +7,12 @@
 
 #include <cstddef>
 #include <type_traits>
-#include <unordered_set>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "topofuzz/diff/adapter.hpp"
+#include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/rotation_system.hpp"
 
 namespace topofuzz::diff {
@@ -110,9 +111,14 @@ struct IdMaps {
   /// that compare() reports the difference. A vertex keeps its handle while the library holds
   /// it; a new one takes the origin of its first dart. `lib` gives the library's live
   /// half-edges (`halfedges()`), `next(h)`, `twin(h)`, `source(h)`, `live(h)` and `live(v)`.
+  /// With `holes` (the holes of `after`), a walk also asks a dart on a hole to be played by a
+  /// border half-edge and every other dart by a face's (`lib.border(h)`): a library that keeps
+  /// holes as missing darts (a combinatorial map) has components whose faces and holes look
+  /// alike, e.g. three 2-gons on two vertices, one of them the hole.
   /// Returns false when some component found no match.
   template <class Lib>
-  bool rebind(const RotationSystem& before, const RotationSystem& after, const Lib& lib) {
+  bool rebind(const RotationSystem& before, const RotationSystem& after, const Lib& lib,
+              const HoleFlags* holes = nullptr) {
     const Index bound = after.dart_id_bound();
     if (darts.size() < bound) darts.resize(bound, H());
     for (Index d = 0; d < darts.size(); ++d)
@@ -146,12 +152,14 @@ struct IdMaps {
       std::unordered_map<Index, H> match;
       bool found = false;
       if (!anchors.empty()) {
-        found = walk(after, lib, anchors.front(), darts[anchors.front().value], used, verts, match);
+        found = walk(after, holes, lib, anchors.front(), darts[anchors.front().value], used, verts,
+                     match);
         for (Dart a : anchors)
           found = found && match.count(a.value) && match.at(a.value) == darts[a.value];
       } else {
         for (const H& h : lib.halfedges())
-          if (!used.count(h) && (found = walk(after, lib, component.front(), h, used, verts, match)))
+          if (!used.count(h) &&
+              (found = walk(after, holes, lib, component.front(), h, used, verts, match)))
             break;
       }
       if (!found) {
@@ -190,9 +198,9 @@ struct IdMaps {
   /// False at the first contradiction (a dead or reused half-edge, two half-edges for a dart,
   /// a dart of a pinned vertex on a half-edge that leaves another library vertex).
   template <class Lib>
-  static bool walk(const RotationSystem& after, const Lib& lib, Dart d0, H h0,
-                   const std::unordered_set<H, HandleHash>& used, const std::vector<V>& pinned,
-                   std::unordered_map<Index, H>& match) {
+  static bool walk(const RotationSystem& after, const HoleFlags* holes, const Lib& lib, Dart d0,
+                   H h0, const std::unordered_set<H, HandleHash>& used,
+                   const std::vector<V>& pinned, std::unordered_map<Index, H>& match) {
     match.clear();
     std::unordered_set<H, HandleHash> mine;
     std::vector<std::pair<Dart, H>> queue;
@@ -200,8 +208,10 @@ struct IdMaps {
       if (is_null(h) || !lib.live(h)) return false;
       if (const auto it = match.find(d.value); it != match.end()) return it->second == h;
       if (used.count(h) || !mine.insert(h).second) return false;
-      if (const Index o = after.origin(d).value; o < pinned.size() && !is_null(pinned[o]) &&
-                                                 lib.source(h) != pinned[o])
+      if constexpr (requires { lib.border(h); })
+        if (holes && holes->is_hole(d) != lib.border(h)) return false;
+      if (const Index o = after.origin(d).value;
+          o < pinned.size() && !is_null(pinned[o]) && lib.source(h) != pinned[o])
         return false;
       match.emplace(d.value, h);
       queue.emplace_back(d, h);
