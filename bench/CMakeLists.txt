@@ -9,5 +9,5 @@ target_link_libraries(topofuzz_bench_faces PRIVATE topofuzz::oracles topofuzz::d
                       topofuzz::openmesh benchmark::benchmark topofuzz_warnings)
 add_executable(topofuzz_bench_native bench_native.cpp)
 target_link_libraries(topofuzz_bench_native PRIVATE topofuzz::oracles topofuzz::diff topofuzz::cgal
-                      topofuzz::cgal_polyhedron topofuzz::openmesh benchmark::benchmark
+                      topofuzz::cgal_polyhedron topofuzz::cgal_lcc topofuzz::openmesh benchmark::benchmark
                       topofuzz_warnings)

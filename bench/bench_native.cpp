@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "cgal_adapter.hpp"
+#include "lcc_adapter.hpp"
 #include "native_rounds.hpp"
 #include "openmesh_adapter.hpp"
 #include "polyhedron_adapter.hpp"
@@ -35,6 +36,7 @@ const std::vector<std::pair<std::string, diff::AdapterFactory>>& peers() {
       {"cgal-polyhedron-euler", [] { return cgal_polyhedron::make_euler_adapter(); }},
       {"openmesh", [] { return openmesh::make_adapter(); }},
       {"openmesh-tri", [] { return openmesh::make_tri_adapter(); }},
+      {"cgal-lcc", [] { return cgal_lcc::make_adapter(); }},
   };
   return p;
 }

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -214,9 +215,9 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
     // of a dart. So no isolated vertex, no edge with a hole on both sides (no dart), and no
     // vertex on a hole twice.
     if (const std::string p = combinatorial_map_problem(after.rs, after.holes); !p.empty())
-      return "a 2-map: a vertex is an orbit of darts and a border a 2-free dart (no isolated "
-             "vertex, no edge with a border on both sides, no vertex on a border twice): the "
-             "result would have " +
+      return "a combinatorial map: a vertex is an orbit of darts and a border a dart without a "
+             "twin (no isolated vertex, no edge with a border on both sides, no vertex on a "
+             "border twice): the result would have " +
              p;
     return "";
   }
@@ -228,6 +229,14 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
     Live live(m_);
     ids_.rebind(before.rs, after.rs, live, &after.holes);
     return diff::Applied::by(route);
+  }
+
+  std::function<void()> native_round(const std::string& workload, Dart a, Dart) override {
+    // split_collapse: insert_cell_0_in_cell_1 returns a dart of the new vertex (of valence 2),
+    // and remove_cell<0> merges its two edges back; the dart of `a` stays
+    if (workload != "split_collapse") return {};
+    const DH h = on_edge(a.edge());
+    return [this, h] { calls::remove_cell_0(m_, calls::insert_cell_0_in_cell_1(m_, h)); };
   }
 
   diff::HalfEdgeView view() const override {
@@ -317,15 +326,30 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
     return true;
   }
 
-  /// The map's dart that plays reference dart `d` (null for a dart of a hole: no dart there).
+  /// The darts of d's face from d on (its beta1 orbit); throws when the orbit does not close.
+  std::vector<DH> face_of(DH d) {
+    std::vector<DH> face{d};
+    for (DH x = m_.beta<1>(d); x != d; x = m_.beta<1>(x)) {
+      if (x == DH() || face.size() > m_.number_of_darts())
+        throw std::runtime_error("the map's face of a dart does not close (beta1)");
+      face.push_back(x);
+    }
+    return face;
+  }
+
+  /// The map's dart that plays reference dart `d`. A dart of a hole has none: then there is
+  /// nothing to give the library (robustness mode draws such instances), and the adapter
+  /// refuses by throwing, its map unchanged.
   DH real(Dart d) const {
     const LH h = ids_.darts.at(d.value);
-    return h.border ? DH() : h.dart;
+    if (h.border || h.dart == DH())
+      throw std::invalid_argument(to_string(d) + " lies on a hole: a 2-map has no dart there");
+    return h.dart;
   }
   /// A dart of the map on `e` (either side).
   DH on_edge(EdgeId e) const {
-    const DH d = real(Dart::plus(e));
-    return d != DH() ? d : real(Dart::minus(e));
+    const LH h = ids_.darts.at(Dart::plus(e).value);
+    return h.border || h.dart == DH() ? real(Dart::minus(e)) : h.dart;
   }
 
   /// The documented preconditions of the route `op` takes, on `before` ("" when they hold).
@@ -337,7 +361,8 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
       case CompositeKind::remove_face:
       case CompositeKind::make_hole:
         if (before.hole(op.args[0].as_dart()))
-          return "a hole has no darts in a 2-map: a 2-cell operation needs a dart of the face";
+          return "a hole has no darts in a combinatorial map: an operation on a face needs a dart "
+                 "of it";
         return "";
       case CompositeKind::fill_hole: return "";
       case CompositeKind::split_face: {
@@ -345,7 +370,8 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         // "dh1 != dh2 and dh1 in <beta1>(dh2)" (the darts that leave the two corners).
         const Corner a = op.args[0].as_corner(), b = op.args[1].as_corner();
         if (a.is_vertex() || b.is_vertex() || before.hole(a.dart().rev()))
-          return "insert_cell_1_in_cell_2 needs two darts of one face (a hole has none)";
+          return "an edge inserted into a face (insert_cell_1_in_cell_2) needs two of its darts: a "
+                 "hole has none";
         if (a == b)
           return "insert_cell_1_in_cell_2: is_insertable_cell_1_in_cell_2: \"dh1 != dh2\" (one "
                  "corner twice)";
@@ -357,15 +383,15 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         // with a hole (which turns the face into hole), so only edges between two faces.
         const EdgeId e = op.args[0].as_edge();
         if (before.hole(Dart::plus(e)) || before.hole(Dart::minus(e)))
-          return "remove_cell<1> of a border edge (a 2-free dart) keeps its face: the catalog's "
-                 "join_face with a hole is no removal of a 1-cell in a 2-map";
+          return "removing a border edge (a dart without a twin) keeps its face: the catalog's "
+                 "join_face with a hole is no edge removal in a combinatorial map";
         return "";
       }
       case CompositeKind::collapse_edge: {
         // contract_cell<1>: "is_contractible<1>" holds for every edge. A self-loop's contraction
         // has no vertex to merge (the catalog rejects it too).
         const Dart d = op.args[0].as_dart();
-        if (rs.origin(d) == rs.target(d)) return "contract_cell<1> of a self-loop";
+        if (rs.origin(d) == rs.target(d)) return "contracting a self-loop (contract_cell<1>)";
         return "";
       }
       default: return "not a native operator of this adapter";
@@ -393,8 +419,7 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         }
         // the face's darts f0 = d, f1, …: a dangling edge at origin(f0) into the face, then an
         // edge from the new vertex to each other corner, which cuts a triangle off each time
-        std::vector<DH> face{real(d)};
-        for (DH x = m_.beta<1>(face[0]); x != face[0]; x = m_.beta<1>(x)) face.push_back(x);
+        const std::vector<DH> face = face_of(real(d));
         DH from_new = calls::insert_dangling_cell_1_in_cell_2(m_, face[0]);
         for (std::size_t j = 1; j < face.size(); ++j) {
           calls::insert_cell_1_in_cell_2(m_, from_new, face[j]);
@@ -443,9 +468,7 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
       case CompositeKind::make_hole: {
         // unsew the face from its neighbours, then remove the face, which is alone by then
         const DH d = real(op.args[0].as_dart());
-        std::vector<DH> face{d};
-        for (DH x = m_.beta<1>(d); x != d; x = m_.beta<1>(x)) face.push_back(x);
-        for (DH x : face)
+        for (DH x : face_of(d))
           if (!m_.is_free<2>(x)) calls::unsew_2(m_, x);
         calls::remove_cell_2(m_, d);
         return "Combinatorial_map::unsew<2>, then remove_cell<2>";
@@ -455,9 +478,12 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         // darts: polygon dart j plays border half-edge j, the twin of hole[j]
         const LH start = ids_.darts.at(op.args[0].as_dart().value);
         std::vector<DH> hole{start.dart};
-        for (DH x = border_next(m_, start.dart, m_.number_of_darts()); x != DH() && x != start.dart;
-             x = border_next(m_, x, m_.number_of_darts()))
+        for (DH x = border_next(m_, start.dart, m_.number_of_darts()); x != start.dart;
+             x = border_next(m_, x, m_.number_of_darts())) {
+          if (x == DH() || hole.size() > m_.number_of_darts())
+            throw std::runtime_error("the map's border loop through the hole does not close");
           hole.push_back(x);
+        }
         DH p = calls::make_combinatorial_polygon(m_, static_cast<unsigned>(hole.size()));
         for (DH x : hole) {
           calls::sew_2(m_, p, x);

@@ -37,7 +37,7 @@ from datetime import datetime, timezone
 # -- what the benchmarks measure, and readable names for their ids ---------------------------
 
 STRUCTURES = ["implicit", "linear", "balanced", "hybrid", "cgal", "openmesh", "cgal-polyhedron",
-              "cgal-polyhedron-euler", "openmesh-tri"]
+              "cgal-polyhedron-euler", "openmesh-tri", "cgal-lcc"]
 STRUCTURE_NAMES = {
     "implicit": "topofuzz implicit policy",
     "linear": "topofuzz linear policy",
@@ -48,6 +48,7 @@ STRUCTURE_NAMES = {
     "cgal-polyhedron": "CGAL Polyhedron_3 (its own operators)",
     "cgal-polyhedron-euler": "CGAL Polyhedron_3 (CGAL::Euler)",
     "openmesh-tri": "OpenMesh TriMesh",
+    "cgal-lcc": "CGAL Linear_cell_complex (combinatorial map)",
 }
 # Plot legends also say the expected complexity.
 LEGEND_NAMES = {
@@ -60,6 +61,7 @@ LEGEND_NAMES = {
     "cgal-polyhedron": "CGAL Polyhedron_3",
     "cgal-polyhedron-euler": "CGAL Polyhedron_3, CGAL::Euler",
     "openmesh-tri": "OpenMesh TriMesh",
+    "cgal-lcc": "CGAL combinatorial map",
 }
 # Colour, marker and line style per structure: curves that overlap stay distinguishable
 # in print and for readers who do not tell the colours apart.
@@ -73,6 +75,7 @@ PLOT_STYLE = {
     "cgal-polyhedron": dict(color="C6", marker="P", linestyle="-"),
     "cgal-polyhedron-euler": dict(color="C7", marker="*", linestyle="--"),
     "openmesh-tri": dict(color="C8", marker="X", linestyle=":"),
+    "cgal-lcc": dict(color="C9", marker="h", linestyle="-."),
 }
 # workload key -> (short readable name, section title, x axis label, x column header)
 WORKLOADS = {
