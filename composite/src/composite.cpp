@@ -896,7 +896,16 @@ VertexCycle cycle_at(const RotationSystem& rs, Dart d) {
 
 Expansion expand(const RotationSystem& rs, const CompositeOp& op, const HoleFlags& holes) {
   Expansion x;
-  x.ops = program_of(rs, op, holes);
+  // collapse_edge on a surface with holes: its program and, per moved dart, {the new dart, the
+  // dart it replaces}, from one call (program_of makes the same program)
+  const bool collapse_with_holes = op.kind == CompositeKind::collapse_edge && holes.any();
+  std::vector<std::pair<Dart, Dart>> renamed;
+  if (collapse_with_holes) {
+    require_operands(rs, op);
+    x.ops = expand_collapse_edge(rs, op, op.args[0].as_dart(), &renamed);
+  } else {
+    x.ops = program_of(rs, op, holes);
+  }
   if (!holes.any() && !makes_holes(op.kind)) return x;
   // The flags the composite defines: the faces before (renamed), less the replaced ones, plus
   // the made ones, each with its flag.
@@ -915,14 +924,12 @@ Expansion expand(const RotationSystem& rs, const CompositeOp& op, const HoleFlag
   }
   for (const Op& o : x.ops) carried.apply(m, o);
   const RotationSystem& after = m.rotations();
-  if (op.kind == CompositeKind::collapse_edge && holes.any()) {
+  if (collapse_with_holes) {
     // collapse_edge keeps every face (less d's edge), its moved darts renamed: each face takes
     // the flag of the dart it came from. The kernel's rules do not carry flags through a move
     // (its insertion splits the face on one side, its deletion merges the piece into the
     // other), and faces with the same vertex cycle (2-gons on the same two vertices, one a
     // hole) cannot be told apart by the matching below.
-    std::vector<std::pair<Dart, Dart>> renamed;
-    (void)expand_collapse_edge(rs, op, op.args[0].as_dart(), &renamed);
     std::unordered_map<Index, Dart> origin_of;  // a renamed dart: the dart of `rs` it replaces
     for (const auto& [now, was] : renamed) {
       const auto it = origin_of.find(was.value);
