@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -36,12 +37,54 @@ struct NativeCommand {
   std::vector<std::string> replay;
   std::string baseline;  ///< a previous run's index.json: its findings are expected
   bool no_isolate = false, no_verdicts = false;
+  bool shrink = false;  ///< --replay --shrink: write each failing program shrunk into `out`
 };
 
 void print_event(const std::string& where, const diff::Event& e) {
   std::cout << fmt::format(
       "{}: {} {} {} at step {} `{}` (route {})\n  expected: {}\n  actual:   {}\n", where, e.kind,
       e.check, e.rule, e.statement + 1, e.op, e.route, e.expected, e.actual);
+}
+
+/// --shrink: shrinks the replayed program while the same finding comes out on `name` and
+/// writes it to c.out/<the file's name> (never over the input). False on a write error.
+bool shrink_replayed(const NativeCommand& c, const std::string& file, const std::string& name,
+                     const diff::AdapterFactory& make, const diff::Event& fatal,
+                     diff::NativeProgram program) {
+  const std::string sig = fatal.signature(name);
+  diff::Event event = fatal;
+  const std::size_t before = program.statements();
+  program.steps.resize(std::min(program.steps.size(), fatal.statement + 1));
+  program = diff::shrink_native_program(
+      std::move(program),
+      [&](const diff::NativeProgram& p) -> std::optional<diff::Event> {
+        const diff::NativeRun x =
+            diff::replay_native_isolated(make, p.start, p.start_holes, p.steps, c.options);
+        if (const diff::Event* e = x.fatal(); e && e->signature(name) == sig) return *e;
+        return std::nullopt;
+      },
+      event);
+  const std::string out = (fs::path(c.out) / fs::path(file).filename()).string();
+  try {
+    prepare_output_dir(c.out);
+    check_output_file(out, {file});
+    // the input's first comment line (a finding's id and kind) stays first
+    std::string first;
+    if (std::ifstream in(file); std::getline(in, first) && first.rfind("# ", 0) != 0) first.clear();
+    write_file_atomically(
+        out, (first.empty() ? "" : first + "\n") +
+                 fmt::format("# shrunk on {} from {} to {} statements ({} {} {}; topofuzz native "
+                             "--replay --shrink), then {} native steps\n",
+                             name, before, program.statements(), event.kind, event.check,
+                             event.rule, program.steps.size()) +
+                 diff::native_ops(program.start, program.start_holes, program.steps));
+  } catch (const std::exception& e) {
+    std::cerr << "native: " << e.what() << "\n";
+    return false;
+  }
+  std::cout << fmt::format("{} on {}: shrunk from {} to {} statements: {}\n", file, name, before,
+                           program.statements(), out);
+  return true;
 }
 
 int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
@@ -87,8 +130,11 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
           diff::replay_native_isolated(make, start, start_holes, steps, c.options);
       const std::string where = file + " on " + name;
       for (const diff::Event& e : r.events) print_event(where, e);
-      if (r.fatal()) {
+      if (const diff::Event* fatal = r.fatal()) {
         status = 1;
+        if (c.shrink && !shrink_replayed(c, file, name, make, *fatal,
+                                         diff::NativeProgram{start, start_holes, steps}))
+          return 2;
       } else if (!r.stopped.empty()) {  // outside the library's documented domain
         std::cerr << fmt::format("native: {}: not replayed on {} past {}\n", file, name, r.stopped);
         return 2;
@@ -199,6 +245,9 @@ void add_native(CLI::App& app, int& exit_code) {
                   "replay .ops v2 programs (a start of minimal operators, then composite "
                   "statements) natively instead of a campaign")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--shrink", o->shrink,
+                "with --replay: shrink each program that fails (its steps and its start mesh) "
+                "while the same finding comes out, and write it into --out under its file name");
   cmd->add_option("--baseline", o->baseline,
                   "a previous run's index.json: exit 0 when every finding's signature is in it "
                   "(a known library bug), 1 only for a new one");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -20,6 +21,8 @@
 #include "topofuzz/formats/format_error.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/kernel/builders.hpp"
+#include "topofuzz/oracles/canonical.hpp"
+#include "topofuzz/oracles/composite_check.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
 
 namespace topofuzz {
@@ -108,6 +111,9 @@ class Forwarding : public Adapter {
   }
   diff::Applied delete_edge(EdgeId e) override { return in_->delete_edge(e); }
   diff::HalfEdgeView view() const override { return in_->view(); }
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    return in_->surface_problem(rs, holes);
+  }
   std::vector<diff::LibraryVerdict> verdicts() const override { return in_->verdicts(); }
   std::vector<diff::NativeOperator> native_operators() const override {
     return in_->native_operators();
@@ -149,8 +155,19 @@ class Twisted final : public Forwarding {
   How how_;
 };
 
+/// The reference after `p`'s start: its rotation system and holes.
+struct Started {
+  LinearMesh mesh;
+  HoleFlags holes;
+  explicit Started(const diff::NativeProgram& p) {
+    apply_script(mesh, p.start);
+    for (Dart d : p.start_holes) holes.set_face(mesh.rotations(), d, true);
+  }
+};
+
 // A library that puts the centre vertex into the face across the edge is a disagreement at
-// that step, found and shrunk to a reproducer that replays it.
+// that step, found and shrunk (its start mesh too, inside the library's domain) to a
+// reproducer that replays it.
 TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
   for (const auto& [name, make] : libraries()) {
     const AdapterFactory wrong = [make = make] {
@@ -175,6 +192,15 @@ TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
     const diff::NativeRun right = diff::replay_native_isolated(make, start, holes, steps, o);
     EXPECT_EQ(right.fatal(), nullptr) << name << "\n" << f.ops;
     EXPECT_EQ(right.steps.size(), steps.size()) << name << " " << right.stopped;
+    // every finding was shrunk (its start mesh too) to a start inside the library's domain
+    for (const diff::Finding& g : c.findings) {
+      diff::NativeProgram p;
+      diff::split_native_program(parse_ops(g.ops, "g.ops"), "g.ops", p.start, p.start_holes,
+                                 p.steps);
+      EXPECT_EQ(g.statements, p.statements()) << name;
+      const Started s(p);
+      EXPECT_EQ(make()->surface_problem(s.mesh.rotations(), s.holes), "") << name << "\n" << g.ops;
+    }
   }
 }
 
@@ -312,6 +338,150 @@ TEST(NativeLockstep, CommittedBugReproducersReplayAndTheWorkaroundsAvoidThem) {
         diff::replay_native_isolated(factory(library, true), start, holes, steps, o);
     EXPECT_EQ(avoided.fatal(), nullptr) << id << ": " << avoided.fatal()->actual;
   }
+}
+
+/// The canonical form (holes included) of the reference after the start and after each step.
+std::vector<CanonicalForm> surfaces(const diff::NativeProgram& p) {
+  LinearMesh m;
+  HoleFlags holes;
+  apply_script(m, p.start);
+  for (Dart d : p.start_holes) holes.set_face(m.rotations(), d, true);
+  std::vector<CanonicalForm> out{canonical_form(m.rotations(), holes)};
+  for (const CompositeOp& op : p.steps) {
+    apply_composite(m, op, holes);
+    out.push_back(canonical_form(m.rotations(), holes));
+  }
+  return out;
+}
+
+diff::NativeProgram committed_program(const std::string& file) {
+  diff::NativeProgram p;
+  diff::split_native_program(read_ops_file(file), file, p.start, p.start_holes, p.steps);
+  return p;
+}
+
+/// The native start mesh "open cube (one face removed)", no steps.
+diff::NativeProgram open_cube() {
+  for (const diff::StartMesh& m : diff::native_start_meshes())
+    if (m.name == "open cube (one face removed)")
+      return {diff::start_mesh_script(m), diff::start_mesh_holes(m), {}};
+  throw std::logic_error("no open cube among the start meshes");
+}
+
+std::vector<std::string> committed_reproducers() {
+  std::vector<std::string> out;
+  const std::string folder = std::string(TOPOFUZZ_SOURCE_DIR) + "/reports/native/";
+  for (const std::string sub : {"", "robustness/"})
+    for (const auto& entry : std::filesystem::directory_iterator(folder + sub))
+      if (entry.path().extension() == ".ops") out.push_back(entry.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Rebasing a program onto its own start renumbers it densely and renames the steps' operands:
+// every step then meets the same surface; a reduction of the start renames the steps to the
+// smaller start, and a step that names a removed element makes the candidate void.
+TEST(NativeShrink, RebasingRenamesTheStepsToTheNewStart) {
+  const std::vector<std::string> files = committed_reproducers();
+  ASSERT_GE(files.size(), 20u);
+  for (const std::string& file : files) {
+    const diff::NativeProgram p = committed_program(file);
+    const std::optional<diff::NativeProgram> same =
+        diff::rebase_native_start(p, [](LinearMesh&, HoleFlags&) {});
+    ASSERT_TRUE(same) << file;
+    EXPECT_EQ(same->statements(), p.statements()) << file;
+    EXPECT_EQ(surfaces(*same), surfaces(p)) << file;
+  }
+  // An open cube whose last edge is deleted: the steps' ids shift down by one edge.
+  diff::NativeProgram cube = open_cube();
+  cube.steps = {CompositeOp{CompositeKind::split_edge, {Operand::edge(EdgeId{3})}},
+                CompositeOp{CompositeKind::split_edge, {Operand::edge(EdgeId{12})}}};
+  const EdgeId last{static_cast<Index>(cube.start.size()) - 9};  // 8 vertices, then the edges
+  const std::optional<diff::NativeProgram> smaller = diff::rebase_native_start(
+      cube, [&](LinearMesh& m, HoleFlags& h) { h.apply(m, Op::delete_edge(last)); });
+  ASSERT_TRUE(smaller);
+  EXPECT_EQ(smaller->start.size(), cube.start.size() - 1);
+  EXPECT_EQ(smaller->steps[0].args[0].value, 3u);   // a start edge below the deleted one
+  EXPECT_EQ(smaller->steps[1].args[0].value, 11u);  // the first step's new edge, one down
+  std::vector<CanonicalForm> by_hand;
+  {
+    LinearMesh m;
+    HoleFlags holes;
+    apply_script(m, cube.start);
+    for (Dart d : cube.start_holes) holes.set_face(m.rotations(), d, true);
+    holes.apply(m, Op::delete_edge(last));
+    for (const CompositeOp& op : cube.steps) {
+      apply_composite(m, op, holes);
+      by_hand.push_back(canonical_form(m.rotations(), holes));
+    }
+  }
+  std::vector<CanonicalForm> rebased = surfaces(*smaller);
+  rebased.erase(rebased.begin());
+  EXPECT_EQ(rebased, by_hand);
+  // Dropping a step renames what later steps made; naming what the dropped step made voids it.
+  auto split = [](Index e) { return CompositeOp{CompositeKind::split_edge, {Operand::edge(EdgeId{e})}}; };
+  diff::NativeProgram three = open_cube();  // 12 edges: split_edge makes two, 12 and 13, …
+  three.steps = {split(3), split(5), split(14)};
+  const std::optional<diff::NativeProgram> dropped = diff::drop_native_step(three, 0);
+  ASSERT_TRUE(dropped);
+  EXPECT_EQ(dropped->steps, (std::vector<CompositeOp>{split(5), split(12)}));
+  EXPECT_EQ(surfaces(*dropped).size(), 3u);  // it runs
+  EXPECT_FALSE(diff::drop_native_step(three, 1));  // split(14) names what split(5) made
+  // Re-basing onto the state after the first step: the same surfaces from there on.
+  const std::optional<diff::NativeProgram> later =
+      diff::rebase_native_start(three, [](LinearMesh&, HoleFlags&) {}, 1);
+  ASSERT_TRUE(later);
+  EXPECT_EQ(later->steps.size(), 2u);
+  std::vector<CanonicalForm> all = surfaces(three);
+  all.erase(all.begin());
+  EXPECT_EQ(surfaces(*later), all);
+  // a step on the deleted edge: no candidate
+  cube.steps = {CompositeOp{CompositeKind::split_edge, {Operand::edge(last)}}};
+  EXPECT_FALSE(diff::rebase_native_start(
+      cube, [&](LinearMesh& m, HoleFlags& h) { h.apply(m, Op::delete_edge(last)); }));
+}
+
+// Shrinking reduces the start mesh too, and only to surfaces inside the domain the candidate
+// is judged in. A finding that needs a quadrilateral (here: a predicate that fails when
+// add_center_vertex meets a face of four sides on a polygon mesh) shrinks from the open cube
+// and four steps to the smallest polygon mesh with a quadrilateral and that one step.
+TEST(NativeShrink, TheStartMeshShrinksToTheSmallestThatStillFails) {
+  diff::NativeProgram p = open_cube();
+  {
+    Started s(p);  // add_center_vertex on four darts of faces, the first one fails
+    for (Index d = 0; d < s.mesh.rotations().dart_id_bound() && p.steps.size() < 4; d += 3)
+      if (!s.holes.is_hole(Dart{d}))
+        p.steps.push_back(CompositeOp{CompositeKind::add_center_vertex, {Operand::dart(Dart{d})}});
+  }
+  std::size_t calls = 0;
+  auto quad_centre = [&](const diff::NativeProgram& c) -> std::optional<diff::Event> {
+    ++calls;
+    Started s(c);
+    if (!diff::polygon_mesh_problem(s.mesh.rotations(), s.holes).empty()) return std::nullopt;
+    for (const CompositeOp& op : c.steps) {
+      const Dart d = op.args[0].as_dart();
+      if (!s.mesh.rotations().has_dart(d) || s.holes.is_hole(d)) return std::nullopt;
+      if (op.kind == CompositeKind::add_center_vertex && diff::face_degree(s.mesh.rotations(), d) == 4)
+        return diff::Event{};
+      try {
+        apply_composite(s.mesh, op, s.holes);
+      } catch (const TopologyError&) {
+        return std::nullopt;
+      }
+    }
+    return std::nullopt;
+  };
+  ASSERT_TRUE(quad_centre(p)) << "the unshrunk program fails";
+  diff::Event event;
+  const diff::NativeProgram q = diff::shrink_native_program(p, quad_centre, event);
+  EXPECT_TRUE(quad_centre(q));
+  ASSERT_EQ(q.steps.size(), 1u);
+  // four vertices and four edges: two quadrilaterals on a sphere, or one and its border (plus H)
+  Started s(q);
+  EXPECT_EQ(s.mesh.rotations().vertex_count(), 4u);
+  EXPECT_EQ(s.mesh.rotations().edge_count(), 4u);
+  EXPECT_EQ(q.statements(), 9u + q.start_holes.size()) << diff::native_ops(q.start, q.start_holes, q.steps);
+  EXPECT_LT(calls, 4000u);
 }
 
 // The benchmark's rounds (bench/native_rounds.hpp, Adapter::native_round) give the surface back:

@@ -214,10 +214,15 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
     // a border is a 2-free dart ("a dart d is i-free if beta_i(d) = null"), a vertex the orbit
     // of a dart. So no isolated vertex, no edge with a hole on both sides (no dart), and no
     // vertex on a hole twice.
-    if (const std::string p = combinatorial_map_problem(after.rs, after.holes); !p.empty())
+    if (const std::string p = surface_problem(after.rs, after.holes); !p.empty())
+      return "the result would be outside: " + p;
+    return "";
+  }
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    if (const std::string p = combinatorial_map_problem(rs, holes); !p.empty())
       return "a combinatorial map: a vertex is an orbit of darts and a border a dart without a "
              "twin (no isolated vertex, no edge with a border on both sides, no vertex on a "
-             "border twice): the result would have " +
+             "border twice); it has " +
              p;
     return "";
   }
@@ -398,9 +403,19 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
     }
   }
 
-  /// Calls the library for `op`; the route taken ("" when `op` is none of its operators). Two
-  /// operators have a second route, taken by the parity of an operand so that a replay takes the
-  /// same one: join_face contracts a 2-gon instead (contract_cell<2>: "at most two (i-1)-cells
+  /// Whether an instance on edge `e` takes its operator's second route: the parity of the
+  /// surface around the edge (its ends' valences and its two faces' sizes), never of an id, so
+  /// that a replay and a shrunk reproducer (whose ids are renumbered) take the same route.
+  static bool second_route(const RotationSystem& rs, EdgeId e) {
+    const Dart p = Dart::plus(e), m = Dart::minus(e);
+    return (rs.valence(rs.origin(p)) + rs.valence(rs.origin(m)) + rs.face_degree_by_tracing(p) +
+            rs.face_degree_by_tracing(m)) %
+               2 ==
+           1;
+  }
+
+  /// Calls the library for `op`; the route taken ("" when `op` is none of its operators). Three
+  /// operators have a second route, taken by second_route() on the operand's edge: join_face contracts a 2-gon instead (contract_cell<2>: "at most two (i-1)-cells
   /// incident"; a 1-gon is contractible too, but CGAL makes its loop a border then, which is
   /// no join_face: not taken), collapse_edge removes a vertex of valence at most two
   /// (remove_cell<0>: "incident to at most two (i+1)-cells"), add_center_vertex is built from a
@@ -413,7 +428,7 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         return "Combinatorial_map::insert_cell_0_in_cell_1";
       case CompositeKind::add_center_vertex: {
         const Dart d = op.args[0].as_dart();
-        if (d.value % 4 < 2) {
+        if (!second_route(rs, d.edge())) {
           calls::insert_cell_0_in_cell_2(m_, real(d));
           return "Combinatorial_map::insert_cell_0_in_cell_2";
         }
@@ -437,7 +452,7 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
       case CompositeKind::join_face: {
         const EdgeId e = op.args[0].as_edge();
         for (Dart side : {Dart::plus(e), Dart::minus(e)})
-          if (e.value % 2 == 1 && rs.face_degree_by_tracing(side) == 2) {
+          if (second_route(rs, e) && rs.face_degree_by_tracing(side) == 2) {
             calls::contract_cell_2(m_, real(side));
             return "Combinatorial_map::contract_cell<2>";
           }
@@ -450,7 +465,7 @@ class LccAdapter final : public diff::NativeOnlyAdapter {
         // remove_cell<0> of a vertex of valence 1 makes the dart left of its edge its own
         // beta2 (finding cgal-lcc-native-…, reports/native): with workarounds such an edge is
         // contracted instead
-        if ((d.value / 2) % 2 == 1 && rs.valence(gone) <= 2 &&
+        if (second_route(rs, d.edge()) && rs.valence(gone) <= 2 &&
             !(workarounds_ && rs.valence(gone) == 1)) {
           DH at = DH();  // a dart of the map that leaves the vertex that goes
           rs.for_each_dart_at(gone, [&](Dart x) {

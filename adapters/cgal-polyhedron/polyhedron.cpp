@@ -267,10 +267,15 @@ class PolyhedronAdapter final : public diff::NativeOnlyAdapter {
     // manual: "an orientable 2-manifold, possibly with boundary". CGAL::Euler on it as a
     // FaceGraph adds the HalfedgeGraph concept: "does not allow parallel edges". The HalfedgeDS
     // operators are held to the same polygon-mesh rule, so both adapters share one domain.
-    if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
+    if (const std::string p = surface_problem(after.rs, after.holes); !p.empty())
+      return "the result would be outside: " + p;
+    return "";
+  }
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    if (const std::string p = diff::polygon_mesh_problem(rs, holes); !p.empty())
       return "Polyhedron_3: at least triangular facets, distinct facets on the two sides of an "
              "edge, an orientable 2-manifold with boundary (and for CGAL::Euler: HalfedgeGraph "
-             "\"does not allow parallel edges\"): the result would have " +
+             "\"does not allow parallel edges\"); it has " +
              p;
     return "";
   }

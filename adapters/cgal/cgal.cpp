@@ -258,9 +258,14 @@ class CgalAdapter final : public diff::Adapter {
     // edges"; is_valid_polygon_mesh asks every face to have at least three sides. The Euler
     // operations are written for "an oriented 2-manifold with or without boundaries" (flip_edge,
     // collapse_edge): no dangling edge, no vertex on two border loops.
-    if (const std::string p = diff::polygon_mesh_problem(after.rs, after.holes); !p.empty())
+    if (const std::string p = surface_problem(after.rs, after.holes); !p.empty())
+      return "the result would be outside: " + p;
+    return "";
+  }
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    if (const std::string p = diff::polygon_mesh_problem(rs, holes); !p.empty())
       return "HalfedgeGraph \"does not allow parallel edges\", polygon faces have three sides or "
-             "more, an oriented manifold with or without boundary: the result would have " + p;
+             "more, an oriented manifold with or without boundary; it has " + p;
     return "";
   }
   /// The function's own documented preconditions on `before` ("" when they hold).

@@ -312,6 +312,9 @@ class OpenMeshAdapterT : public diff::Adapter {
     if (std::string why = function_precondition(before, op); !why.empty()) return why;
     return mesh_problem(after);
   }
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    return mesh_problem(diff::Surface{rs, holes});
+  }
   /// "" when `after` is the kind of mesh OpenMesh holds: faces of three sides or more without
   /// parallel edges, what add_face builds and MeshChecker accepts (a self-loop is a "complex"
   /// edge to it); add_face refuses a "complex vertex" (one on two boundary loops) and

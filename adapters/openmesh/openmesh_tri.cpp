@@ -61,6 +61,13 @@ class TriMeshAdapter final : public detail::OpenMeshAdapterT<TriMesh> {
     return "";
   }
 
+  std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {
+    if (std::string why = mesh_problem(diff::Surface{rs, holes}); !why.empty()) return why;
+    if (const std::string p = diff::triangle_mesh_problem(rs, holes); !p.empty())
+      return "a triangle mesh (TriConnectivity::is_triangles()): it has " + p;
+    return "";
+  }
+
   diff::Applied apply_native(const CompositeOp& op, const diff::Surface& before,
                              const diff::Surface& after) override {
     auto h = [&](Dart d) { return ids_.darts.at(d.value); };

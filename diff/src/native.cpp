@@ -14,6 +14,7 @@
 #include "internal.hpp"
 #include "topofuzz/composite/draw.hpp"
 #include "topofuzz/formats/format_error.hpp"
+#include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/kernel/builders.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
 #include "worker.hpp"
@@ -321,6 +322,10 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
   }
   if (holes.any() && !adapter.capabilities().borders) {
     r.stopped = "the start has holes and the adapter holds closed surfaces only";
+    return r;
+  }
+  if (const std::string p = adapter.surface_problem(ref.rotations(), holes); !p.empty()) {
+    r.stopped = "the start is outside the library's documented domain: " + p;
     return r;
   }
   if (adapter.capabilities().triangles_only) {
@@ -815,6 +820,263 @@ void split_native_program(const OpsProgram& p, const std::string& file, Script& 
   }
 }
 
+std::optional<NativeProgram> rebase_native_start(
+    const NativeProgram& p, const std::function<void(LinearMesh&, HoleFlags&)>& reduce,
+    std::size_t steps_into_start) {
+  if (steps_into_start >= p.steps.size() && !p.steps.empty()) return std::nullopt;
+  LinearMesh m;
+  HoleFlags holes;
+  try {
+    apply_script(m, p.start);
+    for (Dart d : p.start_holes) {
+      if (!m.rotations().has_dart(d)) return std::nullopt;
+      holes.set_face(m.rotations(), d, true);
+    }
+    for (std::size_t k = 0; k < steps_into_start; ++k) apply_composite(m, p.steps[k], holes);
+  } catch (const TopologyError&) {
+    return std::nullopt;
+  }
+  const Index old_vertices = m.rotations().vertex_id_bound();
+  const Index old_edges = m.rotations().edge_id_bound();
+  try {
+    reduce(m, holes);
+  } catch (const TopologyError&) {
+    return std::nullopt;
+  }
+  const RotationSystem& rs = m.rotations();
+  const DenseIds ids = dense_ids(rs);
+  std::vector<Index> reversed;
+  NativeProgram out;
+  try {
+    out.start = script_from_rotations(rotation_target(rs), &reversed);
+  } catch (const BuildError&) {
+    return std::nullopt;
+  }
+  std::vector<bool> flipped(ids.edges, false);
+  for (Index k : reversed) flipped[k] = true;
+  // Old names to new ones; an element a step made keeps its place after the start's.
+  auto vertex = [&](Index v) -> std::optional<Index> {
+    if (v >= old_vertices) return v - old_vertices + ids.vertices;
+    if (!rs.has_vertex(VertexId{v})) return std::nullopt;
+    return ids.vertex[v];
+  };
+  auto edge = [&](Index e) -> std::optional<Index> {
+    if (e >= old_edges) return e - old_edges + ids.edges;
+    if (!rs.has_edge(EdgeId{e})) return std::nullopt;
+    return ids.edge[e];
+  };
+  // A live dart of the reduced start (whose edge the reduction may have made).
+  auto start_dart = [&](Dart d) {
+    const EdgeId e{ids.edge[d.edge().value]};
+    return d.is_plus() != flipped[e.value] ? Dart::plus(e) : Dart::minus(e);
+  };
+  // A step's dart: of the start (it must have survived) or of an earlier step.
+  auto dart = [&](Dart d) -> std::optional<Dart> {
+    if (d.edge().value >= old_edges) {
+      const EdgeId e{d.edge().value - old_edges + ids.edges};
+      return d.is_plus() ? Dart::plus(e) : Dart::minus(e);
+    }
+    if (!rs.has_dart(d)) return std::nullopt;
+    return start_dart(d);
+  };
+  // One dart on each hole, in the order of the new dart ids.
+  {
+    LinearMesh fresh;
+    apply_script(fresh, out.start);
+    const RotationSystem& nrs = fresh.rotations();
+    std::vector<bool> hole(nrs.dart_id_bound(), false), seen(nrs.dart_id_bound(), false);
+    for (Index d = 0; d < rs.dart_id_bound(); ++d)
+      if (rs.has_dart(Dart{d}) && holes.is_hole(Dart{d})) hole[start_dart(Dart{d}).value] = true;
+    for (Index d = 0; d < nrs.dart_id_bound(); ++d) {
+      if (!hole[d] || seen[d]) continue;
+      out.start_holes.push_back(Dart{d});
+      Dart x{d};
+      do {
+        seen[x.value] = true;
+        x = nrs.phi(x);
+      } while (x != Dart{d});
+    }
+  }
+  for (std::size_t k = steps_into_start; k < p.steps.size(); ++k) {
+    CompositeOp op = p.steps[k];
+    const std::size_t arity = spec_of(op.kind).arity();
+    for (std::size_t i = 0; i < arity; ++i) {
+      Operand& a = op.args[i];
+      std::optional<Index> v;
+      switch (a.kind) {
+        case OperandKind::edge: v = edge(a.value); break;
+        case OperandKind::vertex: v = vertex(a.value); break;
+        case OperandKind::dart:
+          if (auto d = dart(Dart{a.value})) v = d->value;
+          break;
+        case OperandKind::corner:
+          if (a.at_vertex) {
+            v = vertex(a.value);
+          } else if (auto d = dart(Dart{a.value})) {
+            v = d->value;
+          }
+          break;
+      }
+      if (!v) return std::nullopt;
+      a.value = *v;
+    }
+    out.steps.push_back(op);
+  }
+  return out;
+}
+
+std::optional<NativeProgram> drop_native_step(const NativeProgram& p, std::size_t i) {
+  // The id bounds before and after step i on the reference: what it made is [before, after).
+  LinearMesh m;
+  HoleFlags holes;
+  try {
+    apply_script(m, p.start);
+    for (Dart d : p.start_holes) holes.set_face(m.rotations(), d, true);
+    for (std::size_t k = 0; k < i; ++k) apply_composite(m, p.steps[k], holes);
+  } catch (const TopologyError&) {
+    return std::nullopt;
+  }
+  const Index v0 = m.rotations().vertex_id_bound(), e0 = m.rotations().edge_id_bound();
+  try {
+    apply_composite(m, p.steps[i], holes);
+  } catch (const TopologyError&) {
+    return std::nullopt;  // the step does not run: the program is no candidate to begin with
+  }
+  const Index made_v = m.rotations().vertex_id_bound() - v0;
+  const Index made_e = m.rotations().edge_id_bound() - e0;
+  NativeProgram out = p;
+  out.steps.erase(out.steps.begin() + static_cast<std::ptrdiff_t>(i));
+  for (std::size_t k = i; k < out.steps.size(); ++k) {
+    CompositeOp& op = out.steps[k];
+    for (std::size_t a = 0; a < spec_of(op.kind).arity(); ++a) {
+      Operand& x = op.args[a];
+      const bool is_vertex = x.kind == OperandKind::vertex || x.at_vertex;
+      // vertex ids as they are, edge ids for edges, and a dart's edge (two darts per edge)
+      const Index id = is_vertex || x.kind == OperandKind::edge ? x.value : x.value / 2;
+      const Index from = is_vertex ? v0 : e0, made = is_vertex ? made_v : made_e;
+      if (id < from) continue;
+      if (id < from + made) return std::nullopt;  // names what the dropped step made
+      x.value -= is_vertex || x.kind == OperandKind::edge ? made : 2 * made;
+    }
+  }
+  return out;
+}
+
+NativeProgram shrink_native_program(
+    NativeProgram p, const std::function<std::optional<Event>(const NativeProgram&)>& fails,
+    Event& event, std::size_t max_replays, double max_seconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(max_seconds));
+  std::size_t replays = 0;
+  auto accept = [&](const NativeProgram& candidate) {
+    if (replays >= max_replays || Clock::now() >= deadline) {
+      replays = max_replays;  // out of budget: every loop ends
+      return false;
+    }
+    ++replays;
+    if (std::optional<Event> e = fails(candidate)) {
+      event = *e;
+      return true;
+    }
+    return false;
+  };
+  auto drop_steps = [&] {
+    bool any = false;
+    for (std::size_t i = p.steps.size(); i-- > 0;) {
+      if (p.steps.size() <= 1) break;
+      std::optional<NativeProgram> c = drop_native_step(p, i);
+      if (c && accept(*c)) {
+        p = std::move(*c);
+        any = true;
+      }
+    }
+    return any;
+  };
+  // One reduction of the start mesh that still fails, tried from the highest element id down
+  // (the start's last elements are the ones the steps name least); when none does, two at once
+  // (a finding that needs two parts alike, such as two faces glued by join_loop, shrinks only
+  // both together). Returns whether one did.
+  using Reduction = std::function<void(LinearMesh&, HoleFlags&)>;
+  auto try_reduction = [&](const Reduction& r) {
+    std::optional<NativeProgram> c = rebase_native_start(p, r);
+    if (!c || c->statements() >= p.statements() || !accept(*c)) return false;
+    p = std::move(*c);
+    return true;
+  };
+  auto reduce_start = [&] {
+    LinearMesh m;
+    apply_script(m, p.start);
+    const RotationSystem& rs = m.rotations();
+    std::vector<Reduction> reductions;
+    for (Index e = rs.edge_id_bound(); e-- > 0;) {
+      if (!rs.has_edge(EdgeId{e})) continue;
+      const EdgeId id{e};
+      reductions.push_back([id](LinearMesh& x, HoleFlags& h) { h.apply(x, Op::delete_edge(id)); });
+      // a dangling edge goes with the vertex it leaves isolated
+      reductions.push_back([id](LinearMesh& x, HoleFlags& h) {
+        if (!x.rotations().has_edge(id))
+          throw TopologyError(ErrorCode::no_such_edge, "the edge is gone");
+        const VertexId a = x.rotations().origin(Dart::plus(id)),
+                       b = x.rotations().target(Dart::plus(id));
+        h.apply(x, Op::delete_edge(id));
+        for (VertexId v : {a, b})
+          if (x.rotations().has_vertex(v) && x.rotations().is_isolated(v)) x.delete_vertex(v);
+      });
+      for (Dart d : {Dart::plus(id), Dart::minus(id)}) {
+        CompositeOp c;
+        c.kind = CompositeKind::collapse_edge;
+        c.args[0] = Operand::dart(d);
+        reductions.push_back([c](LinearMesh& x, HoleFlags& h) {
+          if (!x.rotations().has_dart(c.args[0].as_dart()))
+            throw TopologyError(ErrorCode::no_such_edge, "the edge is gone");
+          apply_composite(x, c, h);
+        });
+      }
+    }
+    for (Index v = rs.vertex_id_bound(); v-- > 0;)
+      if (rs.has_vertex(VertexId{v}) && rs.is_isolated(VertexId{v}))
+        reductions.push_back([v](LinearMesh& x, HoleFlags&) { x.delete_vertex(VertexId{v}); });
+    for (Dart d : p.start_holes)
+      reductions.push_back([d](LinearMesh& x, HoleFlags& h) {
+        if (!x.rotations().has_dart(d) || !h.is_hole(d))
+          throw TopologyError(ErrorCode::no_such_edge, "the hole is gone");
+        h.set_face(x.rotations(), d, false);
+      });
+    for (const Reduction& r : reductions)
+      if (try_reduction(r)) return true;  // the element ids changed: list the reductions again
+    for (std::size_t i = 0; i < reductions.size(); ++i)
+      for (std::size_t j = i + 1; j < reductions.size(); ++j)
+        if (try_reduction([&a = reductions[i], &b = reductions[j]](LinearMesh& x, HoleFlags& h) {
+              a(x, h);
+              b(x, h);
+            }))
+          return true;
+    return false;
+  };
+  // The state after the first k steps as the start, when that is shorter: the steps that
+  // built it are gone, and the start reductions can work on what the failure meets.
+  auto rebase_later = [&] {
+    for (std::size_t k = p.steps.size(); k-- > 1;) {
+      std::optional<NativeProgram> c =
+          rebase_native_start(p, [](LinearMesh&, HoleFlags&) {}, k);
+      if (c && c->statements() < p.statements() && accept(*c)) {
+        p = std::move(*c);
+        return true;
+      }
+    }
+    return false;
+  };
+  drop_steps();
+  while (replays < max_replays) {
+    bool any = rebase_later();
+    while (replays < max_replays && reduce_start()) any = true;
+    if (!any) break;
+    drop_steps();
+  }
+  return p;
+}
+
 bool outside_domain_kind(const std::string& kind) {
   return kind == "precondition_crash" || kind == "outside_domain_corruption";
 }
@@ -850,26 +1112,23 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     if (!fatal) continue;
     const std::string sig = fatal->signature(c.adapter);
     if (!signatures.insert(sig).second) continue;
-    // Shrink: drop the steps after the failing one, then each earlier step while the same
-    // signature still comes out.
+    // Shrink: drop the steps after the failing one, then each earlier step and the start mesh's
+    // elements while the same signature still comes out (shrink_native_program).
     const auto shrink_start = Clock::now();
-    std::vector<CompositeOp> steps(
-        r.steps.begin(), r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1));
+    NativeProgram shrunk{r.start, r.start_holes,
+                         std::vector<CompositeOp>(
+                             r.steps.begin(),
+                             r.steps.begin() + std::min(r.steps.size(), fatal->statement + 1))};
     Event event = *fatal;
-    auto fails = [&](const std::vector<CompositeOp>& candidate) -> std::optional<Event> {
-      const NativeRun x = replay_native_isolated(make, r.start, r.start_holes, candidate, o);
-      if (const Event* e = x.fatal(); e && e->signature(c.adapter) == sig) return *e;
-      return std::nullopt;
-    };
-    for (std::size_t i = steps.size(); i-- > 0;) {
-      if (steps.size() <= 1) break;
-      std::vector<CompositeOp> candidate = steps;
-      candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(i));
-      if (auto e = fails(candidate)) {
-        steps = std::move(candidate);
-        event = *e;
-      }
-    }
+    shrunk = shrink_native_program(
+        std::move(shrunk),
+        [&](const NativeProgram& candidate) -> std::optional<Event> {
+          const NativeRun x = replay_native_isolated(make, candidate.start, candidate.start_holes,
+                                                     candidate.steps, o);
+          if (const Event* e = x.fatal(); e && e->signature(c.adapter) == sig) return *e;
+          return std::nullopt;
+        },
+        event);
     Finding f;
     f.signature = sig;
     f.library = c.adapter;
@@ -877,14 +1136,15 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     f.event = event;
     f.id = fmt::format("{}-native-{}-{}", f.library, f.event.kind, hex8(sig));
     f.sequence = seq;
-    f.original_statements = r.start.size() + r.steps.size();
-    f.statements = r.start.size() + steps.size();
+    f.original_statements = r.start.size() + r.start_holes.size() + r.steps.size();
+    f.statements = shrunk.statements();
     f.seconds_to_find = elapsed();
     f.sequences_to_find = c.sequences;
     f.seconds_to_shrink = std::chrono::duration<double>(Clock::now() - shrink_start).count();
-    f.ops = fmt::format("# {}: {} {} {}\n# start: {}, then {} native steps\n", f.id, f.event.kind,
-                        f.event.check, f.event.rule, r.start_name, steps.size()) +
-            native_ops(r.start, r.start_holes, steps);
+    f.ops = fmt::format("# {}: {} {} {}\n# start: {}{}, then {} native steps\n", f.id,
+                        f.event.kind, f.event.check, f.event.rule, r.start_name,
+                        shrunk.start == r.start ? "" : ", shrunk", shrunk.steps.size()) +
+            native_ops(shrunk.start, shrunk.start_holes, shrunk.steps);
     f.replay = "topofuzz native --against " + c.adapter + (o.robustness ? " --robustness" : "") +
                " --replay THIS_FILE";
     classify_finding(f, policy);

@@ -242,6 +242,15 @@ class Adapter {
   // ---- the library's own composite operators (docs/adapter-contract.md, "Native operators")
   /// The composite operators this adapter drives with the library's own functions.
   [[nodiscard]] virtual std::vector<NativeOperator> native_operators() const { return {}; }
+  /// What puts the surface `rs` (with `holes` as borders) outside the kind of mesh the library
+  /// documents ("" when it holds such a mesh): a native program's start must be inside it, as
+  /// every step's result is (native_precondition). The default: any surface.
+  [[nodiscard]] virtual std::string surface_problem(const RotationSystem& rs,
+                                                    const HoleFlags& holes) const {
+    (void)rs;
+    (void)holes;
+    return "";
+  }
   /// Whether `op`, whose reference preconditions hold on `before` and which takes the
   /// reference to `after`, is inside the library's documented domain: its function's
   /// preconditions on `before`, and the kind of mesh the library holds for `after` (no

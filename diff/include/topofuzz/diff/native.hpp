@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -143,6 +145,48 @@ std::string native_ops(const Script& start, const std::vector<Dart>& start_holes
 /// composite, or on a `U` statement.
 void split_native_program(const OpsProgram& p, const std::string& file, Script& start,
                           std::vector<Dart>& start_holes, std::vector<CompositeOp>& steps);
+
+/// A native program: the start mesh (minimal operators, then a dart on each hole), then the
+/// composite steps the library applies natively. What a reproducer holds.
+struct NativeProgram {
+  Script start;
+  std::vector<Dart> start_holes;
+  std::vector<CompositeOp> steps;
+  /// The statements its .ops file holds (a composite counts as one).
+  [[nodiscard]] std::size_t statements() const {
+    return start.size() + start_holes.size() + steps.size();
+  }
+};
+
+/// The program on a smaller start: runs the start, then `reduce` on it (minimal operators or
+/// composites that carry the hole flags, on the start mesh only), and writes the result as a
+/// dense start program (script_from_rotations: vertex and edge ids renumbered in order, a
+/// self-loop's darts swapped where INSERTEDGE needs it) with one `H` per hole; every step
+/// operand is renamed to match (an element the steps create keeps its place after the start's).
+/// nullopt when `reduce` throws or a step names an element the reduction removed. With a
+/// `reduce` that does nothing it only renumbers: the steps run on the same surface.
+/// With `steps_into_start` k > 0, the first k steps run on the start before `reduce` and
+/// become part of it (re-basing onto a later state: the steps left name its elements).
+std::optional<NativeProgram> rebase_native_start(
+    const NativeProgram& p, const std::function<void(LinearMesh&, HoleFlags&)>& reduce,
+    std::size_t steps_into_start = 0);
+
+/// `p` without step `i`, the later steps' operands renamed: what step i made is gone (nullopt
+/// when a later step names it) and what came after it moves down by as many ids.
+std::optional<NativeProgram> drop_native_step(const NativeProgram& p, std::size_t i);
+
+/// Shrinks `p` while `fails` (which replays a candidate and gives its fatal event when the same
+/// finding comes out) holds: removes steps one at a time (drop_native_step), takes the state
+/// after the first k steps as the start when that is shorter, shrinks the start mesh itself
+/// (rebase_native_start with: deleting an edge, with an end it leaves isolated or not,
+/// collapsing an edge, deleting an isolated vertex, filling a hole; two at once when no single
+/// one keeps the finding), and again
+/// until neither helps, `max_replays` candidates have been tried or `max_seconds` have passed (a
+/// hang costs its timeout per candidate). `event` receives the last failing candidate's event.
+/// Returns the smallest failing program found.
+NativeProgram shrink_native_program(
+    NativeProgram p, const std::function<std::optional<Event>(const NativeProgram&)>& fails,
+    Event& event, std::size_t max_replays = 4000, double max_seconds = 120);
 
 /// Whether an event kind is one of robustness mode's, outside the documented domain
 /// (precondition_crash, outside_domain_corruption).

@@ -34,7 +34,7 @@
 namespace topofuzz::diff {
 
 /// The version of the adapter interface (see the ABI rule above).
-inline constexpr int kAdapterAbi = 5;  // 5: Adapter::native_round (benchmarks)
+inline constexpr int kAdapterAbi = 6;  // 6: Adapter::surface_problem (native starts)
 
 /// A short text, computed at compile time, of what must match between a host and a plugin
 /// beyond the ABI number: the standard library's string ABI and the sizes of the structures
