@@ -79,7 +79,10 @@ int replay_files(const BuildersCommand& c, const NamedAdapters& chosen) {
 }
 
 int run_builders(BuildersCommand& c) {
-  const NamedAdapters all = adapter_registry(false);
+  // every adapter with builders: the minimal-operator ones and the native-only ones
+  NamedAdapters all;
+  for (const auto& a : native_adapter_registry(false))
+    if (!a.second()->soup_builders().empty()) all.push_back(a);
   if (all.empty()) {
     std::cerr << "builders: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
@@ -140,7 +143,8 @@ void add_builders(CLI::App& app, int& exit_code) {
       "builders",
       "Random polygon soups (valid ones, and ones with each problem the strict reader names) "
       "through the libraries' face-by-face builders and file readers, against the strict reader");
-  add_campaign_options(*cmd, o->against, o->options.seed, o->seconds);
+  add_campaign_options(*cmd, o->against, o->options.seed, o->seconds,
+                       "adapters: cgal, openmesh, openmesh-tri or all");
   cmd->add_option("-n,--soups", o->soups, "soups per adapter")->check(whole_number_in(1, 1ull << 40));
   cmd->add_option("--timeout", o->options.timeout_seconds, "seconds before a build counts as hung")
       ->capture_default_str()

@@ -38,6 +38,7 @@ struct NativeCommand {
   std::string baseline;  ///< a previous run's index.json: its findings are expected
   bool no_isolate = false, no_verdicts = false;
   bool shrink = false;  ///< --replay --shrink: write each failing program shrunk into `out`
+  bool workarounds = false;  ///< avoid the library calls of the bugs already reported
 };
 
 void print_event(const std::string& where, const diff::Event& e) {
@@ -148,14 +149,15 @@ int replay_files(const NativeCommand& c, const NamedAdapters& chosen) {
 }
 
 int run_native(NativeCommand& c) {
-  const NamedAdapters all = native_adapter_registry(false);
+  const NamedAdapters all = native_adapter_registry(c.workarounds);
   if (all.empty() && !c.against.empty()) {
     std::cerr << "native: this topofuzz was built without adapters (TOPOFUZZ_BUILD_ADAPTERS=OFF)\n";
     return 2;
   }
   NamedAdapters chosen;
   if (!choose_adapters(all, c.against, "native", chosen)) return 2;
-  for (const auto& a : chosen) c.replay_args[a.first] = "--against " + a.first;
+  for (const auto& a : chosen)
+    c.replay_args[a.first] = "--against " + a.first + (c.workarounds ? " --workarounds" : "");
   // a plugin's native operators (Adapter::native_operators) are driven like the built-in ones
   if (!add_adapter_plugins(c.plugins, "native", chosen, c.replay_args)) return 2;
   c.options.isolate = !c.no_isolate;
@@ -254,6 +256,9 @@ void add_native(CLI::App& app, int& exit_code) {
   cmd->add_flag("--robustness", o->options.robustness,
                 "draw instances outside each library's documented domain and give them to it: a "
                 "crash or a broken structure there is an outside_domain finding, reported apart");
+  cmd->add_flag("--workarounds", o->workarounds,
+                "avoid the library calls of the bugs already reported in reports/native (as the "
+                "tests do): a campaign then measures the steady state");
   cmd->add_flag("--no-isolate", o->no_isolate, "run in-process instead of in forked workers");
   cmd->add_flag("--no-verdicts", o->no_verdicts, "skip the libraries' own validity checkers");
   cmd->footer(

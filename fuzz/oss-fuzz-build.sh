@@ -16,7 +16,7 @@ if [ -f /usr/include/CGAL/Surface_mesh.h ] && [ -d /usr/include/OpenMesh ] &&
   adapters=ON
 fi
 adapters=${TOPOFUZZ_OSS_ADAPTERS:-$adapters}  # tests force OFF to build as the OSS-Fuzz image does
-[ "$adapters" = ON ] && targets="$targets diff_fuzzer"
+[ "$adapters" = ON ] && targets="$targets diff_fuzzer native_fuzzer"
 # The command-line target needs CLI11 and nlohmann-json (not in the OSS-Fuzz image).
 cli=OFF
 if [ "$adapters" = ON ] && [ -f /usr/include/CLI/CLI.hpp ]; then
@@ -42,6 +42,7 @@ for target in $targets; do
   name=${name%_fuzzer}
   [ "$target" = ops_fuzzer ] && name=ops_fuzzer
   [ "$target" = diff_fuzzer ] && name=diff_fuzzer
+  [ "$target" = native_fuzzer ] && name=native_fuzzer
   [ "$target" = cli_fuzzer ] && name=cli_fuzzer
   [ -f "$here/fuzz/dict/$name.dict" ] && cp "$here/fuzz/dict/$name.dict" "$OUT/$target.dict"
   [ -f "$here/fuzz/dict/$target.options" ] && cp "$here/fuzz/dict/$target.options" "$OUT/$target.options"

@@ -8,6 +8,7 @@
 
 #include "cgal_adapter.hpp"
 #include "openmesh_adapter.hpp"
+#include "polyhedron_adapter.hpp"
 #include "topofuzz/diff/builders.hpp"
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/output.hpp"
@@ -19,7 +20,10 @@ using diff::AdapterFactory;
 
 std::vector<std::pair<std::string, AdapterFactory>> libraries() {
   return {{"cgal", [] { return cgal::make_adapter(true); }},
-          {"openmesh", [] { return openmesh::make_adapter(true); }}};
+          {"openmesh", [] { return openmesh::make_adapter(true); }},
+          {"openmesh-tri", [] { return openmesh::make_tri_adapter(true); }},
+          {"cgal-polyhedron", [] { return cgal_polyhedron::make_adapter(true); }},
+          {"cgal-polyhedron-euler", [] { return cgal_polyhedron::make_euler_adapter(true); }}};
 }
 
 diff::BuilderOptions options(const std::string& name) {

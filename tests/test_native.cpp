@@ -204,6 +204,64 @@ TEST(NativeLockstep, AWrongNativeOperatorIsAFindingWithAReproducer) {
   }
 }
 
+// The fuzzer's form (native_fuzzer): one step per seed, the same steps for the same seeds, a
+// changed seed changes its step and what follows but not what came before, and a wrong library
+// is found.
+TEST(NativeLockstep, SeededRunsDrawEachStepFromItsOwnSeed) {
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t i = 0; i < 8; ++i) seeds.push_back(0x9E3779B97F4A7C15ull * (i + 1));
+  for (const auto& [name, make] : libraries()) {
+    const std::unique_ptr<Adapter> a = make();
+    diff::NativeOptions o = quick();
+    o.library_verdicts = false;
+    const diff::NativeRun r = diff::run_native_seeded(*a, 3, seeds, o);
+    EXPECT_EQ(r.fatal(), nullptr) << name;
+    EXPECT_GE(r.steps.size(), 3u) << name;  // a step whose draws all fail is skipped
+    EXPECT_EQ(diff::run_native_seeded(*a, 3, seeds, o).steps, r.steps) << name;
+    std::vector<std::uint64_t> changed = seeds;
+    changed.back() ^= 0xFFFFull;
+    const diff::NativeRun c = diff::run_native_seeded(*a, 3, changed, o);
+    const std::size_t before = std::min(r.steps.size(), c.steps.size()) - 1;
+    EXPECT_TRUE(std::equal(r.steps.begin(), r.steps.begin() + before, c.steps.begin())) << name;
+    Twisted wrong(make(), Twisted::How::other_face);
+    bool found = false;
+    for (std::size_t start = 0; start < 4 && !found; ++start)
+      found = diff::run_native_seeded(wrong, start, seeds, o).fatal() != nullptr;
+    EXPECT_TRUE(found) << name;
+  }
+}
+
+// An isolated campaign runs its sequences in batches, one worker for many: it counts exactly
+// what the same sequences count in-process, and a failing sequence still runs alone (a wrong
+// library's finding, shrunk, comes out the same).
+TEST(NativeLockstep, BatchedWorkersCountWhatEachSequenceCounts) {
+  const AdapterFactory make = factory("cgal-lcc", true);
+  diff::NativeOptions o = quick();
+  const diff::NativeCampaign in_process = diff::run_native_campaign(make, o, 300, 0);
+  o.isolate = true;
+  const diff::NativeCampaign batched = diff::run_native_campaign(make, o, 300, 0);
+  EXPECT_EQ(batched.sequences, 300u);
+  ASSERT_EQ(batched.stats.size(), in_process.stats.size());
+  for (const auto& [op, s] : in_process.stats) {
+    EXPECT_EQ(batched.stats.at(op).applied, s.applied) << op;
+    EXPECT_EQ(batched.stats.at(op).outside_library, s.outside_library) << op;
+    EXPECT_EQ(batched.stats.at(op).calls, s.calls) << op;
+  }
+  const AdapterFactory wrong = [make] {
+    return std::make_unique<Twisted>(make(), Twisted::How::other_face);
+  };
+  const diff::NativeCampaign a = diff::run_native_campaign(wrong, o, 20, 0);
+  o.isolate = false;
+  const diff::NativeCampaign b = diff::run_native_campaign(wrong, o, 20, 0);
+  ASSERT_FALSE(a.findings.empty());
+  ASSERT_EQ(a.findings.size(), b.findings.size());
+  for (std::size_t i = 0; i < a.findings.size(); ++i) {
+    EXPECT_EQ(a.findings[i].signature, b.findings[i].signature);
+    EXPECT_EQ(a.findings[i].sequence, b.findings[i].sequence);
+  }
+  EXPECT_EQ(a.sequences, 20u);
+}
+
 /// A library that checks its documented preconditions itself: outside them it throws, and
 /// either leaves its mesh as it was (a clean refusal) or changes it first (a dirty one).
 class Guarded final : public Forwarding {

@@ -17,20 +17,25 @@
 // vertex (Polyhedron_3::is_valid: "halfedge pointer in vertex corrupted" for a vertex without
 // a halfedge), which CREATEVERTEX makes, so the minimal operators are declined.
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_incremental_builder_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/version.h>
+#include <fmt/format.h>
 
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "bgl_builders.hpp"
 #include "captured_output.hpp"
 #include "euler_calls.hpp"
 #include "euler_preconditions.hpp"
 #include "polyhedron_adapter.hpp"
+#include "topofuzz/diff/builders.hpp"
 #include "topofuzz/diff/compare.hpp"
 #include "topofuzz/diff/id_maps.hpp"
 #include "topofuzz/diff/native.hpp"
@@ -315,29 +320,128 @@ class PolyhedronAdapter final : public diff::NativeOnlyAdapter {
         [&](VP x) { return Numbering::of(n.vertex, x); });
     return v;
   }
-  std::vector<diff::LibraryVerdict> verdicts() const override {
-    // Polyhedron_3::is_valid(verbose, level): level 0 (the HalfedgeDS checks up to the face
-    // cycles, then the polyhedral ones). Level 1 and above also ask for a normalized border
-    // ("normalize_border() has been called"), which no Euler operator keeps, so they are not
-    // verdicts on the operators' results.
+  std::vector<diff::LibraryVerdict> verdicts() const override { return verdicts_of(p_); }
+
+  // ---- builders and readers ----------------------------------------------------------
+  // The HalfedgeDS adapter: Polyhedron_incremental_builder_3, the structure's own builder; the
+  // CGAL::Euler one: the BGL builders on Polyhedron_3 as a MutableFaceGraph.
+  std::vector<diff::SoupBuilder> soup_builders() const override {
+    if (euler_)
+      return {{"CGAL::Euler::add_face (Polyhedron_3)", false},
+              {"CGAL::IO::read_polygon_mesh (OFF, Polyhedron_3)", true}};
+    return {{"Polyhedron_incremental_builder_3", false}};
+  }
+  std::string soup_precondition(const std::string& builder, const diff::PolygonSoup& soup,
+                                const std::string& strict_problem) const override {
+    // The incremental builder: add_vertex_to_facet "Precondition: 0 <= i < new_vertices"
+    // (CGAL_precondition), and test_facet() returns false for fewer than three indices or one
+    // twice, so a facet is a simple polygon of soup vertices; Euler::add_face: "@pre vr
+    // contains at least 3 vertices".
+    if (builder != "Polyhedron_incremental_builder_3") {
+      if (std::string why = cgal::bgl_face_precondition(soup); !why.empty()) return why;
+    } else if (const std::string p = diff::soup_polygon_problem(soup); !p.empty()) {
+      return "Polyhedron_incremental_builder_3: vertex indices \"0 <= i < new_vertices\", a "
+             "facet of three vertices or more, none twice: " +
+             p;
+    }
+    // A Polyhedron_3 vertex has a halfedge: Polyhedron_3::is_valid reports "halfedge pointer in
+    // vertex corrupted" for one without, and the incremental builder names it "unconnected"
+    // (check_unconnected_vertices / remove_unconnected_vertices). So every soup vertex is on
+    // a face.
+    std::vector<bool> used(soup.positions.size(), false);
+    for (const auto& f : soup.faces)
+      for (long long i : f) used[static_cast<std::size_t>(i)] = true;
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (!used[v])
+        return fmt::format(
+            "Polyhedron_3 holds no vertex without a halfedge (is_valid: \"halfedge "
+            "pointer in vertex corrupted\"): vertex {} is on no face",
+            v);
+    return cgal::bgl_reader_precondition(builder, strict_problem);
+  }
+  diff::SoupBuild build_soup(const std::string& builder, const diff::PolygonSoup& soup) override {
+    diff::SoupBuild b;
+    Poly p;
+    if (builder == "Polyhedron_incremental_builder_3") {
+      // add_vertex_to_facet's "0 <= i < new_vertices" is a CGAL_precondition, compiled out in a
+      // release build: an index out of range reads past the builder's vertex map (undefined
+      // behaviour, a different crash or none from run to run). The adapter does not pass such
+      // a soup on, as a caller honouring the precondition would not: every face refused.
+      for (const auto& f : soup.faces)
+        for (long long i : f)
+          if (i < 0 || static_cast<std::size_t>(i) >= soup.positions.size()) {
+            b.added.assign(soup.faces.size(), false);
+            Numbering none;
+            b.mesh = view_of(p, none);
+            return b;
+          }
+      // Each facet only when test_facet() says it can be inserted "without creating a
+      // non-manifold (and therefore invalid) situation": add_facet() on one it refuses sets the
+      // builder's error and rolls the whole surface back. Vertices of refused facets stay
+      // unconnected (no remove_unconnected_vertices()), so vertex i is the soup's vertex i.
+      IncrementalSoup modifier(soup, b.added);
+      p.delegate(modifier);
+    } else if (builder == "CGAL::IO::read_polygon_mesh (OFF, Polyhedron_3)") {
+      cgal::captured([&] { b.read = CGAL::IO::read_polygon_mesh(soup.off_path, p); });
+    } else {
+      std::vector<VH> vs;
+      for (const auto& x : soup.positions)
+        vs.push_back(CGAL::add_vertex(Kernel::Point_3(x[0], x[1], x[2]), p));
+      for (const auto& f : soup.faces) {
+        std::vector<VH> face;
+        for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
+        b.added.push_back(CGAL::Euler::add_face(face, p) != boost::graph_traits<Poly>::null_face());
+      }
+    }
+    Numbering n;
+    b.mesh = view_of(p, n);
+    b.verdicts = verdicts_of(p);
+    return b;
+  }
+
+ private:
+  /// The builder as a modifier: the soup's vertices, then each facet test_facet() accepts.
+  struct IncrementalSoup final : CGAL::Modifier_base<Poly::HalfedgeDS> {
+    IncrementalSoup(const diff::PolygonSoup& soup, std::vector<bool>& added)
+        : soup_(soup), added_(added) {}
+    void operator()(Poly::HalfedgeDS& hds) override {
+      CGAL::Polyhedron_incremental_builder_3<Poly::HalfedgeDS> builder(hds, false);
+      builder.begin_surface(soup_.positions.size(), soup_.faces.size());
+      for (const auto& x : soup_.positions) builder.add_vertex(Kernel::Point_3(x[0], x[1], x[2]));
+      for (const auto& f : soup_.faces) {
+        const std::vector<std::size_t> indices(f.begin(), f.end());
+        const bool ok = builder.test_facet(indices.begin(), indices.end());
+        if (ok) builder.add_facet(indices.begin(), indices.end());
+        added_.push_back(ok && !builder.error());
+      }
+      builder.end_surface();
+    }
+    const diff::PolygonSoup& soup_;
+    std::vector<bool>& added_;
+  };
+
+  /// Polyhedron_3::is_valid(verbose, level): level 0 (the HalfedgeDS checks up to the face
+  /// cycles, then the polyhedral ones). Level 1 and above also ask for a normalized border
+  /// ("normalize_border() has been called"), which no Euler operator keeps, so they are not
+  /// verdicts on the operators' results. With CGAL::Euler, the BGL checkers too.
+  std::vector<diff::LibraryVerdict> verdicts_of(const Poly& p) const {
     std::vector<diff::LibraryVerdict> out;
-    out.push_back(verdict_of("Polyhedron_3::is_valid",
-                             [&](bool verbose) { return p_.is_valid(verbose, 0); }));
+    out.push_back(
+        verdict_of("Polyhedron_3::is_valid", [&](bool verbose) { return p.is_valid(verbose, 0); }));
     if (euler_) {
       out.push_back(verdict_of("CGAL::is_valid_halfedge_graph", [&](bool verbose) {
-        return CGAL::is_valid_halfedge_graph(p_, verbose);
+        return CGAL::is_valid_halfedge_graph(p, verbose);
       }));
       out.push_back(verdict_of("CGAL::is_valid_face_graph", [&](bool verbose) {
-        return CGAL::is_valid_face_graph(p_, verbose);
+        return CGAL::is_valid_face_graph(p, verbose);
       }));
       out.push_back(verdict_of("CGAL::is_valid_polygon_mesh", [&](bool verbose) {
-        return CGAL::is_valid_polygon_mesh(p_, verbose);
+        return CGAL::is_valid_polygon_mesh(p, verbose);
       }));
     }
     return out;
   }
 
- private:
   /// The documented preconditions of the operator's function on `before` ("" when they hold).
   std::string function_precondition(const diff::Surface& before, const CompositeOp& op) const {
     if (euler_)

@@ -10,8 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cgal_adapter.hpp"
+#include "bgl_builders.hpp"
 #include "captured_output.hpp"
+#include "cgal_adapter.hpp"
 #include "cgal_io.hpp"
 #include "euler_calls.hpp"
 #include "euler_preconditions.hpp"
@@ -310,18 +311,8 @@ class CgalAdapter final : public diff::Adapter {
   }
   std::string soup_precondition(const std::string& builder, const diff::PolygonSoup& soup,
                                 const std::string& strict_problem) const override {
-    // Both builders take vertices of the mesh; Euler::add_face: "@pre vr contains at least 3
-    // vertices" (Surface_mesh::add_face states none and is read the same way); a face of a
-    // polygon mesh is a simple polygon (no vertex twice, as for the native operators).
-    if (const std::string p = diff::soup_polygon_problem(soup); !p.empty())
-      return "a polygon mesh of simple faces of three vertices or more (Euler::add_face: \"@pre "
-             "vr contains at least 3 vertices\"): " + p;
-    if (builder.find("read_polygon_mesh") != std::string::npos && !strict_problem.empty())
-      // CGAL::IO::read_polygon_mesh (BGL, without Polygon_mesh_processing's repair): "The data
-      // is expected to represent a 2-manifold (possibly with borders)."
-      return "read_polygon_mesh: \"The data is expected to represent a 2-manifold (possibly "
-             "with borders).\" (" + strict_problem + ")";
-    return "";
+    if (std::string why = bgl_face_precondition(soup); !why.empty()) return why;
+    return bgl_reader_precondition(builder, strict_problem);
   }
   diff::SoupBuild build_soup(const std::string& builder, const diff::PolygonSoup& soup) override {
     diff::SoupBuild b;

@@ -2,6 +2,8 @@
 // TriConnectivity's own operators on triangle meshes, driven by `topofuzz native`. The
 // minimal operators, the view, the checkers and the raw loader are the PolyMesh adapter's
 // (openmesh_mesh.hpp): a TriMesh is the same ArrayKernel.
+#include <fmt/format.h>
+
 #include "openmesh_adapter.hpp"
 #include "openmesh_mesh.hpp"
 
@@ -59,6 +61,41 @@ class TriMeshAdapter final : public detail::OpenMeshAdapterT<TriMesh> {
     if (const std::string p = diff::triangle_mesh_problem(after.rs, after.holes); !p.empty())
       return "a triangle mesh (TriConnectivity::is_triangles()): the result would have " + p;
     return "";
+  }
+
+  // ---- builders and readers: the PolyMesh ones on a TriMesh ---------------------------
+  std::vector<diff::SoupBuilder> soup_builders() const override {
+    return {{"TriConnectivity::add_face", false}, {"OpenMesh::IO::read_mesh (OFF)", true}};
+  }
+  std::string soup_precondition(const std::string& builder, const diff::PolygonSoup& soup,
+                                const std::string& strict_problem) const override {
+    if (std::string why =
+            detail::OpenMeshAdapterT<TriMesh>::soup_precondition(builder, soup, strict_problem);
+        !why.empty())
+      return why;
+    // TriConnectivity::add_face: "Faces that aren't triangles will be triangulated and added.
+    // In this case an invalid face handle will be returned."
+    for (std::size_t f = 0; f < soup.faces.size(); ++f)
+      if (soup.faces[f].size() != 3)
+        return fmt::format(
+            "TriConnectivity::add_face: \"Faces that aren't triangles will be "
+            "triangulated\": face {} has {} vertices",
+            f, soup.faces[f].size());
+    return "";
+  }
+
+  diff::SoupBuild build_soup(const std::string& builder, const diff::PolygonSoup& soup) override {
+    // A face that is no simple polygon reaches the same PolyConnectivity::add_face as on a
+    // PolyMesh, whose adapter gives it such faces (and has their aborts and endless loops as
+    // outside-domain findings); here they are not passed on, so as not to wait for the same
+    // hang again: every face refused.
+    if (builder == "TriConnectivity::add_face" && !diff::soup_polygon_problem(soup).empty()) {
+      diff::SoupBuild b;
+      b.added.assign(soup.faces.size(), false);
+      b.mesh = detail::view_of(TriMesh());
+      return b;
+    }
+    return detail::OpenMeshAdapterT<TriMesh>::build_soup(builder, soup);
   }
 
   std::string surface_problem(const RotationSystem& rs, const HoleFlags& holes) const override {

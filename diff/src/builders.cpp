@@ -185,12 +185,13 @@ std::string soup_off(const PolygonSoup& soup, const std::string& comment) {
   return s;
 }
 
-SoupCase soup_case(std::uint64_t seed, std::uint64_t index) {
+SoupCase soup_case(std::uint64_t seed, std::uint64_t index, bool triangles_only) {
   Rng rng(seed * 0x9E3779B97F4A7C15ull + index * 0xD1B54A32D192ED03ull + 0x50u);
   SoupCase c;
   const unsigned steps = static_cast<unsigned>(below(rng, 9));
   std::string start;
-  const std::pair<RotationSystem, HoleFlags> surface = random_polygon_surface(rng(), steps, &start);
+  const std::pair<RotationSystem, HoleFlags> surface =
+      random_polygon_surface(rng(), steps, &start, triangles_only);
   const RotationSystem& rs = surface.first;  // (clang 14 cannot capture structured bindings)
   const HoleFlags& holes = surface.second;
   c.mesh = fmt::format("{} + {} steps", start, steps);
@@ -445,11 +446,13 @@ BuilderCampaign run_builder_campaign(const AdapterFactory& make, const BuilderOp
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   BuilderCampaign c;
   std::vector<SoupBuilder> builders;
+  bool triangles_only = false;
   {
     std::unique_ptr<Adapter> a = make();
     c.adapter = a->name();
     c.version = a->version();
     builders = a->soup_builders();
+    triangles_only = a->capabilities().triangles_only;
   }
   std::filesystem::create_directories(o.work_dir);
   const std::string off_path = (std::filesystem::path(o.work_dir) / (c.adapter + "-soup.off")).string();
@@ -458,7 +461,7 @@ BuilderCampaign run_builder_campaign(const AdapterFactory& make, const BuilderOp
   std::set<std::string> signatures;
   for (std::uint64_t index = 0; soups == 0 || index < soups; ++index) {
     if (max_seconds > 0 && elapsed() >= max_seconds) break;
-    SoupCase sc = soup_case(o.seed, index);
+    SoupCase sc = soup_case(o.seed, index, triangles_only);
     sc.soup.off_path = off_path;
     write_file_atomically(off_path, soup_off(sc.soup));
     ++c.soups;

@@ -1,6 +1,7 @@
 #include "topofuzz/diff/native.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -280,6 +281,8 @@ std::string reason_class(const std::string& why) {
 struct StepSource {
   Rng* rng = nullptr;
   const std::vector<CompositeOp>* given = nullptr;
+  /// One seed per step (a fuzzer's input): the step's draws come from Rng(seed).
+  const std::vector<std::uint64_t>* seeds = nullptr;
 };
 
 /// Told each step before the library applies it (`outside`: the documented rule it breaks,
@@ -357,9 +360,10 @@ NativeRun native_lockstep(Adapter& adapter, Script start, std::vector<Dart> hole
   }
   if (emit_all(check_state(ref.rotations(), adapter, base, o.library_verdicts, holes))) return r;
   if (natives.empty() && !src.given) return r;
-  const std::size_t steps = src.given ? src.given->size() : o.steps;
+  const std::size_t steps = src.given ? src.given->size() : src.seeds ? src.seeds->size() : o.steps;
   std::string left_domain;  // robustness: the first applied step outside the domain
   for (std::size_t step = 0; step < steps; ++step) {
+    if (src.seeds) *src.rng = Rng((*src.seeds)[step]);
     const RotationSystem& rs = ref.rotations();
     std::optional<CompositeOp> chosen;
     std::string chosen_outside;  // the documented rule the chosen instance breaks
@@ -650,9 +654,9 @@ NativeRun isolated(const AdapterFactory& make, const NativeOptions& o, const Scr
 
 namespace {
 
-/// Sequence `index`'s random stream and its start mesh, drawn first from that stream.
-std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const NativeOptions& o) {
-  Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
+/// The start meshes `o` allows (closed ones only without o.open_meshes, triangle ones only
+/// with o.triangles_only).
+std::vector<const StartMesh*> allowed_starts(const NativeOptions& o) {
   std::vector<const StartMesh*> meshes;
   for (const StartMesh& m : native_start_meshes()) {
     const bool triangles = std::all_of(m.faces.begin(), m.faces.end(),
@@ -660,6 +664,13 @@ std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const Nativ
     if ((o.open_meshes || m.holes.empty()) && (triangles || !o.triangles_only))
       meshes.push_back(&m);
   }
+  return meshes;
+}
+
+/// Sequence `index`'s random stream and its start mesh, drawn first from that stream.
+std::pair<Rng, const StartMesh*> sequence_start(std::uint64_t index, const NativeOptions& o) {
+  Rng rng(o.seed * 0x9E3779B97F4A7C15ull + index);
+  const std::vector<const StartMesh*> meshes = allowed_starts(o);
   const StartMesh* m = meshes[pick(rng, meshes.size())];
   return {rng, m};
 }
@@ -674,10 +685,15 @@ NativeOptions for_adapter(const NativeOptions& o, const Capabilities& caps) {
 }  // namespace
 
 std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, unsigned steps,
-                                                            std::string* start) {
+                                                            std::string* start,
+                                                            bool triangles_only) {
   Rng rng(seed);
-  const std::vector<StartMesh>& meshes = native_start_meshes();
-  const StartMesh& m = meshes[pick(rng, meshes.size())];
+  std::vector<const StartMesh*> meshes;
+  for (const StartMesh& m : native_start_meshes())
+    if (!triangles_only ||
+        std::all_of(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 3; }))
+      meshes.push_back(&m);
+  const StartMesh& m = *meshes[pick(rng, meshes.size())];
   if (start) *start = m.name;
   LinearMesh ref;
   HoleFlags holes;
@@ -710,6 +726,7 @@ std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, 
         continue;
       }
       if (!polygon_mesh_problem(next.rotations(), next_holes).empty()) continue;
+      if (triangles_only && !triangle_mesh_problem(next.rotations(), next_holes).empty()) continue;
       ref = std::move(next);
       holes = std::move(next_holes);
       break;
@@ -735,6 +752,21 @@ NativeRun replay_native(Adapter& adapter, const Script& start,
   StepSource src;
   src.given = &steps;
   return native_lockstep(adapter, start, holes_at_start, src, o, {});
+}
+
+NativeRun run_native_seeded(Adapter& adapter, std::size_t start,
+                            const std::vector<std::uint64_t>& step_seeds, const NativeOptions& o) {
+  NativeOptions x = for_adapter(o, adapter.capabilities());
+  x.open_meshes = o.open_meshes && adapter.capabilities().borders;
+  const std::vector<const StartMesh*> meshes = allowed_starts(x);
+  const StartMesh& m = *meshes[start % meshes.size()];
+  Rng rng(0);
+  StepSource src;
+  src.rng = &rng;
+  src.seeds = &step_seeds;
+  NativeRun r = native_lockstep(adapter, start_mesh_script(m), start_mesh_holes(m), src, x, {});
+  r.start_name = m.name;
+  return r;
 }
 
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
@@ -1087,6 +1119,60 @@ void classify_outside_domain(Finding& f) {
   f.explanation = f.event.expected;
 }
 
+namespace {
+
+/// Sequences per batch worker (run_native_campaign).
+constexpr std::uint64_t kNativeBatch = 256;
+
+/// What a batch worker reports of one sequence that ran to its end.
+struct BatchedSequence {
+  std::uint64_t index = 0;
+  bool fatal = false;
+  std::map<std::string, NativeOperatorStats> stats;
+};
+
+/// Sequences first, first + 1, … in one forked worker, in-process one after the other (each
+/// with its own alarm), until `count` ran, `deadline` passed or one ends in a fatal event
+/// whose signature is not among `known` (the findings already shrunk).
+/// Returns those that ran to their end, in order; the caller runs the next one alone (the
+/// fatal one, or the one the worker died in) with run_native_sequence_isolated. One fork for
+/// many sequences: the fork and the adapter's construction cost more than a sequence.
+std::vector<BatchedSequence> run_native_batch(const AdapterFactory& make, std::uint64_t first,
+                                              std::uint64_t count,
+                                              std::chrono::steady_clock::time_point deadline,
+                                              const NativeOptions& o,
+                                              const std::set<std::string>& known) {
+  const WorkerExit w = run_worker(
+      [&](int fd) {
+        for (std::uint64_t k = first; k < first + count; ++k) {
+          if (k > first && std::chrono::steady_clock::now() >= deadline) break;
+          ::alarm(o.timeout_seconds);                 // per sequence, as when each runs alone
+          const std::unique_ptr<Adapter> a = make();  // a fresh one, as when each runs alone
+          const NativeRun r = run_native_sequence(*a, k, o);
+          // a failure whose finding is already shrunk is counted and passed, as alone
+          const bool fatal = r.fatal() && !known.count(r.fatal()->signature(a->name()));
+          write_all(fd,
+                    nlohmann::json{{"index", k}, {"fatal", fatal}, {"stats", stats_json(r.stats)}}
+                            .dump() +
+                        "\n");
+          if (fatal) break;
+        }
+      },
+      o.timeout_seconds);
+  std::vector<BatchedSequence> out;
+  for (std::size_t from = 0; from < w.output.size();) {
+    const std::size_t to = w.output.find('\n', from);
+    if (to == std::string::npos) break;  // a line cut short by the worker's death
+    const nlohmann::json j = nlohmann::json::parse(w.output.substr(from, to - from));
+    from = to + 1;
+    out.push_back(
+        {j.at("index").get<std::uint64_t>(), j.at("fatal").get<bool>(), stats_of(j.at("stats"))});
+  }
+  return out;
+}
+
+}  // namespace
+
 NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptions& options,
                                    std::uint64_t sequences, double max_seconds,
                                    const std::vector<FindingRule>& policy) {
@@ -1103,8 +1189,30 @@ NativeCampaign run_native_campaign(const AdapterFactory& make, const NativeOptio
     o.triangles_only = options.triangles_only || a->capabilities().triangles_only;
   }
   std::set<std::string> signatures;
+  const auto deadline = max_seconds > 0 ? t0 + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(max_seconds))
+                                        : Clock::time_point::max();
   for (std::uint64_t seq = 0; sequences == 0 || seq < sequences; ++seq) {
     if (max_seconds > 0 && elapsed() >= max_seconds) break;
+    if (o.isolate) {
+      // Many sequences in one worker; only a sequence that fails (or kills the worker) runs
+      // alone, exactly as before, for its events and its shrinking.
+      const std::uint64_t left =
+          sequences == 0 ? kNativeBatch : std::min(kNativeBatch, sequences - seq);
+      bool stopped_early = false;
+      for (const BatchedSequence& b : run_native_batch(make, seq, left, deadline, o, signatures)) {
+        if (b.fatal) {
+          stopped_early = true;
+          break;
+        }
+        ++c.sequences;
+        for (const auto& [name, s] : b.stats) c.stats[name].add(s);
+        ++seq;
+      }
+      if (!stopped_early && (sequences != 0 && seq >= sequences)) break;
+      if (!stopped_early && max_seconds > 0 && elapsed() >= max_seconds) break;
+      // `seq` is now the sequence the batch did not finish: run it alone
+    }
     const NativeRun r = run_native_sequence_isolated(make, seq, o);
     ++c.sequences;
     for (const auto& [name, s] : r.stats) c.stats[name].add(s);

@@ -44,6 +44,17 @@ if(TARGET topofuzz_cgal AND TARGET topofuzz_openmesh)
   endif()
 endif()
 
+# The native lockstep needs every adapter with native operators.
+if(TARGET topofuzz_cgal AND TARGET topofuzz_openmesh AND TARGET topofuzz_cgal_polyhedron AND TARGET topofuzz_cgal_lcc)
+  topofuzz_fuzz_target(native_fuzzer native_fuzzer.cpp "" native_fuzzer)
+  set(native_target native_fuzzer_replay)
+  if(TOPOFUZZ_FUZZ)
+    set(native_target native_fuzzer)
+  endif()
+  target_link_libraries(${native_target} PRIVATE topofuzz::diff topofuzz::cgal topofuzz::openmesh
+                                                 topofuzz::cgal_polyhedron topofuzz::cgal_lcc)
+endif()
+
 # The command line itself, in-process (needs the CLI library: CLI11 and nlohmann-json).
 if(TARGET topofuzz_cli)
   topofuzz_fuzz_target(cli_fuzzer cli_fuzzer.cpp "" cli_fuzzer)

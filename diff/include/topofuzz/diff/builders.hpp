@@ -43,7 +43,9 @@ struct SoupCase {
 /// mesh of the native lockstep and random composite steps inside the polygon-mesh domain), its
 /// faces listed in a grown or a shuffled order from random first corners, vertices numbered at
 /// random with distinct positions; half of the soups then get one defect.
-SoupCase soup_case(std::uint64_t seed, std::uint64_t index);
+/// With `triangles_only` (an adapter with Capabilities::triangles_only), the surface is a
+/// triangle mesh: what a TriMesh's builders are for.
+SoupCase soup_case(std::uint64_t seed, std::uint64_t index, bool triangles_only = false);
 
 /// What keeps `soup` from being a list of polygons over its vertices: "face 3 names vertex 9,
 /// which the soup does not have", "face 3 has 2 vertices (a polygon has three or more)",

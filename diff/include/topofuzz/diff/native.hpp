@@ -103,9 +103,11 @@ std::vector<Dart> start_mesh_holes(const StartMesh& m);
 /// A random polygon mesh with boundary: one of the start meshes, then up to `steps` composite
 /// instances drawn as the native campaign draws them (every catalog entry that keeps a polygon
 /// mesh), each kept only when its result is inside polygon_mesh_problem(). `start` receives
-/// the start mesh's name.
+/// the start mesh's name. With `triangles_only`, a triangle start mesh and triangle results
+/// only (what a TriMesh holds).
 std::pair<RotationSystem, HoleFlags> random_polygon_surface(std::uint64_t seed, unsigned steps,
-                                                            std::string* start = nullptr);
+                                                            std::string* start = nullptr,
+                                                            bool triangles_only = false);
 
 struct NativeRun {
   Script start;                    ///< the start mesh's program
@@ -127,6 +129,11 @@ NativeRun run_native_sequence(Adapter& adapter, std::uint64_t index, const Nativ
 /// operands are gone) ends the run, and `stopped` says why.
 NativeRun replay_native(Adapter& adapter, const Script& start, const std::vector<Dart>& start_holes,
                         const std::vector<CompositeOp>& steps, const NativeOptions& o);
+/// A sequence a fuzzer drives, in-process: start mesh `start` (modulo the ones the adapter
+/// holds), then one step per seed, each step's draws from its own seed (so a mutated seed
+/// changes that step and what follows, not what came before).
+NativeRun run_native_seeded(Adapter& adapter, std::size_t start,
+                            const std::vector<std::uint64_t>& step_seeds, const NativeOptions& o);
 /// The same two in a forked worker (with o.isolate): a crash, an abort, a sanitizer report or
 /// a timeout becomes the fatal event of the step it happened in.
 NativeRun run_native_sequence_isolated(const AdapterFactory& make, std::uint64_t index,
