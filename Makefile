@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report throughput coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -71,6 +71,19 @@ native: build-release
 builders-quick: build-release
 	./build/release/cli/topofuzz builders --against all --seed 1 --soups 400 \
 	  --baseline reports/builders/index.json --out build/builders --work build/builders-work
+
+# Line and branch coverage of kernel/ and oracles/ (gcovr; reports/coverage/): the coverage
+# preset's ctest suite, counters zeroed first.
+coverage: deps build/coverage/build.ninja
+	cmake --build --preset coverage -j2
+	find build/coverage -name '*.gcda' -delete
+	ctest --preset coverage -j2
+	python3 reports/tools/coverage.py . build/coverage reports/coverage
+
+# The campaign's throughput, before and after the shared lockstep, at K = 1, 8, 32 and
+# unchecked, in one run (reports/throughput/).
+throughput: build-release
+	python3 reports/tools/throughput.py ./build/release/cli/topofuzz reports/throughput --seconds 20
 
 builders: build-release
 	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails
@@ -171,7 +184,7 @@ fuzz-smoke-cfl: fuzz-cfl
 	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 
 test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick builders-quick exhaust-quick
-	./build/release/cli/topofuzz fuzz --seconds 20 --out build/fuzz-findings
+	./build/release/cli/topofuzz fuzz --seconds 20 --check-every 1 --out build/fuzz-findings
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -70,27 +70,34 @@ int run_fuzz(FuzzOptions& o) {
   auto progress = [&](const gen::CampaignResult& r, bool final) {
     if (!tty && !final) return;
     const std::string line = fmt::format(
-        "{:7.1f} s  {:>10} operators  {:>8.0f} checked ops/s  {:>7} sequences  {} failure{}",
+        "{:7.1f} s  {:>10} statements  {:>8.0f} {} statements/s  {:>7} sequences  {} failure{}",
         r.seconds, r.operators, static_cast<double>(r.operators) / std::max(r.seconds, 1e-9),
-        r.sequences, r.failures, r.failures == 1 ? "" : "s");
+        o.campaign.unchecked ? "unchecked" : "checked", r.sequences, r.failures,
+        r.failures == 1 ? "" : "s");
     std::cerr << (tty ? "\r" : "") << line << (final ? "\n" : "") << std::flush;
   };
   const auto r = gen::run_campaign(o.campaign, progress);
   try {
     if (!o.stats.empty())
       write_file_atomically(
-          o.stats, nlohmann::json{{"seed", o.campaign.seed},
-                                  {"policies", o.campaign.policies},
-                                  {"operators", r.operators},
-                                  {"sequences", r.sequences},
-                                  {"seconds", r.seconds},
-                                  {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
-                                  {"failures", r.failures},
-                                  {"crashes", r.crashes},
-                                  {"hangs", r.hangs},
-                                  {"jobs", o.campaign.jobs}}
-                           .dump(2) +
-                       "\n");
+          o.stats,
+          nlohmann::json{{"seed", o.campaign.seed},
+                         {"policies", o.campaign.policies},
+                         {"operators", r.operators},
+                         {"sequences", r.sequences},
+                         {"seconds", r.seconds},
+                         {"operators_per_second", r.operators / std::max(r.seconds, 1e-9)},
+                         {"statements", r.operators},
+                         {"statements_per_second", r.operators / std::max(r.seconds, 1e-9)},
+                         {"check_every", o.campaign.check_every},
+                         {"unchecked", o.campaign.unchecked},
+                         {"per_policy_oracles", o.campaign.per_policy_oracles},
+                         {"failures", r.failures},
+                         {"crashes", r.crashes},
+                         {"hangs", r.hangs},
+                         {"jobs", o.campaign.jobs}}
+                  .dump(2) +
+              "\n");
   } catch (const OutputError& e) {
     std::cerr << "fuzz: " << e.what() << "\n";
     return 2;
@@ -164,6 +171,18 @@ void add_fuzz(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", o->out, "folder for reproducers")->capture_default_str();
   cmd->add_option("--stats", o->stats, "write the campaign's statistics as JSON to this file");
   cmd->add_flag("--keep-going", o->keep_going, "do not stop at the first failure");
+  cmd->add_option("-K,--check-every", o->campaign.check_every,
+                  "run the whole-mesh oracles after every K-th operator and at the end of each "
+                  "sequence (0: only at the end); the incremental oracles run after every operator")
+      ->capture_default_str()
+      ->check(whole_number_in(0, 1 << 20));
+  cmd->add_flag("--per-policy-oracles", o->campaign.per_policy_oracles,
+                "the engine before the shared lockstep: every policy its own checked mesh with "
+                "every whole-mesh oracle after every operator (a baseline and an independent "
+                "harness)");
+  cmd->add_flag("--unchecked", o->campaign.unchecked,
+                "no oracle and no model: only the decoding and the policies (what checking "
+                "costs; only a crash or a hang can be found)");
   cmd->add_option("-j,--jobs", o->campaign.jobs,
                   "processes to split the sequences over (sequence i to process i mod J, the "
                   "operator budget shared, one merged result; each stops at its own first failure)")

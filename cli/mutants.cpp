@@ -15,17 +15,18 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
 #include "source_mutants.hpp"
-#include "validators.hpp"
 #include "topofuzz/formats/output.hpp"
 #include "topofuzz/fuzz/campaign.hpp"
 #include "topofuzz/fuzz/composite_checks.hpp"
 #include "topofuzz/fuzz/properties.hpp"
 #include "topofuzz/kernel/mutation.hpp"
+#include "validators.hpp"
 
 namespace topofuzz::cli {
 
@@ -41,6 +42,9 @@ struct MutantsOptions {
 };
 
 using Clock = std::chrono::steady_clock;
+
+/// The K of the detection-latency table (whole-mesh oracles every K operators).
+constexpr unsigned kLatencyK[] = {1, 8, 32};
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -109,19 +113,37 @@ nlohmann::json evaluate(const MutantsOptions& o) {
     }
     j["composites"] = {{"killed", !problem.empty()}, {"seconds", since(t)}, {"message", problem}};
   }
-  // (b) the in-process campaign
+  // (b) the in-process campaign, at the campaign's default K (whole-mesh oracles every K
+  // operators), then at every K of the latency table: the statements run until the failing
+  // one, and how many more than with K = 1 (the detection latency)
   {
     gen::CampaignOptions c;
     c.seed = 1;
     c.max_seconds = o.seconds;
     const auto t = Clock::now();
     const auto r = gen::run_campaign(c);
-    j["campaign"] = {{"killed", !r.findings.empty()}, {"seconds", since(t)}, {"operators", r.operators}};
+    j["campaign"] = {{"killed", !r.findings.empty()},
+                     {"seconds", since(t)},
+                     {"operators", r.operators},
+                     {"check_every", c.check_every}};
     if (!r.findings.empty()) {
       j["campaign"]["oracle"] = r.findings[0].failure.oracle;
       j["campaign"]["message"] = r.findings[0].failure.message;
       j["campaign"]["statements"] = r.findings[0].statements;
       j["campaign"]["reproducer"] = r.findings[0].ops;
+    }
+    for (unsigned k : kLatencyK) {
+      gen::CampaignOptions ck = c;
+      ck.check_every = k;
+      ck.max_shrink_seconds = 1;  // only the detection point matters here
+      const auto tk = Clock::now();
+      const auto rk = k == c.check_every ? r : gen::run_campaign(ck);
+      nlohmann::json e = {{"k", k}, {"killed", !rk.findings.empty()}, {"seconds", since(tk)}};
+      if (!rk.findings.empty()) {
+        e["statements_to_detect"] = rk.operators;  // the failing statement included
+        e["oracle"] = rk.findings[0].failure.oracle;
+      }
+      j["latency"].push_back(e);
     }
   }
   return j;
@@ -212,6 +234,14 @@ int run_mutants(MutantsOptions& o) {
   std::string table =
       "| # | mutant | killed | by | oracle (campaign) | time to kill (campaign) | reproducer | properties |\n"
       "|---|---|---|---|---|---|---|---|\n";
+  std::string latency_table = "| # | mutant |";
+  for (unsigned k : kLatencyK) latency_table += fmt::format(" K = {} |", k);
+  latency_table += " oracle (default K) |\n|---|---|";
+  for (std::size_t i = 0; i < std::size(kLatencyK); ++i) latency_table += "---|";
+  latency_table += "---|\n";
+  std::map<unsigned, long long> worst_latency;
+  std::map<unsigned, int> late_mutants;
+  int latency_survivors = 0;
   for (const auto& m : mutation::kMutants) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.id) == o.only.end()) continue;
     ++total;
@@ -247,6 +277,28 @@ int run_mutants(MutantsOptions& o) {
         : (j.contains("properties") ? std::string("survived") : std::string("-"));
     table += fmt::format("| {} | `{}` | {} | {} | {} | {} | {} | {} |\n", m.id, m.name, is_killed ? "yes" : "**no**",
                          by.empty() ? "-" : by, oracle, time, length, props);
+    if (j.contains("latency")) {
+      // statements until detection per K, and the latency against K = 1
+      std::string row = fmt::format("| {} | `{}` |", m.id, m.name);
+      long long base = -1;
+      for (const auto& e : j["latency"]) {
+        if (!e.value("killed", false)) {
+          row += " survived |";
+          ++latency_survivors;
+          continue;
+        }
+        const long long at = e.value("statements_to_detect", 0LL);
+        if (e.value("k", 0u) == 1) base = at;
+        const long long late = base >= 0 ? at - base : 0;
+        if (e.value("k", 0u) != 1) {
+          worst_latency[e.value("k", 0u)] = std::max(worst_latency[e.value("k", 0u)], late);
+          if (late > 0) ++late_mutants[e.value("k", 0u)];
+        }
+        row += base >= 0 && e.value("k", 0u) != 1 ? fmt::format(" {} (+{}) |", at, late)
+                                                  : fmt::format(" {} |", at);
+      }
+      latency_table += row + " " + j["campaign"].value("oracle", std::string("-")) + " |\n";
+    }
     fmt::print("mutant {:2} {:<28} {}\n", m.id, m.name, is_killed ? "killed by " + by : std::string("SURVIVED"));
     all.push_back(j);
   }
@@ -254,16 +306,45 @@ int run_mutants(MutantsOptions& o) {
   const double median = kill_times.empty() ? 0 : kill_times[kill_times.size() / 2];
   std::ostringstream md;
   md << "# Mutation testing\n\n"
-     << "Each named mutant of the kernel (`kernel/include/topofuzz/kernel/mutation.hpp`) run against the "
-        "RapidCheck stateful properties (" << o.properties << " successes to survive), then (when they do "
+     << "Each named mutant of the kernel (`kernel/include/topofuzz/kernel/mutation.hpp`) run "
+        "against the "
+        "RapidCheck stateful properties ("
+     << o.properties
+     << " successes to survive), then (when they do "
         "not kill it) the composite checks (every composite instance on the fixtures of "
         "`fuzz/composite_checks.hpp`, then random instances), and the in-process "
-        "campaign (`topofuzz fuzz`, seed 1, " << o.seconds << " s budget), each in a forked child.\n\n"
-     << fmt::format("**{} of {} killed**; median campaign time to kill {:.3f} s; longest shrunk reproducer "
-                    "{} statements.\n\n",
-                    killed, total, median, longest)
-     << table << "\nRegenerate: `cmake --preset mutants && cmake --build --preset mutants && "
-                 "build/mutants/cli/topofuzz mutants --out reports`.\n";
+        "campaign (`topofuzz fuzz`, seed 1, "
+     << o.seconds << " s budget), each in a forked child.\n\n"
+     << fmt::format(
+            "**{} of {} killed**; median campaign time to kill {:.3f} s; longest shrunk reproducer "
+            "{} statements.\n\n",
+            killed, total, median, longest)
+     << table;
+  md << "\n## Detection latency against K\n\n"
+        "The campaign runs the incremental oracles after every operator and the whole-mesh oracles "
+        "after every K-th operator and at the end of each sequence (`topofuzz fuzz --check-every "
+        "K`, "
+        "oracles/lockstep.hpp); its default is K = "
+     << gen::CampaignOptions{}.check_every
+     << ". Each cell: the statements the campaign (seed 1) ran up to and including the one that "
+        "failed, "
+        "and in brackets how many more than with K = 1 (the detection latency). The same seed "
+        "gives "
+        "the same sequences at every K, so the difference is the delay alone.\n\n";
+  for (unsigned k : kLatencyK)
+    if (k != 1)
+      md << fmt::format(
+          "- K = {}: {} mutants detected later than with K = 1, the latest {} statements "
+          "later.\n",
+          k, late_mutants[k], worst_latency[k]);
+  md << fmt::format(
+            "- Campaign runs (a mutant at one K) that did not kill within the budget: {} (a mutant "
+            "the composite checks kill and no campaign reaches, or a campaign at K = 1 too slow to "
+            "reach a deep finding in the budget).\n\n",
+            latency_survivors)
+     << latency_table
+     << "\nRegenerate: `cmake --preset mutants && cmake --build --preset mutants && "
+        "build/mutants/cli/topofuzz mutants --out reports`.\n";
   try {
     prepare_output_dir(o.out);
     write_file_atomically((std::filesystem::path(o.out) / "mutants.json").string(), all.dump(2) + "\n");

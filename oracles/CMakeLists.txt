@@ -2,11 +2,13 @@
 add_library(topofuzz_oracles STATIC
   src/adjacency_model.cpp
   src/canonical.cpp
+  src/check_shared.cpp
   src/composite_check.cpp
   src/euler.cpp
   src/exports.cpp
   src/facing.cpp
   src/known_meshes.cpp
+  src/lockstep.cpp
   src/map_counts.cpp
   src/postconditions.cpp
   src/snapshot.cpp

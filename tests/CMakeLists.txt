@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(topofuzz_tests
   test_campaign.cpp
+  test_lockstep.cpp
   test_campaign_isolation.cpp
   test_diff_report.cpp
   test_diff_compare.cpp

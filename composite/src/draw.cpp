@@ -170,18 +170,22 @@ std::optional<CompositeOp> draw_composite(Rng& rng, const RotationSystem& rs,
 
 std::optional<CompositeOp> draw_applicable(Rng& rng, const RotationSystem& rs,
                                            const HoleFlags& holes, CompositeKind kind,
-                                           Index max_vertices, Index max_edges) {
+                                           Index max_vertices, Index max_edges, Expansion* program,
+                                           CompositePrediction* prediction) {
   const std::optional<CompositeOp> op = draw_composite(rng, rs, LiveElements(rs, holes), kind);
   if (!op) return std::nullopt;
+  Expansion expanded;
   try {
-    (void)expand(rs, *op, holes);
+    expanded = expand(rs, *op, holes);
   } catch (const TopologyError&) {
     return std::nullopt;  // outside the catalog's preconditions
   }
-  const CompositePrediction p = predict(rs, *op, holes);
+  CompositePrediction p = predict(rs, *op, holes);
   if (static_cast<long>(rs.vertex_count()) + p.dv > static_cast<long>(max_vertices) ||
       static_cast<long>(rs.edge_count()) + p.de > static_cast<long>(max_edges))
     return std::nullopt;
+  if (program) *program = std::move(expanded);
+  if (prediction) *prediction = std::move(p);
   return op;
 }
 

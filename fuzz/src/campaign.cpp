@@ -29,13 +29,17 @@
 #include "topofuzz/fuzz/shares.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
+#include "topofuzz/oracles/lockstep.hpp"
 
 namespace topofuzz::gen {
 
 namespace {
 
-std::vector<Corner> corners_of(const RotationSystem& rs) {
-  std::vector<Corner> out;
+/// Every corner of `rs` in id order, into a buffer reused between calls (decode runs once per
+/// statement: no allocation once it is large enough).
+const std::vector<Corner>& corners_of(const RotationSystem& rs) {
+  static thread_local std::vector<Corner> out;
+  out.clear();
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
     if (rs.is_isolated(VertexId{v})) out.push_back(Corner::at_vertex(VertexId{v}));
   for (Index d = 0; d < rs.dart_id_bound(); ++d)
@@ -100,22 +104,24 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
   else
     what = remove_edge;
 
-  const std::vector<Corner> corners = corners_of(rs);
-  auto edges = [&] {
-    std::vector<EdgeId> es;
+  const std::vector<Corner>& corners = corners_of(rs);
+  auto edges = [&]() -> const std::vector<EdgeId>& {
+    static thread_local std::vector<EdgeId> es;
+    es.clear();
     for (Index e = 0; e < rs.edge_id_bound(); ++e)
       if (rs.has_edge(EdgeId{e})) es.push_back(EdgeId{e});
     return es;
   };
   if (what == create && rs.vertex_count() < o.max_vertices) return Op::create_vertex();
   if (what == remove_vertex) {
-    std::vector<VertexId> isolated;
+    static thread_local std::vector<VertexId> isolated;
+    isolated.clear();
     for (Index v = 0; v < rs.vertex_id_bound(); ++v)
       if (rs.is_isolated(VertexId{v})) isolated.push_back(VertexId{v});
     if (!isolated.empty()) return Op::delete_vertex(isolated[c.first % isolated.size()]);
   }
   if ((what == remove_edge || rs.edge_count() >= o.max_edges) && rs.edge_count() > 0) {
-    const auto es = edges();
+    const auto& es = edges();
     return Op::delete_edge(es[c.first % es.size()]);
   }
   if (corners.empty()) return Op::create_vertex();
@@ -141,25 +147,39 @@ namespace {
 /// The composite statement a choice asks for, when its draw meets the catalog's
 /// preconditions and keeps the mesh within the campaign's bounds.
 std::optional<CompositeOp> composite_of(const Choice& c, const RotationSystem& rs,
-                                        const HoleFlags& holes, const CampaignOptions& o) {
+                                        const HoleFlags& holes, const CampaignOptions& o,
+                                        Expansion* program, CompositePrediction* prediction) {
   std::mt19937_64 rng(splitmix((std::uint64_t{c.first} << 32) ^ (std::uint64_t{c.second} << 16) ^
                                (std::uint64_t{c.how} << 8) ^ c.steps));
   return draw_applicable(rng, rs, holes, composite_catalog()[c.second % kCompositeKinds].kind,
-                         o.max_vertices, o.max_edges);
+                         o.max_vertices, o.max_edges, program, prediction);
+}
+
+/// A composite statement's program and prediction, made while drawing it.
+struct Plan {
+  Expansion program;
+  CompositePrediction prediction;
+};
+
+/// decode_statement, keeping a composite's plan in `plan` (when given).
+Statement decode_planned(const Choice& c, const RotationSystem& rs, const HoleFlags& holes,
+                         const CampaignOptions& o, bool* must_reject, Plan* plan) {
+  const OperatorMix& w = o.mix;
+  const unsigned four = w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge;
+  if (w.composite > 0 && c.invalid % 16 != 15 && c.kind % (four + w.composite) >= four)
+    if (std::optional<CompositeOp> op = composite_of(
+            c, rs, holes, o, plan ? &plan->program : nullptr, plan ? &plan->prediction : nullptr)) {
+      if (must_reject) *must_reject = false;
+      return Statement{Op{}, *op};
+    }
+  return Statement{decode(c, rs, o, must_reject), std::nullopt};
 }
 
 }  // namespace
 
 Statement decode_statement(const Choice& c, const RotationSystem& rs, const HoleFlags& holes,
                            const CampaignOptions& o, bool* must_reject) {
-  const OperatorMix& w = o.mix;
-  const unsigned four = w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge;
-  if (w.composite > 0 && c.invalid % 16 != 15 && c.kind % (four + w.composite) >= four)
-    if (std::optional<CompositeOp> op = composite_of(c, rs, holes, o)) {
-      if (must_reject) *must_reject = false;
-      return Statement{Op{}, *op};
-    }
-  return Statement{decode(c, rs, o, must_reject), std::nullopt};
+  return decode_planned(c, rs, holes, o, must_reject, nullptr);
 }
 
 namespace {
@@ -220,10 +240,11 @@ bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
 
 namespace {
 
-/// run_choices, telling `running` (when given) which statement is about to run: a crashing or
-/// hanging worker leaves it there for the parent to read.
-std::optional<Failure> run_checked(const std::vector<Choice>& choices, const CampaignOptions& o,
-                                   std::atomic<std::uint64_t>* running) {
+/// The engine before the shared lockstep (CampaignOptions::per_policy_oracles): every policy
+/// its own CheckedMesh, with every whole-mesh oracle after every operator, and the policies
+/// compared after every statement. Kept as an independent harness and for comparisons.
+std::optional<Failure> run_per_policy(const std::vector<Choice>& choices, const CampaignOptions& o,
+                                      std::atomic<std::uint64_t>* running) {
   auto wants = [&](const char* p) {
     return std::find(o.policies.begin(), o.policies.end(), p) != o.policies.end();
   };
@@ -289,6 +310,91 @@ std::optional<Failure> run_checked(const std::vector<Choice>& choices, const Cam
         o.after_operator(i, op, now);
       } catch (const OracleFailure& f) {
         return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+namespace {
+
+/// Applies a statement to the lockstep: a composite runs its program (each operator checked
+/// by the lockstep) and then its postcondition; unchecked, only its program. `plan` is the
+/// composite's, made when it was drawn on this mesh.
+void apply_to(Lockstep& l, const Statement& s, HoleFlags& holes, Plan& plan) {
+  if (!s.composite) {
+    holes.apply(l, s.op);
+    return;
+  }
+  if (l.options().checked) {
+    (void)apply_planned_composite(l, *s.composite, holes, std::move(plan.program), plan.prediction,
+                                  [&](const Op& x) { holes.apply(l, x); });
+    return;
+  }
+  const Expansion& program = plan.program;
+  std::size_t mark = 0;
+  for (std::size_t i = 0; i <= program.ops.size(); ++i) {
+    for (; mark < program.marks.size() && program.marks[mark].at == i; ++mark)
+      holes.set_face(l.rotations(), program.marks[mark].dart, program.marks[mark].hole);
+    if (i < program.ops.size()) holes.apply(l, program.ops[i]);
+  }
+}
+
+/// run_choices, telling `running` (when given) which statement is about to run: a crashing or
+/// hanging worker leaves it there for the parent to read.
+std::optional<Failure> run_checked(const std::vector<Choice>& choices, const CampaignOptions& o,
+                                   std::atomic<std::uint64_t>* running) {
+  if (o.per_policy_oracles) return run_per_policy(choices, o, running);
+  LockstepOptions lo;
+  lo.check_every = o.check_every;
+  lo.checked = !o.unchecked;
+  Lockstep lockstep(o.policies, lo);
+  HoleFlags holes;  // the flag rule depends on the rotations only: one set for every policy
+  Plan plan;
+  const auto oracle_failure = [](std::size_t i, const OracleFailure& f) {
+    return Failure{i, f.violation().oracle + "/" + f.violation().rule, f.violation().message};
+  };
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (running) running->store(i, std::memory_order_relaxed);
+    bool must_reject = false;
+    const Statement op =
+        decode_planned(choices[i], lockstep.rotations(), holes, o, &must_reject, &plan);
+    // The lockstep checks that every policy and the model give the same verdict and that a
+    // rejection changes nothing; here the policies must reject exactly the operators meant to
+    // be rejected. A composite statement runs its program under the same oracles, then its
+    // postcondition.
+    try {
+      // a minimal operator the argument checks reject goes through the non-throwing path
+      const std::optional<ErrorCode> code = op.composite ? std::nullopt : lockstep.rejection(op.op);
+      if (code && !must_reject && !o.unchecked)
+        return Failure{i, "decoder/valid_operator",
+                       to_string(op) + " was rejected: " + std::string(error_code_name(*code))};
+      if (!code) {
+        apply_to(lockstep, op, holes, plan);
+        if (must_reject && !o.unchecked)
+          return Failure{i, "lockstep/rejects_invalid",
+                         to_string(op) + " was accepted but must be rejected"};
+      }
+    } catch (const TopologyError& e) {
+      if (!must_reject && !o.unchecked)
+        return Failure{i, "decoder/valid_operator", to_string(op) + " was rejected: " + e.what()};
+    } catch (const OracleFailure& f) {
+      return oracle_failure(i, f);
+    }
+    if (i + 1 == choices.size()) {
+      try {
+        lockstep.finish();
+      } catch (const OracleFailure& f) {
+        return oracle_failure(i, f);
+      }
+    }
+    if (o.after_operator) {
+      try {
+        o.after_operator(i, op, lockstep.rotations());
+      } catch (const OracleFailure& f) {
+        return oracle_failure(i, f);
       }
     }
   }

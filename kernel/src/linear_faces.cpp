@@ -151,6 +151,7 @@ void LinearFaces::after_create_vertex(const RotationSystem&, VertexId v) noexcep
 
 void LinearFaces::before_delete_vertex(const RotationSystem&, VertexId v) noexcept {
   if (!TOPOFUZZ_MUTANT(19)) free_face(FaceId{vertex_face_[v.value]});
+  if (TOPOFUZZ_MUTANT(72)) free_faces_.push_back(vertex_face_[v.value]);
   vertex_face_[v.value] = kNoIndex;
 }
 
@@ -191,7 +192,12 @@ InsertCase LinearFaces::after_insert(const RotationSystem& rs, EdgeId e,
   else
     relabel_run(rs, rs.phi(minus), plus, kept);  // face1's darts
   dart_face_[plus.value] = dart_face_[minus.value] = kept.value;
-  free_face(gone);
+  if (TOPOFUZZ_MUTANT(73) && has_face(gone)) {
+    faces_[gone.value] = FaceRecord{};
+    --live_faces_;
+  } else {
+    free_face(gone);
+  }
   make_polygon(kept, plus, d1 + d2 + (TOPOFUZZ_MUTANT(17) ? 1 : 2));
   if (had_point_sphere && TOPOFUZZ_MUTANT(24)) return InsertCase::add_handle;
   return had_point_sphere ? InsertCase::join_components : InsertCase::merge_faces;

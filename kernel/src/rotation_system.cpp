@@ -172,7 +172,7 @@ VertexId RotationSystem::add_vertex() noexcept {
 void RotationSystem::remove_vertex(VertexId v) noexcept {
   first_[v.value] = kDeadVertex;
   if (!TOPOFUZZ_MUTANT(11)) --live_vertices_;
-  --isolated_vertices_;
+  if (!TOPOFUZZ_MUTANT(74)) --isolated_vertices_;
 }
 
 bool RotationSystem::edge_ids_exhausted() const noexcept {
@@ -217,6 +217,7 @@ EdgeId RotationSystem::add_edge(Corner c1, Corner c2) noexcept {
   Dart after2 = (c1 == c2 && !TOPOFUZZ_MUTANT(1)) ? plus : c2.dart();
   if (TOPOFUZZ_MUTANT(8) && u == w && c1 != c2 && !c1.is_vertex()) after2 = c1.dart();
   link_after(minus, after2, w);
+  if (TOPOFUZZ_MUTANT(81) && c1 == c2 && c1.is_vertex()) --isolated_vertices_;
   ++live_edges_;
   return e;
 }
@@ -226,12 +227,12 @@ void RotationSystem::unlink(Dart d) noexcept {
   if (next_[d.value] == d.value) {
     if (!TOPOFUZZ_MUTANT(6)) {
       first_[v] = kNoDartAtVertex;
-      ++isolated_vertices_;
+      if (!TOPOFUZZ_MUTANT(75) || d.is_plus()) ++isolated_vertices_;
     }
   } else {
     if (first_[v] == d.value && !TOPOFUZZ_MUTANT(5)) first_[v] = next_[d.value];
     next_[prev_[d.value]] = next_[d.value];
-    prev_[next_[d.value]] = prev_[d.value];
+    if (!TOPOFUZZ_MUTANT(76)) prev_[next_[d.value]] = prev_[d.value];
   }
   if (!TOPOFUZZ_MUTANT(7)) --valence_[v];
   next_[d.value] = prev_[d.value] = origin_[d.value] = kNoIndex;

@@ -44,7 +44,7 @@ template <Index T>
 void TreeFaces<T>::free_face(FaceId f) noexcept {
   if (!has_face(f)) return;
   faces_[f.value] = FaceRecord{};
-  free_faces_.push_back(f.value);
+  if (!TOPOFUZZ_MUTANT(79)) free_faces_.push_back(f.value);
   --live_faces_;
 }
 
@@ -126,7 +126,7 @@ Index TreeFaces<T>::join(Index a, Index b) noexcept {
   if (a == kNil) return b;
   if (b == kNil) return a;
   ++counters_.tree_nodes_visited;
-  if (nodes_[a].prio > nodes_[b].prio) {
+  if (nodes_[a].prio > nodes_[b].prio || TOPOFUZZ_MUTANT(78)) {
     nodes_[a].right = join(nodes_[a].right, b);
     if (!TOPOFUZZ_MUTANT(33))
       pull(a);
@@ -446,7 +446,8 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
   const Index d1 = faces_[f1.value].degree, d2 = faces_[f2.value].degree;
   const bool keep1 = d1 >= d2;
   const FaceId kept = keep1 ? f1 : f2, gone = keep1 ? f2 : f1;
-  const bool tree = faces_[f1.value].tree || faces_[f2.value].tree || d1 + d2 + 2 > T;
+  const bool tree = faces_[f1.value].tree || faces_[f2.value].tree ||
+                    (d1 + d2 + 2 > T && !(TOPOFUZZ_MUTANT(77) && T > 0));
   if (!tree) {
     if (keep1)
       relabel_run(rs, rs.phi(plus), minus, kept);
@@ -583,7 +584,7 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     kind = point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
   }
   for (Dart d : {plus, minus}) {
-    make_node(d.value);
+    if (!TOPOFUZZ_MUTANT(80)) make_node(d.value);
     dart_face_[d.value] = kNoIndex;
   }
   return kind;

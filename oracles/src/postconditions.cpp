@@ -6,11 +6,6 @@ namespace topofuzz {
 
 namespace {
 
-/// The dart whose face a corner lies on; invalid for an isolated vertex's corner.
-Dart corner_seed(const RotationSystem& rs, Corner c) {
-  return c.is_vertex() ? Dart{} : rs.next(c.dart());
-}
-
 /// Faces through tracing: degree (0 for a point-sphere) and whether `other` is on it.
 std::size_t trace_degree(const RotationSystem& rs, Dart seed, Dart other, bool* contains) {
   if (contains) *contains = false;
@@ -25,7 +20,18 @@ std::size_t trace_degree(const RotationSystem& rs, Dart seed, Dart other, bool* 
   return n;
 }
 
-/// Whether `to` is reachable from `from` without using edge `skip`.
+Verdict fail(const char* rule, std::string msg) {
+  return violated("postcondition", rule, std::move(msg));
+}
+
+std::string n(std::size_t x) { return std::to_string(x); }
+
+}  // namespace
+
+Dart corner_seed(const RotationSystem& rs, Corner c) {
+  return c.is_vertex() ? Dart{} : rs.next(c.dart());
+}
+
 bool connected_without(const RotationSystem& rs, VertexId from, VertexId to, EdgeId skip) {
   std::vector<bool> seen(rs.vertex_id_bound(), false);
   std::vector<VertexId> stack{from};
@@ -45,14 +51,6 @@ bool connected_without(const RotationSystem& rs, VertexId from, VertexId to, Edg
   }
   return false;
 }
-
-Verdict fail(const char* rule, std::string msg) {
-  return violated("postcondition", rule, std::move(msg));
-}
-
-std::string n(std::size_t x) { return std::to_string(x); }
-
-}  // namespace
 
 Counts counts_of(const RotationSystem& rs) { return euler_summary(rs).totals; }
 

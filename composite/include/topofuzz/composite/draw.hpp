@@ -39,7 +39,9 @@ struct LiveElements {
 [[nodiscard]] std::optional<CompositeOp> draw_applicable(std::mt19937_64& rng,
                                                          const RotationSystem& rs,
                                                          const HoleFlags& holes, CompositeKind kind,
-                                                         Index max_vertices, Index max_edges);
+                                                         Index max_vertices, Index max_edges,
+                                                         Expansion* program = nullptr,
+                                                         CompositePrediction* prediction = nullptr);
 
 /// The 3-cycles d1 d2 d3 that start with `d1`: d2 leaves target(d1), d3 leaves target(d2)
 /// and ends at origin(d1) (split_loop's operands; the catalog then asks more of them).

@@ -72,6 +72,17 @@ struct CampaignOptions {
   Index max_edges = 32;
   unsigned sequence_length = 200;   ///< statements per sequence
   std::uint64_t max_operators = 0;  ///< stop after this many operators (0: no limit)
+  /// The whole-mesh oracles run after every K-th operator and at the end of each sequence;
+  /// the incremental ones after every operator (oracles/lockstep.hpp). 1: every oracle after
+  /// every operator.
+  unsigned check_every = 8;
+  /// No oracle and no model: only the decoding and the policies (the measure of what checking
+  /// costs; nothing can fail but a crash or a hang).
+  bool unchecked = false;
+  /// The engine before the shared lockstep: every policy its own CheckedMesh with every
+  /// whole-mesh oracle after every operator (check_every and unchecked ignored). An
+  /// independent harness, and the baseline of the throughput report.
+  bool per_policy_oracles = false;
   /// The campaign's time budget (0: none): nothing runs past it, shrinking included; a
   /// finding whose shrinking it cuts short keeps the smallest failing list found so far.
   double max_seconds = 0;

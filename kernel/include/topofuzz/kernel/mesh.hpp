@@ -42,6 +42,14 @@ class Mesh {
   /// policy's records for it.
   explicit Mesh(RotationSystem rs) : rot_(std::move(rs)) { faces_.rebuild(rot_); }
 
+  /// Replaces the surface by a copy of `rs` and rebuilds the policy's records, as the
+  /// constructor does, reusing this mesh's storage (no allocation once it is large enough:
+  /// oracles keep a scratch mesh this way).
+  void assign(const RotationSystem& rs) {
+    rot_ = rs;
+    faces_.rebuild(rot_);
+  }
+
   /// CREATEVERTEX: a new point-sphere. Ids are 0, 1, 2, … in creation order.
   VertexId create_vertex() {
     rot_.reserve_vertex();

@@ -134,6 +134,33 @@ inline constexpr Mutant kMutants[] = {
      "split_edge_and_faces prediction: the faces beside the edge are predicted uncut"},
     {71, "vertex_split_predicts_the_wrong_cut",
      "vertex_split prediction: the face of d2 is cut at its first corner after vr"},
+    // corruption away from what an operator touches, or that a later operator heals: what the
+    // incremental checks cannot see and the whole-mesh checks every K operators must
+    // (oracles/lockstep.hpp; their latency in reports/mutants.md)
+    {72, "free_face_twice",
+     "linear DELETEVERTEX: the point-sphere's face id goes on the free list twice (two later "
+     "faces share it)"},
+    {73, "merge_id_leaked",
+     "linear merge by INSERTEDGE: the merged-away face id is never put on the free list"},
+    {74, "isolated_count_on_delete_vertex",
+     "DELETEVERTEX does not lower the isolated-vertex count"},
+    {75, "isolated_count_minus_end",
+     "unlink: a vertex isolated by losing a k- dart is not counted as isolated"},
+    {76, "unlink_stale_prev",
+     "unlink: the successor's prev keeps pointing at the removed dart (next is right)"},
+    {77, "hybrid_grows_as_cycle",
+     "tree merge by INSERTEDGE: a merged face past the threshold stays a plain cycle (healed when "
+     "it is split small again)"},
+    {78, "tree_join_ignores_priority",
+     "treap join: the left tree's root always stays the root (boundary order right, heap order "
+     "broken)"},
+    {79, "tree_free_face_not_listed",
+     "tree policies: a freed face id is not put on the free list (ids drift from the linear "
+     "policy's)"},
+    {80, "tree_dead_dart_links_kept",
+     "tree DELETEEDGE: the deleted darts keep their tree links (a dead slot not cleared)"},
+    {81, "isolated_count_on_link_loop",
+     "a self-loop on an isolated vertex lowers the isolated-vertex count twice"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.

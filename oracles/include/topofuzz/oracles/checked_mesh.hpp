@@ -30,7 +30,41 @@ struct CheckOptions {
   bool verify_inverse = true;
 };
 
-/// Runs every whole-mesh oracle on a kernel mesh and its model.
+/// What the shared whole-mesh oracles computed: Facing's faces and the Euler counts.
+struct SharedTruth {
+  FaceSet traced;  ///< Facing's faces (when `with_facing`)
+  bool with_facing = false;
+  Counts totals;
+};
+
+/// What check_shared runs beyond its core (the kernel's arrays, §4.2.1 on the model, the
+/// rotations of kernel and model, Euler per component, the counts).
+struct SharedLevel {
+  /// Facing on the kernel against the model's own faces, and (in check_policy) each policy's
+  /// stored faces against Facing as sets. With the rotations equal these check the oracles'
+  /// two tracings against each other more than the kernel.
+  bool facing = true;
+  /// E-Validity, F-Validity and the half-edge validator on the winged-edge, DLFL and
+  /// half-edge exports.
+  bool exports = true;
+};
+
+/// The whole-mesh oracles that depend only on the rotation system and the model (they run
+/// once per state, whatever the number of policies): the kernel's arrays, §4.2.1 on the
+/// model, the rotations of kernel and model, Facing against the model's faces, E-Validity,
+/// F-Validity and the half-edge validator on exports, Euler per component, and the model's
+/// counts. Fills `truth` for check_policy.
+Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& model,
+                     SharedTruth& truth, SharedLevel level = {});
+
+/// The whole-mesh oracles of one policy: its stored faces against Facing, and its count
+/// queries against the Euler counts (without `component_query`, not component_count(), which
+/// reads the rotations only: a caller with several policies on equal arrays asks it once).
+template <class P>
+Verdict check_policy(const Mesh<P>& mesh, const SharedTruth& truth, bool component_query = true);
+
+/// Runs every whole-mesh oracle on a kernel mesh and its model: check_shared, then
+/// check_policy.
 template <class P>
 Verdict check_everything(const Mesh<P>& mesh, const model::AdjacencyModel& model);
 

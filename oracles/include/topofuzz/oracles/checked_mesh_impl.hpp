@@ -6,42 +6,40 @@
 
 namespace topofuzz {
 
+/// The policy's name for messages ("policy" for one without a name).
+template <class P>
+std::string policy_label() {
+  if constexpr (requires { P::name; })
+    return std::string(P::name) + " policy";
+  else
+    return "policy";
+}
+
+template <class P>
+Verdict check_policy(const Mesh<P>& mesh, const SharedTruth& truth, bool component_query) {
+  if constexpr (P::stores_faces) {
+    if (auto v = check_stored_faces(mesh.rotations(), mesh.faces(),
+                                    truth.with_facing ? &truth.traced : nullptr, truth.with_facing))
+      return v;
+  }
+  const Counts& t = truth.totals;
+  const auto sz = [](auto x) { return static_cast<long long>(x); };
+  if (sz(mesh.face_count()) != t.F || (component_query && sz(mesh.component_count()) != t.C) ||
+      sz(mesh.vertex_count()) != t.V || sz(mesh.edge_count()) != t.E)
+    return violated("counts", "queries_agree",
+                    "Euler counts " + to_string(t) + " but the kernel with the " +
+                        policy_label<P>() + " reports V=" + std::to_string(mesh.vertex_count()) +
+                        " E=" + std::to_string(mesh.edge_count()) +
+                        " F=" + std::to_string(mesh.face_count()) +
+                        " C=" + std::to_string(mesh.component_count()));
+  return std::nullopt;
+}
+
 template <class P>
 Verdict check_everything(const Mesh<P>& mesh, const model::AdjacencyModel& model) {
-  const RotationSystem& rs = mesh.rotations();
-  if (auto v = check_rotation_system(rs)) return v;
-  if (auto v = validate_adjacency(model.lists())) return v;
-  if (auto v = compare_rotations(snapshot(model), snapshot(rs), "model", "the adjacency model",
-                                 "the kernel"))
-    return v;
-  const FaceSet traced = facing(rs);
-  if (auto v = compare_faces(model_faces(model), traced, "facing", "the adjacency model",
-                             "Facing on the kernel"))
-    return v;
-  if constexpr (P::stores_faces) {
-    if (auto v = check_stored_faces(rs, mesh.faces())) return v;
-  }
-  if (auto v = e_validity(to_winged_edge(rs))) return v;
-  if (auto v = f_validity(to_dlfl(rs))) return v;
-  if (auto v = validate_half_edge(to_half_edge(rs))) return v;
-  const EulerSummary euler = euler_summary(rs);
-  if (auto v = check_euler(euler)) return v;
-  const Counts& t = euler.totals;
-  const auto sz = [](auto x) { return static_cast<long long>(x); };
-  if (t.F != sz(traced.size()) || sz(mesh.face_count()) != t.F ||
-      sz(model.face_count()) != t.F || sz(mesh.component_count()) != t.C ||
-      sz(model.component_count()) != t.C || sz(mesh.vertex_count()) != t.V ||
-      sz(model.vertex_count()) != t.V || sz(mesh.edge_count()) != t.E ||
-      sz(model.edge_count()) != t.E)
-    return violated("counts", "queries_agree",
-                     "Euler counts " + to_string(t) + " but the kernel reports V=" +
-                         std::to_string(mesh.vertex_count()) + " E=" +
-                         std::to_string(mesh.edge_count()) + " F=" +
-                         std::to_string(mesh.face_count()) + " C=" +
-                         std::to_string(mesh.component_count()) + " and the model F=" +
-                         std::to_string(model.face_count()) + " C=" +
-                         std::to_string(model.component_count()));
-  return std::nullopt;
+  SharedTruth truth;
+  if (auto v = check_shared(mesh.rotations(), model, truth)) return v;
+  return check_policy(mesh, truth);
 }
 
 inline model::Gap to_gap(Corner c) {

@@ -5,6 +5,8 @@
 // predicted ones, as cyclic vertex sequences. Rules are listed in docs/oracle-rules.md.
 #pragma once
 
+#include <utility>
+
 #include "topofuzz/composite/composite.hpp"
 #include "topofuzz/kernel/holes.hpp"
 #include "topofuzz/kernel/kernel.hpp"
@@ -33,12 +35,13 @@ const RotationSystem& rotations_of_mesh(const M& mesh) {
 /// postcondition, throwing OracleFailure when it does not hold. A failed precondition throws
 /// TopologyError before anything is applied. `apply_one(op)` applies one minimal operator and
 /// carries the flags (fault injection replaces it). Returns the program that was applied.
+/// apply_planned_composite takes the program and the prediction already made on the mesh as
+/// it is (by draw_applicable, say), so that expand() and predict() do not run again.
 template <class M, class ApplyOne>
-Expansion apply_composite(M& mesh, const CompositeOp& op, HoleFlags& holes, ApplyOne&& apply_one) {
-  const RotationSystem& rs = rotations_of_mesh(mesh);
-  Expansion program = expand(rs, op, holes);
-  const CompositePrediction p = predict(rs, op, holes);
-  const RotationSystem before = rs;
+Expansion apply_planned_composite(M& mesh, const CompositeOp& op, HoleFlags& holes,
+                                  Expansion program, const CompositePrediction& p,
+                                  ApplyOne&& apply_one) {
+  const RotationSystem before = rotations_of_mesh(mesh);
   const HoleFlags holes_before = holes;
   std::size_t mark = 0;
   const auto marks_before = [&](std::size_t i) {
@@ -61,6 +64,16 @@ Expansion apply_composite(M& mesh, const CompositeOp& op, HoleFlags& holes, Appl
   if (Verdict v = check_composite(before, rotations_of_mesh(mesh), op, p, holes_before, holes))
     throw OracleFailure(*v);
   return program;
+}
+
+/// Applies `op` (see apply_planned_composite) after expanding and predicting it.
+template <class M, class ApplyOne>
+Expansion apply_composite(M& mesh, const CompositeOp& op, HoleFlags& holes, ApplyOne&& apply_one) {
+  const RotationSystem& rs = rotations_of_mesh(mesh);
+  Expansion program = expand(rs, op, holes);
+  const CompositePrediction p = predict(rs, op, holes);
+  return apply_planned_composite(mesh, op, holes, std::move(program), p,
+                                 std::forward<ApplyOne>(apply_one));
 }
 
 /// The same, each operator applied by holes.apply (which carries the flags).

@@ -56,9 +56,12 @@ concept StoredFaces = requires(const P p, FaceId f, Dart d, VertexId v) {
 
 /// Checks a stored-face policy against Facing: every live dart carries a live face id, each
 /// face id is exactly one phi-orbit of the recorded degree, each isolated vertex owns one
-/// point-sphere face, and the face sets are equal.
+/// point-sphere face, and the face sets are equal. `traced` (when given) is facing(rs),
+/// already computed by the caller; without `against_facing` the sets are not compared (the
+/// other rules imply that they are equal).
 template <StoredFaces P>
-Verdict check_stored_faces(const RotationSystem& rs, const P& faces);
+Verdict check_stored_faces(const RotationSystem& rs, const P& faces,
+                           const FaceSet* traced = nullptr, bool against_facing = true);
 
 }  // namespace topofuzz
 

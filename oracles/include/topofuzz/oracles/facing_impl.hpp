@@ -7,7 +7,8 @@
 namespace topofuzz {
 
 template <StoredFaces P>
-Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
+Verdict check_stored_faces(const RotationSystem& rs, const P& faces, const FaceSet* traced,
+                           bool against_facing) {
   const std::string oracle = "stored_faces";
   auto fail = [&](const char* rule, std::string msg) {
     return violated(oracle, rule, std::move(msg));
@@ -19,7 +20,8 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
       return fail("policy_internals", std::move(problem));
   }
   // Each live dart is labelled with a live face; count labels per face.
-  std::vector<std::size_t> labelled(faces.face_id_bound(), 0);
+  static thread_local std::vector<std::size_t> labelled;  // reused: no allocation per check
+  labelled.assign(faces.face_id_bound(), 0);
   for (Index i = 0; i < rs.dart_id_bound(); ++i) {
     const Dart d{i};
     if (!rs.has_dart(d)) continue;
@@ -52,7 +54,7 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
       if (faces.degree(f) != 0)
         return fail("degree", "point-sphere face " + to_string(f) + " has degree " +
                                   std::to_string(faces.degree(f)));
-      stored.push_back(CanonicalFace{{}, v.value});
+      if (against_facing) stored.push_back(CanonicalFace{{}, v.value});
       continue;
     }
     const Dart start = faces.some_dart(f);
@@ -60,7 +62,8 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
       return fail("representative_on_face",
                   "face " + to_string(f) + " names dart " + to_string(start) +
                       ", which is not on it");
-    std::vector<Index> walk;
+    static thread_local std::vector<Index> walk;  // reused
+    walk.clear();
     Dart d = start;
     do {
       if (faces.face_of(d) != f)
@@ -90,7 +93,7 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
         return fail("boundary_order", "face " + to_string(f) + " keeps its " + std::to_string(seq.size()) +
                                           " darts out of boundary order (or not all of them)");
     }
-    stored.push_back(canonical(std::move(walk)));
+    if (against_facing) stored.push_back(canonical(walk));
   }
   for (Index i = 0; i < rs.vertex_id_bound(); ++i) {
     const VertexId v{i};
@@ -105,7 +108,13 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces) {
   if (live != faces.face_count())
     return fail("face_count", "policy counts " + std::to_string(faces.face_count()) +
                                   " faces but holds " + std::to_string(live) + " live ids");
+  // Every live dart carries a live face whose walk from its representative is exactly the
+  // darts labelled with it, and every isolated vertex owns a point-sphere: the stored faces
+  // are then Facing's. Comparing the sets as well checks that argument (at the end of each
+  // sequence).
+  if (!against_facing) return std::nullopt;
   std::sort(stored.begin(), stored.end());
+  if (traced) return compare_faces(*traced, stored, oracle, "Facing", "the policy");
   return compare_faces(facing(rs), stored, oracle, "Facing", "the policy");
 }
 

@@ -23,6 +23,12 @@ struct DeletePrediction {
   std::size_t degree_plus = 0, degree_minus = 0;  ///< the faces of k+ and k-
 };
 
+/// The dart whose face a corner lies on; a null dart for an isolated vertex's corner.
+Dart corner_seed(const RotationSystem& rs, Corner c);
+
+/// Whether `to` is reachable from `from` without edge `skip` (a search: O(component)).
+bool connected_without(const RotationSystem& rs, VertexId from, VertexId to, EdgeId skip);
+
 /// Counts of a mesh (faces by tracing, components by union-find).
 Counts counts_of(const RotationSystem& rs);
 

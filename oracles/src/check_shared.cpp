@@ -1,0 +1,93 @@
+#include "topofuzz/oracles/checked_mesh.hpp"
+
+namespace topofuzz {
+
+namespace {
+
+/// The rotations of kernel and model compared vertex by vertex without building snapshots;
+/// on a difference, compare_rotations names it (and builds the message).
+Verdict compare_model_rotations(const RotationSystem& rs, const model::AdjacencyModel& model) {
+  bool same = rs.vertex_id_bound() == static_cast<Index>(model.vertex_bound());
+  for (Index i = 0; same && i < rs.vertex_id_bound(); ++i) {
+    const VertexId v{i};
+    const int mv = static_cast<int>(i);
+    if (rs.has_vertex(v) != model.has_vertex(mv)) {
+      same = false;
+      break;
+    }
+    if (!rs.has_vertex(v)) continue;
+    const std::vector<model::End>& list = model.rotation(mv);
+    if (list.size() != rs.valence(v)) {
+      same = false;
+      break;
+    }
+    if (list.empty()) {
+      same = !rs.first_dart(v).valid();
+      continue;
+    }
+    const auto dart_of = [](model::End e) {
+      return static_cast<Index>(2 * e.edge + (e.plus ? 0 : 1));
+    };
+    const Dart start = rs.first_dart(v);
+    std::size_t at = 0;
+    while (at < list.size() && dart_of(list[at]) != start.value) ++at;
+    if (at == list.size()) {
+      same = false;
+      break;
+    }
+    Dart d = start;
+    for (std::size_t k = 0; same && k < list.size(); ++k) {
+      same = dart_of(list[(at + k) % list.size()]) == d.value;
+      d = rs.next(d);
+    }
+    same = same && d == start;
+  }
+  if (same) return std::nullopt;
+  if (auto v = compare_rotations(snapshot(model), snapshot(rs), "model", "the adjacency model",
+                                 "the kernel"))
+    return v;
+  return std::nullopt;  // the snapshots agree after all (a rule mutant, or a valence mismatch
+                        // check_rotation_system reports)
+}
+
+}  // namespace
+
+Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& model,
+                     SharedTruth& truth, SharedLevel level) {
+  if (auto v = check_rotation_system(rs)) return v;
+  if (auto v = validate_adjacency(model.lists())) return v;
+  if (auto v = compare_model_rotations(rs, model)) return v;
+  truth.with_facing = level.facing;
+  long long model_faces_count = 0;
+  if (level.facing) {
+    truth.traced = facing(rs);
+    const FaceSet of_model = model_faces(model);  // the model's own tracing, once
+    model_faces_count = static_cast<long long>(of_model.size());
+    if (auto v = compare_faces(of_model, truth.traced, "facing", "the adjacency model",
+                               "Facing on the kernel"))
+      return v;
+  }
+  if (level.exports) {
+    if (auto v = e_validity(to_winged_edge(rs))) return v;
+    if (auto v = f_validity(to_dlfl(rs))) return v;
+    if (auto v = validate_half_edge(to_half_edge(rs))) return v;
+  }
+  const EulerSummary euler = euler_summary(rs);
+  if (auto v = check_euler(euler)) return v;
+  truth.totals = euler.totals;
+  const Counts& t = truth.totals;
+  const auto sz = [](auto x) { return static_cast<long long>(x); };
+  if ((level.facing && t.F != sz(truth.traced.size())) || sz(model.vertex_count()) != t.V ||
+      sz(model.edge_count()) != t.E ||
+      (level.facing && (model_faces_count != t.F || sz(model.component_count()) != t.C)))
+    return violated("counts", "queries_agree",
+                    "Euler counts " + to_string(t) + " but Facing traced " +
+                        std::to_string(truth.traced.size()) +
+                        " faces and the model reports V=" + std::to_string(model.vertex_count()) +
+                        " E=" + std::to_string(model.edge_count()) +
+                        " F=" + std::to_string(model_faces_count) +
+                        " C=" + std::to_string(model.component_count()));
+  return std::nullopt;
+}
+
+}  // namespace topofuzz
