@@ -34,11 +34,18 @@ if(TOPOFUZZ_MUTATION)
   add_compile_definitions(TOPOFUZZ_MUTATION=1)
 endif()
 # Instrumentation of the fuzz build; OSS-Fuzz passes its own in CXXFLAGS and sets this empty.
-set(TOPOFUZZ_FUZZ_INSTRUMENT "-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined"
+# The oracles are left out of the coverage instrumentation (fuzz/coverage-ignorelist.txt: their
+# checks run, their branches do not guide the engine; measured in fuzz/README.md).
+set(TOPOFUZZ_FUZZ_INSTRUMENT
+    "-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined;-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/coverage-ignorelist.txt"
     CACHE STRING "compile flags of the fuzz build")
+set(TOPOFUZZ_FUZZ_SANITIZERS "-fsanitize=address,undefined"
+    CACHE STRING "link flags of the fuzz build's sanitizers (empty for a build without them)")
 if(TOPOFUZZ_FUZZ AND TOPOFUZZ_FUZZ_INSTRUMENT)
   add_compile_options(${TOPOFUZZ_FUZZ_INSTRUMENT} -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(TOPOFUZZ_FUZZ_SANITIZERS)
+    add_link_options(${TOPOFUZZ_FUZZ_SANITIZERS})
+  endif()
 endif()
 
 if(TOPOFUZZ_SANITIZE)
