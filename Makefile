@@ -83,7 +83,7 @@ coverage: deps build/coverage/build.ninja
 # The campaign's throughput, before and after the shared lockstep, at K = 1, 8, 32 and
 # unchecked, in one run (reports/throughput/).
 throughput: build-release
-	python3 reports/tools/throughput.py ./build/release/cli/topofuzz reports/throughput --seconds 20
+	python3 reports/tools/throughput.py ./build/release/cli/topofuzz reports/throughput --seconds 10 --repeat 3
 
 builders: build-release
 	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails

@@ -200,13 +200,21 @@ FaceId TreeFaces<T>::face_of(Dart d) const {
 template <Index T>
 std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) const {
   std::vector<Dart> out;
-  if (!has_face(f) || faces_[f.value].point_sphere) return out;
+  boundary(rs, f, out);
+  return out;
+}
+
+template <Index T>
+void TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f, std::vector<Dart>& out) const {
+  out.clear();
+  if (!has_face(f) || faces_[f.value].point_sphere) return;
   if (!faces_[f.value].tree) {
     rs.for_each_dart_of_face(Dart{faces_[f.value].rep}, [&](Dart d) { out.push_back(d); });
-    return out;
+    return;
   }
   // in-order walk with an explicit stack: one step per push and per pop
-  std::vector<Index> stack;
+  static thread_local std::vector<Index> stack;  // reused between calls
+  stack.clear();
   Index x = faces_[f.value].rep;
   detail::WalkGuard guard("TreeFaces::boundary (in-order)", 2 * nodes_.size());
   while ((x != kNil || !stack.empty()) && guard.step()) {
@@ -220,7 +228,6 @@ std::vector<Dart> TreeFaces<T>::boundary(const RotationSystem& rs, FaceId f) con
       x = nodes_[x].right;
     }
   }
-  return out;
 }
 
 // ---- plain cycles (as LinearFaces) ----------------------------------------------------

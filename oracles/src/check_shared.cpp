@@ -58,6 +58,7 @@ Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& mode
   if (auto v = validate_adjacency(model.lists())) return v;
   if (auto v = compare_model_rotations(rs, model)) return v;
   truth.with_facing = level.facing;
+  truth.stored_sets = level.stored_sets;
   long long model_faces_count = 0;
   if (level.facing) {
     truth.traced = facing(rs);

@@ -350,7 +350,8 @@ void Lockstep::after_operator() {
   ++operators_;
   ++since_full_;
   if (options_.check_every != 0 && since_full_ >= options_.check_every)
-    check_whole(options_.check_every == 1 ? SharedLevel{} : SharedLevel{false, false});
+    check_whole(options_.check_every == 1 ? SharedLevel{true, true, false}
+                                          : SharedLevel{false, false, false});
 }
 
 // ---- the operators --------------------------------------------------------------------------
@@ -734,7 +735,7 @@ void Lockstep::check_whole(SharedLevel level) {
              " E=" + std::to_string(running_.E) + " F=" + std::to_string(running_.F) +
              " C-G=" + std::to_string(running_.X) + ", the mesh has " + to_string(t));
   running_ = Running{t.V, t.E, t.F, t.C - t.G};
-  last_was_complete_ = level.facing && level.exports;
+  last_was_complete_ = level.facing && level.exports && level.stored_sets;
 }
 
 void Lockstep::finish() {

@@ -75,6 +75,8 @@ class TreeFaces {
   [[nodiscard]] bool is_tree(FaceId f) const { return has_face(f) && faces_[f.value].tree; }
   /// The darts of `f` in boundary order, read from its tree or its cycle (for oracles).
   [[nodiscard]] std::vector<Dart> boundary(const RotationSystem& rs, FaceId f) const;
+  /// The same into `out` (its storage reused: the oracles call it once per face and state).
+  void boundary(const RotationSystem& rs, FaceId f, std::vector<Dart>& out) const;
   /// The policy's own bookkeeping, checked in O(darts) for the oracles: every treap is
   /// well formed (sizes, parent links, heap order of the fixed priorities), only a tree root
   /// names a face and that face names it back, every live dart is labelled as its face is held

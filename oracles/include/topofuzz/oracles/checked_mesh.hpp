@@ -34,6 +34,9 @@ struct CheckOptions {
 struct SharedTruth {
   FaceSet traced;  ///< Facing's faces (when `with_facing`)
   bool with_facing = false;
+  /// check_policy compares each policy's stored faces with `traced` as sets (when
+  /// `with_facing`); the other stored-faces rules imply that they are equal.
+  bool stored_sets = true;
   Counts totals;
 };
 
@@ -47,6 +50,10 @@ struct SharedLevel {
   /// E-Validity, F-Validity and the half-edge validator on the winged-edge, DLFL and
   /// half-edge exports.
   bool exports = true;
+  /// With `facing`: each policy's stored faces against Facing as sets as well (implied by the
+  /// other stored-faces rules: every live dart on one live face whose walk is exactly its
+  /// labelled darts, every isolated vertex with its own point-sphere).
+  bool stored_sets = true;
 };
 
 /// The whole-mesh oracles that depend only on the rotation system and the model (they run

@@ -19,7 +19,8 @@ template <class P>
 Verdict check_policy(const Mesh<P>& mesh, const SharedTruth& truth, bool component_query) {
   if constexpr (P::stores_faces) {
     if (auto v = check_stored_faces(mesh.rotations(), mesh.faces(),
-                                    truth.with_facing ? &truth.traced : nullptr, truth.with_facing))
+                                    truth.with_facing ? &truth.traced : nullptr,
+                                    truth.with_facing && truth.stored_sets))
       return v;
   }
   const Counts& t = truth.totals;

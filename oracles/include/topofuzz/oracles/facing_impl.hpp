@@ -85,7 +85,8 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces, const FaceS
     // A policy that keeps each boundary as a sequence (the DLFL trees) must keep it in
     // boundary order: a rotation of the phi-orbit.
     if constexpr (requires { faces.boundary(rs, f); }) {
-      const std::vector<Dart> seq = faces.boundary(rs, f);
+      static thread_local std::vector<Dart> seq;  // reused
+      faces.boundary(rs, f, seq);
       bool in_order = seq.size() == walk.size();
       for (std::size_t k = 0; in_order && k < seq.size(); ++k)
         in_order = rs.phi(seq[k]) == seq[(k + 1) % seq.size()];

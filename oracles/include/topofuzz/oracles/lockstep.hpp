@@ -21,11 +21,15 @@
 //   the policies' rotation arrays compared bit for bit, every stored policy's face ids
 //   compared with the linear policy's, and the running counts against Euler's (then
 //   re-synchronised).
-// - At finish() (the end of a sequence), and after every operator when K = 1: all of the
-//   above and also Facing against the model's own faces, each policy's stored faces against
-//   Facing as sets, and E-Validity, F-Validity and the half-edge validator on the exports.
+// - After every operator when K = 1: all of the above and also Facing against the model's own
+//   faces and E-Validity, F-Validity and the half-edge validator on the exports.
+// - At finish() (the end of a sequence): all of that and each policy's stored faces against
+//   Facing as sets (which the other stored-faces rules imply: every live dart on one live
+//   face whose walk is exactly the darts labelled with it, every isolated vertex with its own
+//   point-sphere).
 //
-// With K = 1 this checks at least what CheckedMesh checks for each policy. Larger K trades
+// With K = 1 this checks what CheckedMesh checks for each policy, the implied set comparison
+// aside (it runs once per sequence). Larger K trades
 // detection latency (a corruption away from the touched elements is found at the next whole
 // check) for speed; reports/mutants.md measures the latency per mutant.
 #pragma once
