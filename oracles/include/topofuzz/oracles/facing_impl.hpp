@@ -86,7 +86,10 @@ Verdict check_stored_faces(const RotationSystem& rs, const P& faces, const FaceS
     // boundary order: a rotation of the phi-orbit.
     if constexpr (requires { faces.boundary(rs, f); }) {
       static thread_local std::vector<Dart> seq;  // reused
-      faces.boundary(rs, f, seq);
+      if constexpr (requires { faces.boundary(rs, f, seq); })
+        faces.boundary(rs, f, seq);
+      else
+        seq = faces.boundary(rs, f);
       bool in_order = seq.size() == walk.size();
       for (std::size_t k = 0; in_order && k < seq.size(); ++k)
         in_order = rs.phi(seq[k]) == seq[(k + 1) % seq.size()];
