@@ -60,8 +60,10 @@ TEST(Lockstep, WholeMeshChecksRunEveryKOperatorsAndAtTheEnd) {
     for (int i = 0; i < 4; ++i) add_triangle(l);  // 24 operators
     EXPECT_EQ(l.operators(), 24u);
     EXPECT_EQ(l.full_checks(), 24u / k) << "K = " << k;
-    l.finish();
-    EXPECT_EQ(l.full_checks(), 24u / k + (k == 1 ? 0u : 1u)) << "K = " << k;
+    l.finish();  // one more: every oracle (at K = 1 the implied set comparison waits for it)
+    EXPECT_EQ(l.full_checks(), 24u / k + 1u) << "K = " << k;
+    l.finish();  // nothing changed since: no other check
+    EXPECT_EQ(l.full_checks(), 24u / k + 1u) << "K = " << k;
   }
   LockstepOptions never;
   never.check_every = 0;
