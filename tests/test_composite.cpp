@@ -15,6 +15,7 @@
 
 #include "test_helpers.hpp"
 #include "topofuzz/composite/composite.hpp"
+#include "topofuzz/composite/draw.hpp"
 #include "topofuzz/formats/ops.hpp"
 #include "topofuzz/fuzz/composite_checks.hpp"
 #include "topofuzz/fuzz/composite_properties.hpp"
@@ -46,6 +47,45 @@ TEST(Composites, EveryInstanceOnEveryFixtureUnderEveryOracle) {
     else
       EXPECT_GT(tally[s.kind].second, 0) << s.name << "'s preconditions never rejected anything";
   }
+}
+
+// The draws drop an instance on fails_cheap_precondition() without expanding it: every instance
+// it drops must be one that expand() rejects, on every fixture (holes included), and each of
+// its tests must drop something somewhere (or it tests nothing).
+TEST(Composites, TheDrawsCheapPreconditionTestDropsOnlyWhatExpandRejects) {
+  std::map<CompositeKind, int> dropped, rejected;
+  for (const Fixture& f : fixtures()) {
+    ImplicitMesh m;
+    apply_script(m, f.script);
+    const RotationSystem& rs = m.rotations();
+    HoleFlags holes;
+    for (Dart d : f.holes) holes.set_face(rs, d, true);
+    for (const CompositeSpec& s : composite_catalog())
+      for (const CompositeOp& op : instances(rs, s.kind, 400)) {
+        bool expand_rejects = false;
+        try {
+          (void)expand(rs, op, holes);
+        } catch (const TopologyError&) {
+          expand_rejects = true;
+        }
+        rejected[s.kind] += expand_rejects ? 1 : 0;
+        if (!fails_cheap_precondition(rs, holes, op)) continue;
+        ++dropped[s.kind];
+        EXPECT_TRUE(expand_rejects) << f.name << ": " << to_string(op)
+                                    << " is dropped by the cheap test but expand() accepts it";
+      }
+  }
+  for (CompositeKind k :
+       {CompositeKind::collapse_edge, CompositeKind::contract_edge, CompositeKind::join_face,
+        CompositeKind::split_edge_and_faces, CompositeKind::flip_edge, CompositeKind::contract_face,
+        CompositeKind::remove_center_vertex, CompositeKind::create_pipe,
+        CompositeKind::vertex_split, CompositeKind::split_loop, CompositeKind::make_hole,
+        CompositeKind::remove_face, CompositeKind::fill_hole, CompositeKind::remove_edge_and_faces,
+        CompositeKind::remove_vertex_and_faces})
+    EXPECT_GT(dropped[k], 0) << spec_of(k).name << ": the cheap test never dropped an instance";
+  // split_face (corners) and the kinds without a cheap test are left to expand()
+  EXPECT_EQ(dropped[CompositeKind::split_face], 0);
+  EXPECT_GT(rejected[CompositeKind::split_face], 0);
 }
 
 TEST(Composites, EveryInstanceUnderTheOtherPolicies) {

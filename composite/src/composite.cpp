@@ -912,7 +912,8 @@ Expansion expand(const RotationSystem& rs, const CompositeOp& op, const HoleFlag
   std::vector<VertexCycle> expected = predicted_faces(rs, holes, predict(rs, op, holes));
   // The program on a scratch copy, the flags carried by the kernel's rules (remove_face marks
   // its face first, so that its deletions merge holes).
-  Mesh<ImplicitFaces> m(rs);
+  static thread_local Mesh<ImplicitFaces> m;  // scratch, its storage reused between calls
+  m.assign(rs);
   HoleFlags carried = holes;
   // make_hole and fill_hole flag their face, by its dart: the matching by vertex cycle below
   // cannot tell the face from another with the same corners (a 2-gon beside a 2-gon hole).
@@ -1006,17 +1007,29 @@ Script expand(const RotationSystem& rs, const CompositeOp& op) {
 }
 
 VertexCycle vertex_cycle(std::vector<Index> vertices, bool point_sphere) {
-  VertexCycle best{vertices, point_sphere};
-  for (std::size_t k = 1; k < vertices.size(); ++k) {
-    std::rotate(vertices.begin(), vertices.begin() + 1, vertices.end());
-    if (vertices < best.vertices) best.vertices = vertices;
+  // The lexicographically least rotation, found by comparing rotations in place (no copy per
+  // candidate), then made by one rotate.
+  const std::size_t n = vertices.size();
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Index a = vertices[(k + i) % n], b = vertices[(best + i) % n];
+      if (a != b) {
+        if (a < b) best = k;
+        break;
+      }
+    }
   }
-  return best;
+  std::rotate(vertices.begin(), vertices.begin() + static_cast<std::ptrdiff_t>(best),
+              vertices.end());
+  return VertexCycle{std::move(vertices), point_sphere};
 }
 
 std::vector<VertexCycle> vertex_cycles(const RotationSystem& rs, const HoleFlags& holes) {
   std::vector<VertexCycle> out;
-  std::vector<char> seen(rs.dart_id_bound(), 0);
+  out.reserve(rs.dart_count() / 2 + 2);
+  static thread_local std::vector<char> seen;  // reused between calls
+  seen.assign(rs.dart_id_bound(), 0);
   for (Index i = 0; i < rs.dart_id_bound(); ++i) {
     if (!rs.has_dart(Dart{i}) || seen[i]) continue;
     std::vector<Index> cycle;

@@ -168,12 +168,110 @@ std::optional<CompositeOp> draw_composite(Rng& rng, const RotationSystem& rs,
   return op;
 }
 
+namespace {
+
+/// True when `b` lies on the face of `a` (a walk of that face).
+bool on_face_of(const RotationSystem& rs, Dart a, Dart b) {
+  bool found = false;
+  rs.for_each_dart_of_face(a, [&](Dart x) { found = found || x == b; });
+  return found;
+}
+
+std::size_t degree_of(const RotationSystem& rs, Dart d) {
+  std::size_t n = 0;
+  rs.for_each_dart_of_face(d, [&](Dart) { ++n; });
+  return n;
+}
+
+bool operands_live(const RotationSystem& rs, const CompositeOp& op) {
+  const CompositeSpec& spec = spec_of(op.kind);
+  for (std::size_t i = 0; i < spec.arity(); ++i) {
+    const Operand& a = op.args[i];
+    if (a.kind != spec.operand(i)) return false;
+    switch (a.kind) {
+      case OperandKind::edge:
+        if (!rs.has_edge(a.as_edge())) return false;
+        break;
+      case OperandKind::dart:
+        if (!rs.has_dart(a.as_dart())) return false;
+        break;
+      case OperandKind::vertex:
+        if (!rs.has_vertex(a.as_vertex())) return false;
+        break;
+      case OperandKind::corner: return false;  // split_face: left to expand()
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool fails_cheap_precondition(const RotationSystem& rs, const HoleFlags& holes,
+                              const CompositeOp& op) {
+  if (!operands_live(rs, op)) return false;
+  const Operand& a = op.args[0];
+  const Operand& b = op.args[1];
+  const auto loop = [&](Dart d) { return rs.origin(d) == rs.target(d); };
+  const auto two_sided = [&](Dart d) { return on_face_of(rs, d, d.rev()); };
+  switch (op.kind) {
+    case CompositeKind::collapse_edge: return loop(a.as_dart());
+    case CompositeKind::contract_edge: return loop(a.as_dart()) || two_sided(a.as_dart());
+    case CompositeKind::join_face:
+    case CompositeKind::split_edge_and_faces: return two_sided(Dart::plus(a.as_edge()));
+    case CompositeKind::flip_edge: {
+      const Dart plus = Dart::plus(a.as_edge()), minus = Dart::minus(a.as_edge());
+      return two_sided(plus) || rs.phi(plus) == plus || rs.phi(minus) == minus;
+    }
+    case CompositeKind::contract_face: {
+      bool bad = false;
+      rs.for_each_dart_of_face(a.as_dart(),
+                               [&](Dart x) { bad = bad || on_face_of(rs, a.as_dart(), x.rev()); });
+      return bad;
+    }
+    case CompositeKind::remove_center_vertex: {
+      bool bad = false;
+      rs.for_each_dart_at(a.as_vertex(),
+                          [&](Dart x) { bad = bad || rs.target(x) == a.as_vertex(); });
+      return bad;
+    }
+    case CompositeKind::create_pipe:
+      return on_face_of(rs, a.as_dart(), b.as_dart()) ||
+             degree_of(rs, a.as_dart()) != degree_of(rs, b.as_dart());
+    case CompositeKind::vertex_split: {
+      const Dart d1 = a.as_dart(), d2 = b.as_dart();
+      return rs.target(d1) != rs.target(d2) || d1 == d2 || loop(d1) || loop(d2) ||
+             holes.is_hole(d1) || holes.is_hole(d2) || on_face_of(rs, d1, d2);
+    }
+    case CompositeKind::split_loop: {
+      const Dart d1 = a.as_dart(), d2 = b.as_dart(), d3 = op.args[2].as_dart();
+      if (rs.target(d1) != rs.origin(d2) || rs.target(d2) != rs.origin(d3) ||
+          rs.target(d3) != rs.origin(d1))
+        return true;
+      const VertexId u = rs.origin(d1), v = rs.origin(d2), w = rs.origin(d3);
+      return u == v || v == w || w == u;
+    }
+    case CompositeKind::make_hole:
+    case CompositeKind::remove_face: return holes.is_hole(a.as_dart());
+    case CompositeKind::fill_hole: return !holes.is_hole(a.as_dart());
+    case CompositeKind::remove_edge_and_faces:
+      return holes.is_hole(Dart::plus(a.as_edge())) && holes.is_hole(Dart::minus(a.as_edge()));
+    case CompositeKind::remove_vertex_and_faces: {
+      if (rs.is_isolated(a.as_vertex())) return true;
+      bool all_holes = true;
+      rs.for_each_dart_at(a.as_vertex(),
+                          [&](Dart x) { all_holes = all_holes && holes.is_hole(x); });
+      return all_holes;
+    }
+    default: return false;
+  }
+}
+
 std::optional<CompositeOp> draw_applicable(Rng& rng, const RotationSystem& rs,
                                            const HoleFlags& holes, CompositeKind kind,
                                            Index max_vertices, Index max_edges, Expansion* program,
                                            CompositePrediction* prediction) {
   const std::optional<CompositeOp> op = draw_composite(rng, rs, LiveElements(rs, holes), kind);
-  if (!op) return std::nullopt;
+  if (!op || fails_cheap_precondition(rs, holes, *op)) return std::nullopt;
   Expansion expanded;
   try {
     expanded = expand(rs, *op, holes);

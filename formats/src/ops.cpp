@@ -186,12 +186,9 @@ Script OpsProgram::script(std::vector<int>* lines) const {
         throw TopologyError(e.code(), "line " + std::to_string(st.line) + ": " + e.what());
       }
       const Script& program = x.ops;
-      std::size_t mark = 0;
-      for (std::size_t i = 0; i <= program.size(); ++i) {
-        for (; mark < x.marks.size() && x.marks[mark].at == i; ++mark)
-          holes.set_face(scratch.rotations(), x.marks[mark].dart, x.marks[mark].hole);
-        if (i < program.size()) holes.apply(scratch, program[i]);
-      }
+      run_program(
+          x, holes, [&]() -> const RotationSystem& { return scratch.rotations(); },
+          [&](const Op& o) { holes.apply(scratch, o); });
       s.insert(s.end(), program.begin(), program.end());
       if (lines) lines->insert(lines->end(), program.size(), st.line);
     }

@@ -225,21 +225,6 @@ std::vector<Statement> decode_all(const std::vector<Choice>& choices, const Camp
 
 namespace {
 
-/// True when two face-storing policies name the same face for every dart and vertex (they
-/// follow the same identity rules).
-template <class A, class B>
-bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
-  for (Index d = 0; d < rs.dart_id_bound(); ++d)
-    if (rs.has_dart(Dart{d}) && a.face_of(Dart{d}) != b.face_of(Dart{d})) return false;
-  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-    if (a.point_sphere_face(VertexId{v}) != b.point_sphere_face(VertexId{v})) return false;
-  return a.face_count() == b.face_count();
-}
-
-}  // namespace
-
-namespace {
-
 /// The engine before the shared lockstep (CampaignOptions::per_policy_oracles): every policy
 /// its own CheckedMesh, with every whole-mesh oracle after every operator, and the policies
 /// compared after every statement. Kept as an independent harness and for comparisons.
@@ -333,13 +318,9 @@ void apply_to(Lockstep& l, const Statement& s, HoleFlags& holes, Plan& plan) {
                                   [&](const Op& x) { holes.apply(l, x); });
     return;
   }
-  const Expansion& program = plan.program;
-  std::size_t mark = 0;
-  for (std::size_t i = 0; i <= program.ops.size(); ++i) {
-    for (; mark < program.marks.size() && program.marks[mark].at == i; ++mark)
-      holes.set_face(l.rotations(), program.marks[mark].dart, program.marks[mark].hole);
-    if (i < program.ops.size()) holes.apply(l, program.ops[i]);
-  }
+  run_program(
+      plan.program, holes, [&]() -> const RotationSystem& { return l.rotations(); },
+      [&](const Op& x) { holes.apply(l, x); });
 }
 
 /// run_choices, telling `running` (when given) which statement is about to run: a crashing or

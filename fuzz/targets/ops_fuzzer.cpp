@@ -84,12 +84,9 @@ std::vector<std::size_t> statement_starts(const std::uint8_t* data, std::size_t 
       holes.apply(m, s.op);
       continue;
     }
-    std::size_t mark = 0;
-    for (std::size_t k = 0; k <= program.ops.size(); ++k) {
-      for (; mark < program.marks.size() && program.marks[mark].at == k; ++mark)
-        holes.set_face(m.rotations(), program.marks[mark].dart, program.marks[mark].hole);
-      if (k < program.ops.size()) holes.apply(m, program.ops[k]);
-    }
+    run_program(
+        program, holes, [&]() -> const RotationSystem& { return m.rotations(); },
+        [&](const Op& x) { holes.apply(m, x); });
   }
   starts.push_back(std::min(in.position(), size));
   return starts;

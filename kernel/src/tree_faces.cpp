@@ -636,9 +636,12 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
     }
     const Index label = dart_face_[d];
     if (label == kInTree) {
-      const Index r = root_of(d);
-      if (nodes_[r].root_face == kNoIndex)
-        return "dart " + dart(d) + " is in a tree whose root " + dart(r) + " names no face";
+      // With the parent and child links consistent and the sizes adding up, the links form a
+      // forest (a cycle of parent links would need sizes growing around it), every root of
+      // a tree dart is a tree dart too (a plain-cycle dart keeps no links), so checking each
+      // root here covers every dart's root in O(1) (face_of() walks it).
+      if (x.parent == kNil && x.root_face == kNoIndex)
+        return "tree root " + dart(d) + " names no face";
     } else {
       if (label >= faces_.size() || !faces_[label].alive || faces_[label].tree)
         return "dart " + dart(d) + " is labelled " + face(label) + ", not a live plain cycle";

@@ -2,46 +2,36 @@
 
 namespace topofuzz {
 
+bool same_model_rotation(const RotationSystem& rs, const model::AdjacencyModel& model, VertexId v) {
+  const int mv = static_cast<int>(v.value);
+  if (rs.has_vertex(v) != model.has_vertex(mv)) return false;
+  if (!rs.has_vertex(v)) return true;
+  const std::vector<model::End>& list = model.rotation(mv);
+  if (list.size() != rs.valence(v)) return false;
+  const Dart start = rs.first_dart(v);
+  if (list.empty()) return !start.valid();
+  const auto dart_of = [](model::End e) {
+    return static_cast<Index>(2 * e.edge + (e.plus ? 0 : 1));
+  };
+  std::size_t at = 0;
+  while (at < list.size() && dart_of(list[at]) != start.value) ++at;
+  if (at == list.size()) return false;
+  Dart d = start;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (dart_of(list[(at + k) % list.size()]) != d.value) return false;
+    d = rs.next(d);
+  }
+  return d == start;
+}
+
 namespace {
 
 /// The rotations of kernel and model compared vertex by vertex without building snapshots;
 /// on a difference, compare_rotations names it (and builds the message).
 Verdict compare_model_rotations(const RotationSystem& rs, const model::AdjacencyModel& model) {
   bool same = rs.vertex_id_bound() == static_cast<Index>(model.vertex_bound());
-  for (Index i = 0; same && i < rs.vertex_id_bound(); ++i) {
-    const VertexId v{i};
-    const int mv = static_cast<int>(i);
-    if (rs.has_vertex(v) != model.has_vertex(mv)) {
-      same = false;
-      break;
-    }
-    if (!rs.has_vertex(v)) continue;
-    const std::vector<model::End>& list = model.rotation(mv);
-    if (list.size() != rs.valence(v)) {
-      same = false;
-      break;
-    }
-    if (list.empty()) {
-      same = !rs.first_dart(v).valid();
-      continue;
-    }
-    const auto dart_of = [](model::End e) {
-      return static_cast<Index>(2 * e.edge + (e.plus ? 0 : 1));
-    };
-    const Dart start = rs.first_dart(v);
-    std::size_t at = 0;
-    while (at < list.size() && dart_of(list[at]) != start.value) ++at;
-    if (at == list.size()) {
-      same = false;
-      break;
-    }
-    Dart d = start;
-    for (std::size_t k = 0; same && k < list.size(); ++k) {
-      same = dart_of(list[(at + k) % list.size()]) == d.value;
-      d = rs.next(d);
-    }
-    same = same && d == start;
-  }
+  for (Index i = 0; same && i < rs.vertex_id_bound(); ++i)
+    same = same_model_rotation(rs, model, VertexId{i});
   if (same) return std::nullopt;
   if (auto v = compare_rotations(snapshot(model), snapshot(rs), "model", "the adjacency model",
                                  "the kernel"))

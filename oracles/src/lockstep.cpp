@@ -169,16 +169,7 @@ std::optional<ErrorCode> Lockstep::rejection(const Op& op) {
 // ---- local helpers ------------------------------------------------------------------------
 
 std::size_t Lockstep::trace(Dart seed, Dart other, bool* contains) {
-  if (contains) *contains = false;
-  if (!seed.valid()) return 0;
-  const RotationSystem& rs = rotations();
-  std::size_t count = 0;
-  Dart d = seed;
-  do {
-    if (contains && d == other) *contains = true;
-    ++count;
-    d = rs.phi(d);
-  } while (d != seed && d.valid() && count <= rs.dart_count());
+  const std::size_t count = trace_degree(rotations(), seed, other, contains);
   visits_ += count;
   return count;
 }
@@ -252,19 +243,8 @@ void Lockstep::check_vertex_local(VertexId v, const char* what) {
       fail("lockstep", "same_policies",
            std::string("the policies' rotations at ") + to_string(v) + " disagree after " + what);
   });
-  const std::vector<model::End>& list = model_.rotation(static_cast<int>(v.value));
-  bool same = list.size() == buffer_.size();
-  if (same && !list.empty()) {
-    const auto dart_of = [](model::End e) {
-      return static_cast<Index>(2 * e.edge + (e.plus ? 0 : 1));
-    };
-    std::size_t i = 0;
-    while (i < list.size() && dart_of(list[i]) != buffer_[0]) ++i;
-    same = i < list.size();
-    for (std::size_t k = 0; same && k < list.size(); ++k)
-      same = dart_of(list[(i + k) % list.size()]) == buffer_[k];
-    visits_ += list.size();
-  }
+  const bool same = same_model_rotation(rs, model_, v);
+  visits_ += buffer_.size();
   if (!same)
     fail("model", "same_rotations",
          std::string(what) + ": the rotation at " + to_string(v) +
@@ -717,16 +697,9 @@ void Lockstep::check_whole(SharedLevel level) {
     if (auto v = check_policy(m, truth, first)) throw OracleFailure(*v);
     first = false;
   });
-  const auto same_ids = [&](const auto& a, const auto& b) {
-    for (Index d = 0; d < rs.dart_id_bound(); ++d)
-      if (rs.has_dart(Dart{d}) && a.face_of(Dart{d}) != b.face_of(Dart{d})) return false;
-    for (Index v = 0; v < rs.vertex_id_bound(); ++v)
-      if (a.point_sphere_face(VertexId{v}) != b.point_sphere_face(VertexId{v})) return false;
-    return a.face_count() == b.face_count();
-  };
-  if (linear_ && balanced_ && !same_ids(linear_->faces(), balanced_->faces()))
+  if (linear_ && balanced_ && !same_face_ids(rs, linear_->faces(), balanced_->faces()))
     fail("lockstep", "same_face_ids", "linear and balanced name faces differently");
-  if (linear_ && hybrid_ && !same_ids(linear_->faces(), hybrid_->faces()))
+  if (linear_ && hybrid_ && !same_face_ids(rs, linear_->faces(), hybrid_->faces()))
     fail("lockstep", "same_face_ids", "linear and hybrid name faces differently");
   const Counts& t = truth.totals;
   if (t.V != running_.V || t.E != running_.E || t.F != running_.F || t.C - t.G != running_.X)

@@ -6,7 +6,14 @@ namespace topofuzz {
 
 namespace {
 
-/// Faces through tracing: degree (0 for a point-sphere) and whether `other` is on it.
+Verdict fail(const char* rule, std::string msg) {
+  return violated("postcondition", rule, std::move(msg));
+}
+
+std::string n(std::size_t x) { return std::to_string(x); }
+
+}  // namespace
+
 std::size_t trace_degree(const RotationSystem& rs, Dart seed, Dart other, bool* contains) {
   if (contains) *contains = false;
   if (!seed.valid()) return 0;
@@ -16,17 +23,9 @@ std::size_t trace_degree(const RotationSystem& rs, Dart seed, Dart other, bool* 
     if (contains && d == other) *contains = true;
     ++n;
     d = rs.phi(d);
-  } while (d != seed && n <= rs.dart_count());
+  } while (d != seed && d.valid() && n <= rs.dart_count());
   return n;
 }
-
-Verdict fail(const char* rule, std::string msg) {
-  return violated("postcondition", rule, std::move(msg));
-}
-
-std::string n(std::size_t x) { return std::to_string(x); }
-
-}  // namespace
 
 Dart corner_seed(const RotationSystem& rs, Corner c) {
   return c.is_vertex() ? Dart{} : rs.next(c.dart());

@@ -130,6 +130,21 @@ struct Expansion {
   std::vector<HoleMark> marks;
 };
 
+/// Runs `program` on a mesh: before its i-th operator (and after the last) the marks at i set
+/// their faces' flags in `holes` on `rotations()`, the mesh's current rotation system; each
+/// operator goes to `apply_one(op)` (holes.apply(mesh, op) carries the flags by the kernel's
+/// rules). Every engine that applies a composite's program runs it through here.
+template <class Rotations, class ApplyOne>
+void run_program(const Expansion& program, HoleFlags& holes, Rotations&& rotations,
+                 ApplyOne&& apply_one) {
+  std::size_t mark = 0;
+  for (std::size_t i = 0; i <= program.ops.size(); ++i) {
+    for (; mark < program.marks.size() && program.marks[mark].at == i; ++mark)
+      holes.set_face(rotations(), program.marks[mark].dart, program.marks[mark].hole);
+    if (i < program.ops.size()) apply_one(program.ops[i]);
+  }
+}
+
 /// The program of `op` on `rs` whose hole flags are `holes`. Throws as expand() below; the
 /// preconditions that name holes (fill_hole: the face is a hole) read `holes`.
 /// Cost: as expand(), plus O(size of the mesh) to place the marks when some face is a hole.

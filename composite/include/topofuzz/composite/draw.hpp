@@ -33,6 +33,16 @@ struct LiveElements {
                                                         const LiveElements& live,
                                                         CompositeKind kind);
 
+/// True when `op` on `rs` with `holes` fails one of the catalog's cheap preconditions (a
+/// self-loop where an edge with two ends is asked for, one face on both sides of an edge, a
+/// face that is a hole already or not one, pipe faces of different degrees, ...): each test
+/// here is one that expand() makes too, so a true answer means expand() throws, and a false
+/// one decides nothing (expand() stays the judge). The draws use it to drop most
+/// inapplicable instances without building a program or throwing. Operands that are not live
+/// or of the wrong kind are left to expand(). Cost: O(the faces and stars of the operands).
+[[nodiscard]] bool fails_cheap_precondition(const RotationSystem& rs, const HoleFlags& holes,
+                                            const CompositeOp& op);
+
 /// draw_composite(), kept only when the catalog's preconditions hold (expand() succeeds on
 /// `rs` with `holes`) and the result has at most `max_vertices` vertices and `max_edges`
 /// edges (the prediction's counts): an instance a generator can apply as it is.

@@ -56,6 +56,12 @@ struct SharedLevel {
   bool stored_sets = true;
 };
 
+/// True when the adjacency model's rotation at `v` is the kernel's at `v` up to where it
+/// starts (both dead, or both empty at an isolated vertex, count as equal). O(valence), no
+/// allocation: the per-vertex step of check_shared's model comparison, and the Lockstep's at
+/// the vertices an operator touches.
+bool same_model_rotation(const RotationSystem& rs, const model::AdjacencyModel& model, VertexId v);
+
 /// The whole-mesh oracles that depend only on the rotation system and the model (they run
 /// once per state, whatever the number of policies): the kernel's arrays, §4.2.1 on the
 /// model, the rotations of kernel and model, Facing against the model's faces, E-Validity,

@@ -43,24 +43,21 @@ Expansion apply_planned_composite(M& mesh, const CompositeOp& op, HoleFlags& hol
                                   ApplyOne&& apply_one) {
   const RotationSystem before = rotations_of_mesh(mesh);
   const HoleFlags holes_before = holes;
-  std::size_t mark = 0;
-  const auto marks_before = [&](std::size_t i) {
-    for (; mark < program.marks.size() && program.marks[mark].at == i; ++mark)
-      holes.set_face(rotations_of_mesh(mesh), program.marks[mark].dart, program.marks[mark].hole);
-  };
-  for (std::size_t i = 0; i < program.ops.size(); ++i) {
-    marks_before(i);
-    try {
-      apply_one(program.ops[i]);
-    } catch (const TopologyError& e) {  // the program itself is wrong: never a user error
-      if (rule_disabled("composite", "program_runs")) throw;
-      throw OracleFailure(Violation{"composite", "program_runs",
-                                    to_string(op) + ": operator " + std::to_string(i + 1) + " (" +
-                                        to_string(program.ops[i]) +
-                                        ") of its program was rejected: " + e.what()});
-    }
-  }
-  marks_before(program.ops.size());
+  std::size_t i = 0;  // the operator of the program being applied
+  run_program(
+      program, holes, [&]() -> const RotationSystem& { return rotations_of_mesh(mesh); },
+      [&](const Op& o) {
+        try {
+          apply_one(o);
+        } catch (const TopologyError& e) {  // the program itself is wrong: never a user error
+          if (rule_disabled("composite", "program_runs")) throw;
+          throw OracleFailure(Violation{"composite", "program_runs",
+                                        to_string(op) + ": operator " + std::to_string(i + 1) +
+                                            " (" + to_string(o) +
+                                            ") of its program was rejected: " + e.what()});
+        }
+        ++i;
+      });
   if (Verdict v = check_composite(before, rotations_of_mesh(mesh), op, p, holes_before, holes))
     throw OracleFailure(*v);
   return program;

@@ -63,6 +63,18 @@ template <StoredFaces P>
 Verdict check_stored_faces(const RotationSystem& rs, const P& faces,
                            const FaceSet* traced = nullptr, bool against_facing = true);
 
+/// True when two face-storing policies on the same rotation system `rs` name the same face
+/// for every live dart and every vertex's point-sphere, and count as many faces (policies that
+/// follow the same identity rules: linear, balanced and hybrid). O(darts × face_of).
+template <StoredFaces A, StoredFaces B>
+bool same_face_ids(const RotationSystem& rs, const A& a, const B& b) {
+  for (Index d = 0; d < rs.dart_id_bound(); ++d)
+    if (rs.has_dart(Dart{d}) && a.face_of(Dart{d}) != b.face_of(Dart{d})) return false;
+  for (Index v = 0; v < rs.vertex_id_bound(); ++v)
+    if (a.point_sphere_face(VertexId{v}) != b.point_sphere_face(VertexId{v})) return false;
+  return a.face_count() == b.face_count();
+}
+
 }  // namespace topofuzz
 
 #include "topofuzz/oracles/facing_impl.hpp"

@@ -25,6 +25,10 @@ struct DeletePrediction {
 
 /// The dart whose face a corner lies on; a null dart for an isolated vertex's corner.
 Dart corner_seed(const RotationSystem& rs, Corner c);
+/// The degree of the face of `seed` by tracing phi (0 for a null seed: a point-sphere), and
+/// in `*contains` (when given) whether `other` is on it. The walk stops after every live dart
+/// (a broken phi cannot make it loop).
+std::size_t trace_degree(const RotationSystem& rs, Dart seed, Dart other, bool* contains);
 
 /// Whether `to` is reachable from `from` without edge `skip` (a search: O(component)).
 bool connected_without(const RotationSystem& rs, VertexId from, VertexId to, EdgeId skip);
