@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report throughput coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report throughput steady coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -84,6 +84,18 @@ coverage: deps build/coverage/build.ninja
 # unchecked, in one run (reports/throughput/).
 throughput: build-release
 	python3 reports/tools/throughput.py ./build/release/cli/topofuzz reports/throughput --seconds 10 --repeat 3
+
+# Steady state (issue 17): the churn benchmark (10^7 pairs on a 10^5-face torus, every policy
+# with and without compaction, CGAL, OpenMesh) and workloads 1 to 3 at s <= 8, the implicit
+# sweep and the quad tori with 5 repetitions, into reports/bench/churn.json and steady.json
+# (each written under build/ first, then moved into place); `make report` shows them.
+STEADY_FILTER = ^(split_merge|handle)/[a-z]+/(4|8)/|^split_merge/implicit/|^small_faces/quad/
+steady: build-release
+	./build/release/bench/topofuzz_bench_churn > build/churn.json.part
+	./build/release/bench/topofuzz_bench_faces --benchmark_filter='$(STEADY_FILTER)' \
+	  --benchmark_repetitions=5 --benchmark_format=json > build/steady.json.part
+	mv build/churn.json.part reports/bench/churn.json
+	mv build/steady.json.part reports/bench/steady.json
 
 builders: build-release
 	@# exit code 1 means "findings written", which is this target's purpose; 2 or more fails

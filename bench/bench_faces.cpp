@@ -34,7 +34,7 @@ bool g_quick = false;
 /// unit). Add a library here to benchmark it on the same workloads.
 const std::vector<std::pair<std::string, diff::AdapterFactory>>& peers() {
   static const std::vector<std::pair<std::string, diff::AdapterFactory>> p = {
-      {"cgal", [] { return cgal::make_adapter(); }},
+      {"cgal", [] { return cgal::make_adapter(false, /*collect_at_random=*/false); }},
       {"openmesh", [] { return openmesh::make_adapter(); }},
   };
   return p;
@@ -58,11 +58,17 @@ void pair_on_policy(benchmark::State& state, bool handle) {
   // A first pair outside the timing: the bulk-built arrays are full, and their one
   // reallocation (ids are never reused, so every insert appends two darts) is not an operator cost.
   m.delete_edge(m.insert_edge(c1, c2).edge);
+  // Steady state: the mesh compacts whenever half its edge ids are dead, inside the timing (an
+  // amortised O(1) per operator, the cost a long-lived mesh pays); the working set stays at
+  // twice the live edges however many iterations the run takes (issue 17). The corners name
+  // darts of the polygon, whose ids compaction keeps (every id below theirs is live).
+  const std::size_t live = m.rotations().edge_count();
   m.reset_cost_counters_if_any();
   for (auto _ : state) {
     const InsertResult r = m.insert_edge(c1, c2);
     benchmark::DoNotOptimize(r);
     m.delete_edge(r.edge);
+    if (m.rotations().edge_id_bound() >= 2 * live) (void)m.compact();
   }
   per_op(state, bench::visits_of(m), s);
 }
@@ -73,13 +79,21 @@ void pair_on_peer(benchmark::State& state, const diff::AdapterFactory& make, boo
   auto a = make();
   a->load(rs);
   const auto [c1, c2] = handle ? bench::handle_corners(rs) : bench::chord_corners(rs);
-  Index next = rs.edge_id_bound();
-  a->insert_edge(EdgeId{next}, c1, c2);  // a first pair outside the timing (see pair_on_policy)
-  a->delete_edge(EdgeId{next++});
+  // One id for every new edge: the adapter's id map stays put, as the library's storage does
+  // (Surface_mesh recycles what it removes; OpenMesh only marks it, see bench/README.md).
+  const EdgeId e{rs.edge_id_bound()};
+  a->insert_edge(e, c1, c2);  // a first pair outside the timing (see pair_on_policy)
+  a->delete_edge(e);
+  std::size_t pairs = 0;
   for (auto _ : state) {
-    const EdgeId e{next++};
     a->insert_edge(e, c1, c2);
     a->delete_edge(e);
+    // as many dead edges as live ones: the library's reclamation, inside the timing (as the
+    // topofuzz meshes compact)
+    if (++pairs == rs.edge_count()) {
+      a->collect_garbage();
+      pairs = 0;
+    }
   }
   per_op(state, 0, s);
 }
@@ -93,6 +107,18 @@ Index side_for(Index faces, bool triangles) {
 
 constexpr std::size_t kPairs = 20000;
 
+/// The torus of a workload-3 benchmark, built once per size (repetitions reuse it).
+const RotationSystem& cached_torus(Index faces, bool triangles) {
+  static std::map<std::pair<Index, bool>, RotationSystem> cache;
+  auto it = cache.find({faces, triangles});
+  if (it == cache.end())
+    it = cache
+             .emplace(std::make_pair(faces, triangles),
+                      bench::torus(side_for(faces, triangles), triangles))
+             .first;
+  return it->second;
+}
+
 const Script& small_faces_script(const RotationSystem& rs, Index key) {
   static std::map<Index, Script> cache;
   auto it = cache.find(key);
@@ -103,17 +129,35 @@ const Script& small_faces_script(const RotationSystem& rs, Index key) {
 
 template <class P>
 void small_faces_on_policy(benchmark::State& state, bool triangles) {
-  const RotationSystem rs =
-      bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
+  const RotationSystem& rs = cached_torus(static_cast<Index>(state.range(0)), triangles);
   const Script& script = small_faces_script(rs, static_cast<Index>(state.range(0)) * 2 + triangles);
   Mesh<P> m{RotationSystem(rs)};
-  apply_op(m, script[0]);  // a first pair outside the timing (see pair_on_policy)
-  apply_op(m, script[1]);
+  // Steady state, as in pair_on_policy: the mesh compacts whenever half its edge ids are
+  // dead. The script names edges by the ids of a mesh that never compacts; `now` maps them to
+  // the mesh's (one array read per id, as the peers' adapters read their id maps).
+  std::vector<Index> now(rs.edge_id_bound() + script.size(), kNoIndex);
+  for (Index e = 0; e < rs.edge_id_bound(); ++e) now[e] = e;
+  Index next = rs.edge_id_bound();
+  const auto dart = [&](Dart d) {
+    const EdgeId e{now[d.edge().value]};
+    return d.is_plus() ? Dart::plus(e) : Dart::minus(e);
+  };
+  const auto corner = [&](Corner c) { return c.is_vertex() ? c : Corner::after(dart(c.dart())); };
+  const std::size_t live = rs.edge_count();
+  const auto pair = [&](std::size_t i) {
+    m.delete_edge(EdgeId{now[script[i].edge.value]});
+    now[next++] = m.insert_edge(corner(script[i + 1].c1), corner(script[i + 1].c2)).edge.value;
+    if (m.rotations().edge_id_bound() >= 2 * live) {
+      const Renaming r = m.compact();
+      for (Index& e : now)
+        if (e != kNoIndex) e = r.edge[e];
+    }
+  };
+  pair(0);  // a first pair outside the timing (see pair_on_policy)
   m.reset_cost_counters_if_any();
   std::size_t i = 2;
   for (auto _ : state) {
-    apply_op(m, script[i]);
-    apply_op(m, script[i + 1]);
+    pair(i);
     i += 2;
   }
   per_op(state, bench::visits_of(m), 4);
@@ -121,19 +165,22 @@ void small_faces_on_policy(benchmark::State& state, bool triangles) {
 
 void small_faces_on_peer(benchmark::State& state, const diff::AdapterFactory& make,
                          bool triangles) {
-  const RotationSystem rs =
-      bench::torus(side_for(static_cast<Index>(state.range(0)), triangles), triangles);
+  const RotationSystem& rs = cached_torus(static_cast<Index>(state.range(0)), triangles);
   const Script& script = small_faces_script(rs, static_cast<Index>(state.range(0)) * 2 + triangles);
   auto a = make();
   a->load(rs);
   Index next = rs.edge_id_bound();
   a->delete_edge(script[0].edge);  // a first pair outside the timing (see pair_on_policy)
   a->insert_edge(EdgeId{next++}, script[1].c1, script[1].c2);
-  std::size_t i = 2;
+  std::size_t i = 2, pairs = 0;
   for (auto _ : state) {
     a->delete_edge(script[i].edge);
     a->insert_edge(EdgeId{next++}, script[i + 1].c1, script[i + 1].c2);
     i += 2;
+    if (++pairs == rs.edge_count()) {  // the library's reclamation (see pair_on_peer)
+      a->collect_garbage();
+      pairs = 0;
+    }
   }
   per_op(state, 0, 4);
 }

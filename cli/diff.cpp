@@ -118,6 +118,11 @@ int run_diff(DiffCommand& c) {
     std::cerr << "diff: --mix takes weights like V:2,X:1,E:6,D:3\n";
     return 2;
   }
+  if (c.options.mix.compact > 0) {
+    std::cerr << "diff: --mix K: compact statements are topofuzz fuzz's (the libraries renumber "
+                 "by their own rules)\n";
+    return 2;
+  }
   if (c.options.mix.composite > 0) {
     std::cerr
         << "diff: --mix C: the libraries' composite operators are driven by topofuzz native\n";

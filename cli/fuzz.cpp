@@ -21,7 +21,7 @@ namespace {
 
 struct FuzzOptions {
   gen::CampaignOptions campaign;
-  std::string mix = "V:2,X:1,E:6,D:3,C:3";
+  std::string mix = "V:2,X:1,E:6,D:3,C:3,K:1";
   std::string out = "build/fuzz-findings";
   std::string stats;
   bool keep_going = false;
@@ -31,7 +31,7 @@ struct FuzzOptions {
 
 int run_fuzz(FuzzOptions& o) {
   if (!parse_mix(o.mix, o.campaign.mix)) {
-    std::cerr << "fuzz: --mix takes weights like V:2,X:1,E:6,D:3,C:3\n";
+    std::cerr << "fuzz: --mix takes weights like V:2,X:1,E:6,D:3,C:3,K:1\n";
     return 2;
   }
   for (const auto& p : o.campaign.policies)
@@ -157,7 +157,8 @@ void add_fuzz(CLI::App& app, int& exit_code) {
                   "face policies to run in lockstep (implicit, linear, balanced, hybrid)")
       ->capture_default_str();
   cmd->add_option("--mix", o->mix,
-                  "statement weights: V X E D (the four operators), C (composite statements)")
+                  "statement weights: V X E D (the four operators), C (composite statements), K "
+                  "(compact, when an id is dead)")
       ->capture_default_str();
   cmd->add_option("--max-vertices", o->campaign.max_vertices, "vertex limit")
       ->capture_default_str()

@@ -37,11 +37,15 @@ SoupProblem locate_violation(const OpsProgram& program, std::size_t failed_at, c
   CheckedMesh<LinearFaces> checked;
   for (std::size_t i = 0; i <= failed_at && i < program.statements.size(); ++i) {
     const OpsStatement& st = program.statements[i];
-    if (!st.is_op() && !st.is_composite) continue;
-    const std::string what = st.is_composite ? to_string(st.composite) : to_string(st.op);
+    if (!st.is_op() && !st.is_composite && !st.is_compact) continue;
+    const std::string what = st.is_composite ? to_string(st.composite)
+                             : st.is_compact ? std::string("compact")
+                                             : to_string(st.op);
     try {
       if (st.is_composite)
         apply_composite(checked, st.composite);
+      else if (st.is_compact)
+        (void)checked.compact();
       else
         apply_op(checked, st.op);
     } catch (const OracleFailure& e) {
@@ -108,6 +112,8 @@ void load_ops(Loaded& l) {
       if (st.is_composite) {
         // the program on the kernel, and the composite's postcondition after it
         apply_composite(mesh, st.composite, holes);
+      } else if (st.is_compact) {
+        holes.rename(mesh.compact());
       } else {
         holes.apply(mesh, st.op);
       }

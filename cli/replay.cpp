@@ -62,6 +62,10 @@ int print_expansion(const OpsProgram& program, const std::string& file) {
         flush();
         continue;
       }
+      if (st.is_compact) {
+        holes.rename(scratch.compact());
+        v2 = true;
+      }
       if (st.is_op()) holes.apply(scratch, st.op);
       if (st.hole != HoleStatement::none && scratch.rotations().has_edge(st.hole_dart.edge()))
         holes.set_face(scratch.rotations(), st.hole_dart, st.hole == HoleStatement::mark);
@@ -108,10 +112,14 @@ int replay_with(const OpsProgram& program, const std::string& file, std::size_t&
       ++expectations;
       continue;
     }
-    const std::string what = st.is_composite ? to_string(st.composite) : to_string(st.op);
+    const std::string what = st.is_composite ? to_string(st.composite)
+                             : st.is_compact ? std::string("compact")
+                                             : to_string(st.op);
     try {
       if (st.is_composite)
         apply_composite(checked, st.composite, holes);
+      else if (st.is_compact)
+        holes.rename(checked.compact());
       else
         holes.apply(checked, st.op);
     } catch (const TopologyError& e) {

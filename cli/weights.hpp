@@ -1,5 +1,5 @@
-// Weight lists of the command line: `--mix V:2,X:1,E:6,D:3,C:3` (operators; C: composite
-// statements) and
+// Weight lists of the command line: `--mix V:2,X:1,E:6,D:3,C:3,K:1` (operators; C: composite
+// statements; K: compact statements) and
 // `--corners same-gap:1,same-face:1,any:2` (how INSERTEDGE draws its second corner).
 #pragma once
 
@@ -39,9 +39,9 @@ inline std::optional<std::vector<unsigned>> parse_weights(const std::string& tex
 }
 
 inline bool parse_mix(const std::string& text, gen::OperatorMix& mix) {
-  const auto w = parse_weights(text, {"V", "X", "E", "D", "C"});
+  const auto w = parse_weights(text, {"V", "X", "E", "D", "C", "K"});
   if (!w) return false;
-  mix = gen::OperatorMix{(*w)[0], (*w)[1], (*w)[2], (*w)[3], (*w)[4]};
+  mix = gen::OperatorMix{(*w)[0], (*w)[1], (*w)[2], (*w)[3], (*w)[4], (*w)[5]};
   return true;
 }
 

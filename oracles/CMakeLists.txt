@@ -3,6 +3,7 @@ add_library(topofuzz_oracles STATIC
   src/adjacency_model.cpp
   src/canonical.cpp
   src/check_shared.cpp
+  src/compaction.cpp
   src/composite_check.cpp
   src/euler.cpp
   src/exports.cpp

@@ -11,6 +11,7 @@ add_executable(topofuzz_tests
   test_diff_report.cpp
   test_diff_compare.cpp
   test_complexity.cpp
+  test_compaction.cpp
   test_composite.cpp
   test_errors.cpp
   test_exhaust.cpp

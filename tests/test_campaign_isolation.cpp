@@ -125,8 +125,12 @@ TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
     CampaignOptions o = options();
     o.trial_timeout_seconds = 4;  // each trial that hangs costs this; the others end well within it
     o.max_shrink_seconds = 300;
-    const std::size_t k = first_planted_statement(o);
-    ASSERT_LT(k, o.sequence_length) << "sequence 0 never reaches the planted state";
+    // the first seed from 3 on whose sequence 0 reaches the planted state (the decoder's mix
+    // decides which one)
+    std::size_t k = SIZE_MAX;
+    for (; o.seed < 100 && (k = first_planted_statement(o)) >= o.sequence_length; ++o.seed) {
+    }
+    ASSERT_LT(k, o.sequence_length) << "no sequence 0 of seeds 3 to 99 reaches the planted state";
     o.after_operator = [k, crash](std::size_t i, const Statement&, const RotationSystem& rs) {
       if (!planted_state(rs)) return;
       if (i != k) spin_forever();
@@ -143,7 +147,7 @@ TEST(CampaignIsolation, ShrinkingSurvivesTrialsThatHang) {
     // the first trial that hung is a finding too, met while shrinking
     EXPECT_EQ(r.findings[1].failure.kind, FailureKind::hang);
     EXPECT_NE(r.findings[1].ops.find("met while shrinking"), std::string::npos);
-    EXPECT_TRUE(reaches_planted_state(r.findings[1].choices, options()));
+    EXPECT_TRUE(reaches_planted_state(r.findings[1].choices, o));
   }
 }
 

@@ -22,6 +22,7 @@
 #include "topofuzz/formats/repair.hpp"
 #include "topofuzz/kernel/kernel.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/compaction.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
 
 namespace topofuzz {
@@ -1028,6 +1029,73 @@ TEST(PostconditionRules, Delete) {
     EXPECT_VIOLATION(check_delete(x.mesh.rotations(), x.p, x.r), "postcondition", "split_degrees",
                      "degree 7");
   }
+}
+
+// ---- compaction: the kernel's renaming against the model's, face ids kept -----------------------
+
+/// A cube with one edge and one vertex deleted, so that compaction moves ids.
+LinearMesh cube_with_gaps() {
+  LinearMesh m;
+  apply_script(m, cube_script());
+  const VertexId gap = m.create_vertex();  // v8 goes, v9 stays
+  (void)m.create_vertex();
+  m.delete_vertex(gap);
+  m.delete_edge(EdgeId{3});
+  return m;
+}
+
+TEST(CompactionRules, SameRenaming) {
+  LinearMesh m = cube_with_gaps();
+  model::AdjacencyModel model;
+  for (Index v = 0; v < m.rotations().vertex_id_bound(); ++v) (void)model.create_vertex();
+  // the model's renumbering of the same ids, built by hand: the live ones 0, 1, … in order
+  model::AdjacencyModel::Renumbering expected;
+  int next = 0;
+  for (Index e = 0; e < m.rotations().edge_id_bound(); ++e)
+    expected.edge.push_back(m.rotations().has_edge(EdgeId{e}) ? next++ : -1);
+  next = 0;
+  for (Index v = 0; v < m.rotations().vertex_id_bound(); ++v)
+    expected.vertex.push_back(m.rotations().has_vertex(VertexId{v}) ? next++ : -1);
+  const Renaming r = m.compact();
+  EXPECT_EQ(check_compaction(r, expected, m.rotations()), std::nullopt);
+  model::AdjacencyModel::Renumbering edited = expected;
+  std::swap(edited.edge[5], edited.edge[6]);
+  EXPECT_VIOLATION(check_compaction(r, edited, m.rotations()), "compaction", "same_renaming",
+                   "edge 5");
+  edited = expected;
+  edited.vertex.push_back(-1);  // one id more in the model than in the kernel
+  EXPECT_VIOLATION(check_compaction(r, edited, m.rotations()), "compaction", "same_renaming",
+                   "vertex v10 to no entry in the kernel, to dead");
+}
+
+TEST(CompactionRules, DenseIds) {
+  LinearMesh m = cube_with_gaps();
+  const Renaming r = m.compact();
+  model::AdjacencyModel::Renumbering same;
+  for (Index v : r.vertex) same.vertex.push_back(v == kNoIndex ? -1 : static_cast<int>(v));
+  for (Index e : r.edge) same.edge.push_back(e == kNoIndex ? -1 : static_cast<int>(e));
+  EXPECT_EQ(check_compaction(r, same, m.rotations()), std::nullopt);
+  LinearMesh gaps = cube_with_gaps();  // not compacted: its bounds pass its live counts
+  EXPECT_VIOLATION(check_compaction(r, same, gaps.rotations()), "compaction", "dense_ids",
+                   "id bounds are 10 vertices and 12 edges for 9 and 11 live ones");
+}
+
+TEST(CompactionRules, FaceIdsKept) {
+  LinearMesh m = cube_with_gaps();
+  FaceIds before;
+  record_face_ids(m.rotations(), m.faces(), before);
+  const Renaming r = m.compact();
+  EXPECT_EQ(check_face_ids_kept(before, r, m.faces(), "linear"), std::nullopt);
+  FaceIds edited = before;
+  Index d = 0;
+  while (edited.of_dart[d] == kNoIndex) ++d;
+  edited.of_dart[d] += 1;  // the record says the dart was on another face
+  EXPECT_VIOLATION(check_face_ids_kept(edited, r, m.faces(), "linear"), "compaction",
+                   "face_ids_kept", "dart " + to_string(Dart{d}));
+  edited = before;
+  edited.count += 1;
+  EXPECT_VIOLATION(check_face_ids_kept(edited, r, m.faces(), "linear"), "compaction",
+                   "face_ids_kept", "face count");
 }
 
 // ---- CheckedMesh: the lockstep rules, the inverse operators, the queries ------------------------

@@ -174,7 +174,8 @@ struct Live {
 
 class CgalAdapter final : public diff::Adapter {
  public:
-  explicit CgalAdapter(bool workarounds) : workarounds_(workarounds) {}
+  CgalAdapter(bool workarounds, bool collect_at_random)
+      : workarounds_(workarounds), collect_at_random_(collect_at_random) {}
   std::string name() const override { return "cgal"; }
   std::string version() const override { return cgal::version() + " Surface_mesh"; }
   diff::Capabilities capabilities() const override {
@@ -363,7 +364,7 @@ class CgalAdapter final : public diff::Adapter {
   /// indices: collect_garbage moves every property with its element. The comparison after the
   /// step then checks that the library's renumbering kept every element and link.
   diff::Applied collected(diff::Applied applied) {
-    if (!m_.has_garbage()) return applied;
+    if (!collect_at_random_ || !m_.has_garbage()) return applied;
     garbage_draws_ ^= garbage_draws_ << 13;
     garbage_draws_ ^= garbage_draws_ >> 7;
     garbage_draws_ ^= garbage_draws_ << 17;
@@ -389,6 +390,7 @@ class CgalAdapter final : public diff::Adapter {
   }
 
   bool workarounds_;
+  bool collect_at_random_;
   SM m_;
   diff::IdMaps<H, V> ids_;
   std::uint64_t garbage_draws_ = 0x9E3779B97F4A7C15ull;
@@ -408,8 +410,8 @@ ImportCounts read_surface_mesh(const std::string& path) {
 
 std::string version() { return std::string("CGAL ") + CGAL_STR(CGAL_VERSION); }
 
-std::unique_ptr<diff::Adapter> make_adapter(bool workarounds) {
-  return std::make_unique<CgalAdapter>(workarounds);
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds, bool collect_at_random) {
+  return std::make_unique<CgalAdapter>(workarounds, collect_at_random);
 }
 
 diff::HalfEdgeView read_view(const std::string& path) {

@@ -17,8 +17,13 @@
 namespace topofuzz::cgal {
 
 /// With `workarounds`, the adapter avoids the library calls of the bugs it is known to have
-/// (reports/findings/findings.md): CGAL::Euler::join_face is not used on a self-loop.
-std::unique_ptr<diff::Adapter> make_adapter(bool workarounds = false);
+/// (reports/findings/findings.md): CGAL::Euler::join_face is not used on a self-loop. With
+/// `collect_at_random` (the differential engine's default), about one operator in four that
+/// leaves removed elements is followed by Surface_mesh::collect_garbage(), so that the
+/// comparison checks the library's renumbering too; the benchmarks turn it off (a collection
+/// is O(mesh), and Surface_mesh recycles removed elements by itself).
+std::unique_ptr<diff::Adapter> make_adapter(bool workarounds = false,
+                                            bool collect_at_random = true);
 
 /// CGAL::IO::read_polygon_mesh into a Surface_mesh, as a neutral view (border half-edges have
 /// face kBorder; no id maps). Throws std::runtime_error when CGAL cannot read the file.

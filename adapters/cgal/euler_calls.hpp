@@ -157,6 +157,10 @@ std::function<void()> euler_round(const std::string& workload, Graph& g, H h1, H
   if (workload == "split_vertex_join")
     return [&g, h1, h2] { CGAL::Euler::join_vertex(CGAL::Euler::split_vertex(h1, h2, g), g); };
   // the two diagonals of the quadrilateral of the two triangles: twice is the same edge again
+  // churn (bench/bench_churn.cpp): a chord between the targets of h1 and h2, on one face, and
+  // its removal; Surface_mesh recycles the removed edge, so the working set stays put
+  if (workload == "split_join")
+    return [&g, h1, h2] { CGAL::Euler::join_face(CGAL::Euler::split_face(h1, h2, g), g); };
   if (workload == "flip_flip")
     return [&g, h1] {
       CGAL::Euler::flip_edge(h1, g);

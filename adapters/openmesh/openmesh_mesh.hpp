@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Utils/MeshCheckerT.hh>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -216,6 +217,8 @@ class OpenMeshAdapterT : public diff::Adapter {
     m_.clear();
     request_status(m_);
     ids_.clear();
+    churn_.clear();
+    churn_dead_ = 0;
   }
   void load(const RotationSystem& rs) override { load_with_holes(rs, HoleFlags{}); }
 
@@ -296,6 +299,8 @@ class OpenMeshAdapterT : public diff::Adapter {
          "PolyConnectivity::delete_vertex(vh, true) + garbage_collection"}};
   }
   void load_with_holes(const RotationSystem& rs, const HoleFlags& holes) override {
+    churn_.clear();
+    churn_dead_ = 0;
     const diff::HalfEdgeView v = diff::reference_view(rs, holes);  // holes: boundary half-edges
     std::vector<H> hs;
     std::vector<V> vs;
@@ -501,7 +506,7 @@ class OpenMeshAdapterT : public diff::Adapter {
 
   /// garbage_collection "invalidates all handles": the id maps' handles are passed to it to
   /// be remapped, and the comparison then reads the compacted arrays.
-  void collect_garbage() {
+  void collect_garbage() override {
     std::vector<V*> vh;
     std::vector<H*> hh;
     std::vector<F*> fh;
@@ -528,6 +533,32 @@ class OpenMeshAdapterT : public diff::Adapter {
             break;
           }
       };
+    if (workload == "split_join") {
+      // churn (bench/bench_churn.cpp): a chord between the targets of a and b, on one face,
+      // then remove_edge. Deleted elements are only marked: garbage_collection(), with the
+      // half-edges of every such round updated, whenever as many edges died as the mesh had
+      // when the first round was made.
+      auto st = std::make_shared<ChurnRound>();
+      st->h1 = ids_.darts.at(a.value);
+      st->h2 = ids_.darts.at(b.value);
+      if (churn_.empty()) churn_limit_ = m_.n_edges();
+      churn_.push_back(st);
+      return [this, st] {
+        const H made =
+            m_.OpenMesh::PolyConnectivity::insert_edge(st->h1, m_.next_halfedge_handle(st->h2));
+        m_.OpenMesh::PolyConnectivity::remove_edge(m_.edge_handle(made));
+        if (++churn_dead_ < churn_limit_) return;
+        std::vector<V*> vh;
+        std::vector<H*> hh;
+        std::vector<F*> fh;
+        for (const auto& r : churn_) {
+          hh.push_back(&r->h1);
+          hh.push_back(&r->h2);
+        }
+        m_.garbage_collection(vh, hh, fh);
+        churn_dead_ = 0;
+      };
+    }
     return {};
   }
 
@@ -596,6 +627,11 @@ class OpenMeshAdapterT : public diff::Adapter {
   }
 
   bool workarounds_;
+  struct ChurnRound {  // a split_join round's half-edges (native_round)
+    H h1, h2;
+  };
+  std::vector<std::shared_ptr<ChurnRound>> churn_;
+  std::size_t churn_dead_ = 0, churn_limit_ = 0;
   PM m_;
   diff::IdMaps<H, V> ids_;
 };

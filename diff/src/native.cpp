@@ -829,6 +829,10 @@ void split_native_program(const OpsProgram& p, const std::string& file, Script& 
   steps.clear();
   for (const OpsStatement& s : p.statements) {
     if (s.is_expectation) continue;
+    if (s.is_compact)
+      throw FormatError(file, s.line,
+                        "a native program has no 'compact' statement (it runs on libraries that "
+                        "renumber by their own rules)");
     if (s.hole == HoleStatement::unmark)
       throw FormatError(file, s.line,
                         "a native program marks its start's holes with H; U (fill_hole) is a step");

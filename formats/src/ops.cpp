@@ -149,10 +149,68 @@ bool OpsProgram::has_composites() const {
                      [](const OpsStatement& st) { return st.is_composite; });
 }
 
+bool OpsProgram::has_compactions() const {
+  return std::any_of(statements.begin(), statements.end(),
+                     [](const OpsStatement& st) { return st.is_compact; });
+}
+
+namespace {
+
+/// The ids of a mesh that compacts, translated to the ids the same elements have in a mesh
+/// that never does (creation order, never reused). An id the mesh does not have (a statement
+/// that will be rejected) becomes an id the other does not have either.
+class Uncompacted {
+ public:
+  void created_vertex() { vertex_.push_back(vertex_bound_++); }
+  void created_edge() { edge_.push_back(edge_bound_++); }
+  void compacted(const Renaming& r) {
+    std::vector<Index> v(r.vertex.size() - std::count(r.vertex.begin(), r.vertex.end(), kNoIndex));
+    std::vector<Index> e(r.edge.size() - std::count(r.edge.begin(), r.edge.end(), kNoIndex));
+    for (std::size_t i = 0; i < r.vertex.size(); ++i)
+      if (r.vertex[i] != kNoIndex) v[r.vertex[i]] = vertex_[i];
+    for (std::size_t i = 0; i < r.edge.size(); ++i)
+      if (r.edge[i] != kNoIndex) e[r.edge[i]] = edge_[i];
+    vertex_ = std::move(v);
+    edge_ = std::move(e);
+  }
+  [[nodiscard]] VertexId operator()(VertexId v) const {
+    return VertexId{map(vertex_, vertex_bound_, v.value)};
+  }
+  [[nodiscard]] EdgeId operator()(EdgeId e) const {
+    return EdgeId{map(edge_, edge_bound_, e.value)};
+  }
+  [[nodiscard]] Corner operator()(Corner c) const {
+    if (c.is_vertex()) return Corner::at_vertex((*this)(c.vertex()));
+    const EdgeId e = (*this)(c.dart().edge());
+    return Corner::after(c.dart().is_plus() ? Dart::plus(e) : Dart::minus(e));
+  }
+  [[nodiscard]] Op operator()(const Op& o) const {
+    switch (o.kind) {
+      case OpKind::create_vertex: return o;
+      case OpKind::delete_vertex: return Op::delete_vertex((*this)(o.vertex));
+      case OpKind::insert_edge: return Op::insert_edge((*this)(o.c1), (*this)(o.c2));
+      case OpKind::delete_edge: return Op::delete_edge((*this)(o.edge));
+    }
+    return o;
+  }
+
+ private:
+  static Index map(const std::vector<Index>& ids, Index bound, Index id) {
+    if (id == kNoIndex) return id;
+    if (id < ids.size()) return ids[id];
+    const Index past = id - static_cast<Index>(ids.size());  // beyond what exists: keep it so
+    return past > kNoIndex - 1 - bound ? id : bound + past;
+  }
+  std::vector<Index> vertex_, edge_;
+  Index vertex_bound_ = 0, edge_bound_ = 0;
+};
+
+}  // namespace
+
 Script OpsProgram::script(std::vector<int>* lines) const {
   Script s;
   if (lines) lines->clear();
-  if (!has_composites()) {
+  if (!has_composites() && !has_compactions()) {
     for (const auto& st : statements)
       if (st.is_op()) {
         s.push_back(st.op);
@@ -162,18 +220,29 @@ Script OpsProgram::script(std::vector<int>* lines) const {
   }
   ImplicitMesh scratch;
   HoleFlags holes;  // carried, as composites read them (fill_hole), but not part of a script
+  Uncompacted original;  // the ids of a mesh that never compacts
   bool rejected = false;
+  const auto applied = [&](const Op& o) {  // after `o` ran on the scratch mesh
+    if (o.kind == OpKind::create_vertex) original.created_vertex();
+    if (o.kind == OpKind::insert_edge) original.created_edge();
+  };
   for (const auto& st : statements) {
     if (st.is_op()) {
-      s.push_back(st.op);
+      s.push_back(rejected ? st.op : original(st.op));
       if (lines) lines->push_back(st.line);
       if (!rejected) {
         try {
           holes.apply(scratch, st.op);
+          applied(st.op);
         } catch (const TopologyError&) {
           rejected = true;
         }
       }
+    } else if (st.is_compact) {
+      if (rejected) continue;
+      const Renaming r = scratch.compact();
+      holes.rename(r);
+      original.compacted(r);
     } else if (st.hole != HoleStatement::none) {
       if (!rejected && scratch.rotations().has_edge(st.hole_dart.edge()))
         holes.set_face(scratch.rotations(), st.hole_dart, st.hole == HoleStatement::mark);
@@ -185,12 +254,14 @@ Script OpsProgram::script(std::vector<int>* lines) const {
       } catch (const TopologyError& e) {
         throw TopologyError(e.code(), "line " + std::to_string(st.line) + ": " + e.what());
       }
-      const Script& program = x.ops;
       run_program(
           x, holes, [&]() -> const RotationSystem& { return scratch.rotations(); },
-          [&](const Op& o) { holes.apply(scratch, o); });
-      s.insert(s.end(), program.begin(), program.end());
-      if (lines) lines->insert(lines->end(), program.size(), st.line);
+          [&](const Op& o) {
+            s.push_back(original(o));
+            holes.apply(scratch, o);
+            applied(o);
+          });
+      if (lines) lines->insert(lines->end(), x.ops.size(), st.line);
     }
   }
   return s;
@@ -253,6 +324,11 @@ OpsProgram parse_ops(std::string_view text, const std::string& file) {
       if (c.is_vertex()) p.fail("'" + p.quoted(words[1]) + "' is not a dart (<k>+ or <k>-): a point-sphere cannot be a hole");
       st.hole = w == "H" ? HoleStatement::mark : HoleStatement::unmark;
       st.hole_dart = c.dart();
+    } else if (w == "compact") {
+      if (program.version < 2)
+        p.fail("'compact' is a version 2 statement; the header says 'topofuzz-ops 1'");
+      p.arity(words, 1, "compact");
+      st.is_compact = true;
     } else if (const CompositeSpec* spec = find_composite(w)) {
       if (program.version < 2)
         p.fail("'" + std::string(w) +
@@ -279,8 +355,8 @@ OpsProgram parse_ops(std::string_view text, const std::string& file) {
       }
     } else {
       p.fail("unknown statement '" + p.quoted(w) + "' (statements are V X E D ?" +
-             (program.version >= 2 ? " H U and the composites of docs/composites.md)"
-                                   : "; H U and composites in version 2)"));
+             (program.version >= 2 ? " H U compact and the composites of docs/composites.md)"
+                                   : "; H U compact and composites in version 2)"));
     }
     program.statements.push_back(st);
     if (end == text.size()) break;
@@ -314,12 +390,12 @@ OpsProgram read_ops_file(const std::string& path) {
 }
 
 std::string write_ops(const OpsProgram& program) {
-  const bool v2 = program.version >= 2 ||
-                  std::any_of(program.statements.begin(), program.statements.end(),
-                              [](const OpsStatement& st) {
-                                return st.hole != HoleStatement::none || st.is_composite ||
-                                       st.expect.holes.has_value();
-                              });
+  const bool v2 =
+      program.version >= 2 ||
+      std::any_of(program.statements.begin(), program.statements.end(), [](const OpsStatement& st) {
+        return st.hole != HoleStatement::none || st.is_composite || st.is_compact ||
+               st.expect.holes.has_value();
+      });
   std::string out = v2 ? "topofuzz-ops 2\n" : "topofuzz-ops 1\n";
   for (const auto& st : program.statements) {
     if (st.is_expectation)
@@ -328,6 +404,8 @@ std::string write_ops(const OpsProgram& program) {
       out += std::string(st.hole == HoleStatement::mark ? "H " : "U ") + dart_word(st.hole_dart) + "\n";
     else if (st.is_composite)
       out += to_string(st.composite) + "\n";
+    else if (st.is_compact)
+      out += "compact\n";
     else
       out += to_string(st.op) + "\n";
   }

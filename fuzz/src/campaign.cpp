@@ -139,7 +139,9 @@ Op decode(const Choice& c, const RotationSystem& rs, const CampaignOptions& o, b
 }
 
 std::string to_string(const Statement& s) {
-  return s.composite ? to_string(*s.composite) : to_string(s.op);
+  return s.compact     ? std::string("compact")
+         : s.composite ? to_string(*s.composite)
+                       : to_string(s.op);
 }
 
 namespace {
@@ -166,12 +168,20 @@ Statement decode_planned(const Choice& c, const RotationSystem& rs, const HoleFl
                          const CampaignOptions& o, bool* must_reject, Plan* plan) {
   const OperatorMix& w = o.mix;
   const unsigned four = w.create_vertex + w.delete_vertex + w.insert_edge + w.delete_edge;
-  if (w.composite > 0 && c.invalid % 16 != 15 && c.kind % (four + w.composite) >= four)
+  const unsigned slot = c.kind % std::max(1u, four + w.composite + w.compact);
+  if (c.invalid % 16 != 15 && slot >= four + w.composite) {
+    // a compaction, when it would move an id
+    if (rs.vertex_id_bound() != rs.vertex_count() || rs.edge_id_bound() != rs.edge_count()) {
+      if (must_reject) *must_reject = false;
+      return Statement{Op{}, std::nullopt, true};
+    }
+  } else if (w.composite > 0 && c.invalid % 16 != 15 && slot >= four) {
     if (std::optional<CompositeOp> op = composite_of(
             c, rs, holes, o, plan ? &plan->program : nullptr, plan ? &plan->prediction : nullptr)) {
       if (must_reject) *must_reject = false;
       return Statement{Op{}, *op};
     }
+  }
   return Statement{decode(c, rs, o, must_reject), std::nullopt};
 }
 
@@ -187,7 +197,9 @@ namespace {
 /// Applies a statement to `m`, whose hole flags are `holes`.
 template <class M>
 void apply_statement(M& m, const Statement& s, HoleFlags& holes) {
-  if (s.composite)
+  if (s.compact)
+    holes.rename(m.compact());
+  else if (s.composite)
     (void)apply_composite(m, *s.composite, holes);
   else
     holes.apply(m, s.op);
@@ -309,6 +321,10 @@ namespace {
 /// by the lockstep) and then its postcondition; unchecked, only its program. `plan` is the
 /// composite's, made when it was drawn on this mesh.
 void apply_to(Lockstep& l, const Statement& s, HoleFlags& holes, Plan& plan) {
+  if (s.compact) {
+    holes.rename(l.compact());
+    return;
+  }
   if (!s.composite) {
     holes.apply(l, s.op);
     return;
@@ -348,7 +364,8 @@ std::optional<Failure> run_checked(const std::vector<Choice>& choices, const Cam
     // postcondition.
     try {
       // a minimal operator the argument checks reject goes through the non-throwing path
-      const std::optional<ErrorCode> code = op.composite ? std::nullopt : lockstep.rejection(op.op);
+      const std::optional<ErrorCode> code =
+          op.composite || op.compact ? std::nullopt : lockstep.rejection(op.op);
       if (code && !must_reject && !o.unchecked)
         return Failure{i, "decoder/valid_operator",
                        to_string(op) + " was rejected: " + std::string(error_code_name(*code))};
@@ -963,8 +980,9 @@ CampaignResult::Finding make_finding(const CampaignOptions& o, std::uint64_t seq
                                      const std::string& note) {
   const bool died = f.failure.kind != FailureKind::oracle;
   const std::vector<Statement> script = decode_choices(f.choices, o, !died);
-  const bool composites = std::any_of(script.begin(), script.end(),
-                                      [](const Statement& st) { return st.composite.has_value(); });
+  const bool composites = std::any_of(script.begin(), script.end(), [](const Statement& st) {
+    return st.composite.has_value() || st.compact;
+  });
   std::string ops = std::string(composites ? "topofuzz-ops 2" : "topofuzz-ops 1") +
                     "\n# found by topofuzz fuzz --seed " + std::to_string(o.seed) + " (sequence " +
                     std::to_string(seq) + ", sequence seed " + std::to_string(seed) + ")\n# " +

@@ -2,7 +2,8 @@
 // face policy and the adjacency model in one Lockstep (oracles/lockstep.hpp). A statement is a
 // minimal operator (gen::ByteDecoder) or, one in eight, a composite statement of the catalog
 // (docs/composites.md) drawn with composite/draw.hpp and run as its program, then checked by
-// its own postcondition. The incremental oracles run after every operator, the whole-mesh
+// its own postcondition, or `compact` (when some id is dead; the statements after it decode
+// against the renumbered mesh). The incremental oracles run after every operator, the whole-mesh
 // oracles every 8 operators, and every oracle on the final state. Nothing is allocated for the
 // reproducer unless something fails: a disagreement prints the sequence as .ops text and
 // aborts.
@@ -36,6 +37,7 @@ constexpr topofuzz::Index kMaxVertices = 16, kMaxEdges = 48;
 struct Decoded {
   topofuzz::Op op;
   std::optional<topofuzz::CompositeOp> composite;
+  bool compact = false;  ///< Mesh::compact() (then `op` and `composite` are unused)
 };
 
 /// Decodes the next statement on `rs` (a composite's program and prediction into `program`
@@ -45,8 +47,14 @@ Decoded next_statement(topofuzz::gen::ByteDecoder& in, const topofuzz::RotationS
                        topofuzz::CompositePrediction& prediction) {
   using namespace topofuzz;
   std::optional<CompositeOp> composite;
-  if (in.byte() % 8 == 7) {  // a composite statement, when one applies here
-    const CompositeKind kind = composite_catalog()[in.byte() % kCompositeKinds].kind;
+  if (in.byte() % 8 == 7) {  // a composite statement, when one applies here, or compact
+    const std::size_t which = in.byte() % (kCompositeKinds + 1);
+    if (which == kCompositeKinds) {
+      if (rs.vertex_id_bound() != rs.vertex_count() || rs.edge_id_bound() != rs.edge_count())
+        return Decoded{Op{}, std::nullopt, true};  // only when some id is dead
+      return Decoded{in.next_op(rs, kMaxVertices, kMaxEdges), std::nullopt};
+    }
+    const CompositeKind kind = composite_catalog()[which].kind;
     std::mt19937_64 rng(in.word() | (std::uint64_t{in.word()} << 16));
     composite =
         draw_applicable(rng, rs, holes, kind, kMaxVertices, kMaxEdges, &program, &prediction);
@@ -57,13 +65,16 @@ Decoded next_statement(topofuzz::gen::ByteDecoder& in, const topofuzz::RotationS
 
 [[noreturn]] void report(const std::vector<Decoded>& statements, const char* what) {
   bool composites = false;
-  for (const Decoded& s : statements) composites = composites || s.composite.has_value();
+  for (const Decoded& s : statements)
+    composites = composites || s.composite.has_value() || s.compact;
   std::fprintf(stderr, "ops_fuzzer: %s\nreproducer (.ops):\ntopofuzz-ops %d\n", what,
                composites ? 2 : 1);
   for (const Decoded& s : statements)
-    std::fprintf(
-        stderr, "%s\n",
-        (s.composite ? topofuzz::to_string(*s.composite) : topofuzz::to_string(s.op)).c_str());
+    std::fprintf(stderr, "%s\n",
+                 (s.compact     ? std::string("compact")
+                  : s.composite ? topofuzz::to_string(*s.composite)
+                                : topofuzz::to_string(s.op))
+                     .c_str());
   std::abort();
 }
 
@@ -80,6 +91,10 @@ std::vector<std::size_t> statement_starts(const std::uint8_t* data, std::size_t 
   for (int i = 0; i < kMaxStatements && !in.empty(); ++i) {
     starts.push_back(in.position());
     const Decoded s = next_statement(in, m.rotations(), holes, program, prediction);
+    if (s.compact) {
+      holes.rename(m.compact());
+      continue;
+    }
     if (!s.composite) {
       holes.apply(m, s.op);
       continue;
@@ -110,7 +125,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     statements.push_back(next_statement(in, lockstep.rotations(), holes, program, prediction));
     const Decoded& s = statements.back();
     try {
-      if (s.composite)
+      if (s.compact)
+        holes.rename(lockstep.compact());
+      else if (s.composite)
         (void)apply_planned_composite(lockstep, *s.composite, holes, std::move(program),
                                       prediction, [&](const Op& x) { holes.apply(lockstep, x); });
       else

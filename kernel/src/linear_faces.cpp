@@ -249,4 +249,24 @@ DeleteCase LinearFaces::after_delete(const RotationSystem& rs, const DeleteConte
   return point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
 }
 
+void LinearFaces::after_compact(const RotationSystem& rs, const Renaming& r) noexcept {
+  // ids only move down: one forward pass per array
+  for (Index e = 0; e < r.edge.size(); ++e) {
+    if (r.edge[e] == kNoIndex) continue;
+    for (Index side = 0; side < 2; ++side)
+      dart_face_[2 * r.edge[e] + side] = dart_face_[2 * e + side];
+  }
+  dart_face_.resize(rs.dart_id_bound());
+  for (Index v = 0; v < r.vertex.size(); ++v)
+    if (r.vertex[v] != kNoIndex) vertex_face_[r.vertex[v]] = vertex_face_[v];
+  vertex_face_.resize(rs.vertex_id_bound());
+  for (FaceRecord& f : faces_) {
+    if (!f.alive) continue;
+    if (f.point_sphere)
+      f.rep = r(VertexId{f.rep}).value;
+    else if (!TOPOFUZZ_MUTANT(84))
+      f.rep = r(Dart{f.rep}).value;
+  }
+}
+
 }  // namespace topofuzz

@@ -244,4 +244,46 @@ void RotationSystem::remove_edge(EdgeId e) noexcept {
   if (!TOPOFUZZ_MUTANT(10)) --live_edges_;
 }
 
+Renaming RotationSystem::plan_compaction() const {
+  Renaming r;
+  r.vertex.assign(first_.size(), kNoIndex);
+  r.edge.assign(edge_id_bound(), kNoIndex);
+  Index next_id = 0;
+  for (Index v = 0; v < first_.size(); ++v)
+    if (first_[v] != kDeadVertex) r.vertex[v] = next_id++;
+  next_id = 0;
+  for (Index e = 0; e < edge_id_bound(); ++e)
+    if (origin_[2 * std::size_t{e}] != kNoIndex) r.edge[e] = next_id++;
+  return r;
+}
+
+void RotationSystem::apply_compaction(const Renaming& r) noexcept {
+  const auto dart = [&](Index d) {
+    return d == kNoIndex ? kNoIndex : 2 * r.edge[d >> 1] + (d & 1);
+  };
+  // Ids only move down (a new id is a rank among the old ones), so one forward pass moves
+  // every entry after it has been read.
+  for (Index v = 0; v < first_.size(); ++v) {
+    const Index nv = r.vertex[v];
+    if (nv == kNoIndex) continue;
+    first_[nv] = first_[v] == kNoDartAtVertex || TOPOFUZZ_MUTANT(83) ? first_[v] : dart(first_[v]);
+    valence_[nv] = valence_[v];
+  }
+  first_.resize(live_vertices_);
+  valence_.resize(live_vertices_);
+  for (Index e = 0; e < edge_id_bound(); ++e) {
+    const Index ne = r.edge[e];
+    if (ne == kNoIndex) continue;
+    for (Index side = 0; side < 2; ++side) {
+      const Index od = 2 * e + side, nd = 2 * ne + side;
+      next_[nd] = dart(next_[od]);
+      prev_[nd] = TOPOFUZZ_MUTANT(82) ? prev_[od] : dart(prev_[od]);
+      origin_[nd] = r.vertex[origin_[od]];
+    }
+  }
+  next_.resize(2 * live_edges_);
+  prev_.resize(2 * live_edges_);
+  origin_.resize(2 * live_edges_);
+}
+
 }  // namespace topofuzz

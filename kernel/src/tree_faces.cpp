@@ -668,6 +668,46 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
 }
 
 template <Index T>
+void TreeFaces<T>::after_compact(const RotationSystem& rs, const Renaming& r) noexcept {
+  const auto moved = [&](Index d) { return d == kNil ? kNil : r(Dart{d}).value; };
+  // ids only move down: one forward pass moves every record after it has been read
+  for (Index e = 0; e < r.edge.size(); ++e) {
+    if (r.edge[e] == kNoIndex) continue;
+    for (Index side = 0; side < 2; ++side) {
+      const Index od = 2 * e + side, nd = 2 * r.edge[e] + side;
+      dart_face_[nd] = dart_face_[od];
+      Node x = nodes_[od];
+      x.left = moved(x.left);
+      x.right = moved(x.right);
+      x.parent = moved(x.parent);
+      x.prio = priority_of(nd);  // a tree's shape is then rebuilt below
+      nodes_[nd] = x;
+    }
+  }
+  dart_face_.resize(rs.dart_id_bound());
+  nodes_.resize(rs.dart_id_bound());
+  for (Index v = 0; v < r.vertex.size(); ++v)
+    if (r.vertex[v] != kNoIndex) vertex_face_[r.vertex[v]] = vertex_face_[v];
+  vertex_face_.resize(rs.vertex_id_bound());
+  for (Index f = 0; f < faces_.size(); ++f) {
+    FaceRecord& rec = faces_[f];
+    if (!rec.alive) continue;
+    if (rec.point_sphere) {
+      rec.rep = r(VertexId{rec.rep}).value;
+      continue;
+    }
+    rec.rep = moved(rec.rep);
+    if (!rec.tree || TOPOFUZZ_MUTANT(85)) continue;
+    // The treap's shape rests on priorities that are a function of the dart id: rebuild the
+    // tree from its boundary, read from its first node (the phi-cycle, now renamed).
+    Index first = rec.rep;
+    while (nodes_[first].left != kNil) first = nodes_[first].left;
+    const Index root = tree_of_run(rs, Dart{first}, Dart{first});
+    make_tree(FaceId{f}, root);
+  }
+}
+
+template <Index T>
 bool TreeFaces<T>::operator==(const TreeFaces& o) const {
   return dart_face_ == o.dart_face_ && nodes_ == o.nodes_ && vertex_face_ == o.vertex_face_ &&
          faces_ == o.faces_ && free_faces_ == o.free_faces_ && live_faces_ == o.live_faces_;

@@ -141,4 +141,29 @@ int AdjacencyModel::component_count() const {
   return c;
 }
 
+AdjacencyModel::Renumbering AdjacencyModel::compact() {
+  Renumbering r;
+  r.vertex.assign(data_.lists.size(), -1);
+  r.edge.assign(data_.ends.size(), -1);
+  int next_vertex = 0, next_edge = 0;
+  for (std::size_t v = 0; v < data_.lists.size(); ++v)
+    if (data_.lists[v].has_value()) r.vertex[v] = next_vertex++;
+  for (std::size_t e = 0; e < data_.ends.size(); ++e)
+    if (data_.ends[e].first != -1) r.edge[e] = next_edge++;
+  AdjacencyLists renumbered;
+  for (const std::optional<std::vector<End>>& list : data_.lists) {
+    if (!list) continue;
+    std::vector<End> moved;
+    for (const End& d : *list)
+      moved.push_back(End{r.edge[static_cast<std::size_t>(d.edge)], d.plus});
+    renumbered.lists.emplace_back(std::move(moved));
+  }
+  for (const auto& [a, b] : data_.ends)
+    if (a != -1)
+      renumbered.ends.emplace_back(r.vertex[static_cast<std::size_t>(a)],
+                                   r.vertex[static_cast<std::size_t>(b)]);
+  data_ = std::move(renumbered);
+  return r;
+}
+
 }  // namespace topofuzz::model

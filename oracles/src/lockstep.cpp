@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "topofuzz/oracles/checked_mesh.hpp"
+#include "topofuzz/oracles/compaction.hpp"
 #include "topofuzz/oracles/postconditions.hpp"
 
 namespace topofuzz {
@@ -675,6 +676,46 @@ DeleteResult Lockstep::delete_edge(EdgeId e) {
 }
 
 // ---- whole-mesh checks ----------------------------------------------------------------------
+
+Renaming Lockstep::compact() {
+  if (!options_.checked) {
+    std::optional<Renaming> first;
+    each([&](auto& m) {
+      Renaming r = m.compact();
+      if (!first) first = std::move(r);
+    });
+    (void)model_.compact();
+    return *first;
+  }
+  // each stored policy's face ids before, to find them on the renamed darts after
+  std::size_t k = 0;
+  each_stored([&](auto& m) { record_face_ids(m.rotations(), m.faces(), face_ids_[k++]); });
+  std::optional<Renaming> first;
+  each([&](auto& m) {
+    Renaming r = m.compact();
+    if (!first)
+      first = std::move(r);
+    else if (!(r == *first))
+      fail("compaction", "same_renaming",
+           std::string("compact() renumbers differently in the ") +
+               std::string(std::decay_t<decltype(m)>::FacePolicyType::name) +
+               " policy than in the first");
+  });
+  const model::AdjacencyModel::Renumbering m = model_.compact();
+  if (auto v = check_compaction(*first, m, rotations())) throw OracleFailure(*v);
+  k = 0;
+  each_stored([&](auto& mesh) {
+    const char* name = std::decay_t<decltype(mesh)>::FacePolicyType::name.data();
+    if (auto v = check_face_ids_kept(face_ids_[k++], *first, mesh.faces(), name))
+      throw OracleFailure(*v);
+  });
+  // every record moved: the whole-mesh oracles at the level of a K-check (the model's
+  // rotations, compacted by its own code, against the kernel's among them); the exports wait
+  // for the end of the sequence as after any operator
+  check_whole(options_.check_every == 1 ? SharedLevel{true, true, false}
+                                        : SharedLevel{false, false, false});
+  return *first;
+}
 
 void Lockstep::check_now() { check_whole(SharedLevel{}); }
 

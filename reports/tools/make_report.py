@@ -123,6 +123,8 @@ INPUTS = [
     ("import", "bench/import.json", "topofuzz bench --full"),
     ("fuzz", "bench/fuzz.json", "topofuzz bench"),
     ("native_bench", "bench/native.json", "topofuzz bench"),
+    ("churn", "bench/churn.json", "make steady (topofuzz_bench_churn)"),
+    ("steady", "bench/steady.json", "make steady (topofuzz_bench_faces, 5 repetitions)"),
     ("mutants", "mutants.json", "build/mutants/cli/topofuzz mutants"),
     ("findings", "findings/index.json", "topofuzz diff"),
     ("exhaust", "exhaust/reference-6.json", "make exhaust"),
@@ -686,6 +688,8 @@ def write_report(src, out, inputs):
             inputs["faces"].rel, " (filter %s)" % mode.run["filter"] if mode.run.get("filter") else ""))
     if inputs["native_bench"].data:
         write_native(page, inputs["native_bench"], out)
+    if inputs["churn"].data or inputs["steady"].data:
+        write_steady_state(page, inputs["churn"], inputs["steady"], out)
     if imp:
         write_import(page, inputs["import"], mode)
     if mutants:
@@ -862,6 +866,123 @@ def write_native(page, inp, out):
                     "minimal operators per composite (smallest – largest %s)" % xhead,
                     "log-log slope of visits"], fits, "fitted complexity" + quick)
         page.figure(plot_times("native_" + w, data, out, title + quick, xlabel), title + quick)
+
+
+CHURN_NAMES = {
+    "implicit": "topofuzz implicit", "linear": "topofuzz linear", "balanced": "topofuzz balanced",
+    "hybrid": "topofuzz hybrid", "cgal": "CGAL Surface_mesh (Euler::split_face + join_face)",
+    "openmesh": "OpenMesh PolyMesh (insert_edge + remove_edge, garbage_collection)",
+}
+
+
+def quantile(xs, q):
+    """The q-quantile of xs, linearly interpolated (q = 0.5: the median)."""
+    xs = sorted(xs)
+    k = (len(xs) - 1) * q
+    f = int(math.floor(k))
+    c = min(f + 1, len(xs) - 1)
+    return xs[f] + (xs[c] - xs[f]) * (k - f)
+
+
+def repetitions(bench):
+    """Per benchmark (its name without /min_time and /repeats): the per-operator times (ns) of
+    every repetition (real_time / 2: two operators per iteration)."""
+    out = {}
+    for b in bench.get("benchmarks", []):
+        if b.get("run_type") != "iteration":
+            continue
+        name = b.get("run_name", b["name"]).split("/min_time")[0].split("/iterations")[0]
+        out.setdefault(name, []).append(b["real_time"] * UNIT[b.get("time_unit", "ns")] / 2.0)
+    return out
+
+
+def write_steady_state(page, churn, steady, out):
+    """Issue 17: memory and time under churn, and the small-face ratios at the 75th percentile."""
+    page.section("Steady state: churn, compaction and small faces", "steady")
+    if churn.data:
+        c = churn.data
+        page.dated(churn, "; load average %s before, %s after" % (c.get("load_before", "?"), c.get("load_after", "?")))
+        page.text("%s chord insert/delete pairs on one closed quad torus of %s faces, each structure in a "
+                  "child process of its own (bench/bench_churn.cpp). A topofuzz mesh \"+ compact\" calls "
+                  "compact() whenever half its edge ids are dead; without it the ids are never reused and "
+                  "the arrays grow by two darts a pair. Resident set: VmRSS of the child (the torus "
+                  "itself is about 75 MiB of it). Growth: from the sample after 10%% of the pairs to the "
+                  "end." % ("{:,}".format(c["pairs"]), "{:,}".format(c["faces"])))
+        rows, series, flat = [], [], []
+        for name, samples in c["samples"].items():
+            if not samples:
+                rows.append([name, "failed", "–", "–", "–", "–", "–"])
+                continue
+            base, compact = name.split("+")[0], name.endswith("+compact")
+            warm, last = samples[min(1, len(samples) - 1)], samples[-1]
+            growth = 100.0 * (last[2] - warm[2]) / warm[2]
+            label = CHURN_NAMES.get(base, base) + (" + compact" if compact else "")
+            rows.append([label, fmt_time(1e9 * last[1] / last[0]) + " per pair",
+                         "%.1f MiB" % (warm[2] / 2 ** 20), "%.1f MiB" % (last[2] / 2 ** 20),
+                         "%.1f MiB" % (max(x[2] for x in samples) / 2 ** 20),
+                         "%+.1f%%" % growth, "{:,}".format(last[3]) if last[3] >= 0 else "–"])
+            if compact:
+                flat.append((label, growth))
+            series.append((name, [x[0] for x in samples], [x[2] / 2 ** 20 for x in samples]))
+        page.table(["structure", "time", "resident after 10%", "at the end", "peak", "growth",
+                    "dart id bound at the end"],
+                   rows, "churn: time per insert/delete pair and resident memory")
+        worst = max(flat, key=lambda x: abs(x[1])) if flat else None
+        if worst:
+            page.text("Goal: memory flat within 10%% after warm-up for every policy (with compaction): %s "
+                      "(largest change %+.1f%%, %s)." % ("met" if abs(worst[1]) <= 10 else "NOT met", worst[1], worst[0]))
+        page.figure(plot_curves("churn_memory", series, out, "resident memory under churn", "pairs done",
+                                "resident set (MiB)"), "resident memory under churn")
+    if steady.data:
+        reps = repetitions(steady.data)
+        ctx = steady.data.get("context", {})
+        load = ctx.get("load_avg")
+        page.dated(steady, "; load average %s at the start" % ("/".join("%.2f" % x for x in load) if load else "?"))
+        page.text("Workloads 1 to 3 with a fixed working set (bench/README.md, \"Steady state\"), %s "
+                  "repetitions of each in one run: the median, the range and the 75th percentile of the "
+                  "time per operator. A goal's verdict holds only if it holds at the 75th percentile. The "
+                  "peers run through the adapter API (its virtual call, corner lookup and id map are in "
+                  "their times); the churn table above times their own calls."
+                  % (max((len(v) for v in reps.values()), default=0)))
+        structures = ["implicit", "linear", "balanced", "hybrid", "cgal", "openmesh"]
+        peers = ["cgal", "openmesh"]
+
+        def cell(name):
+            xs = reps.get(name)
+            if not xs:
+                return "–"
+            return Cell("%s [%s – %s] p75 %s" % (fmt_time(quantile(xs, 0.5)), fmt_time(min(xs)), fmt_time(max(xs)),
+                                                 fmt_time(quantile(xs, 0.75))), title=name)
+
+        goal_rows = []
+        for workload, sizes, label in (("split_merge", ["4", "8"], "split/merge, s = "),
+                                       ("handle", ["4", "8"], "handle, s = "),
+                                       ("small_faces/quad", None, "quad torus, faces = ")):
+            if sizes is None:
+                sizes = sorted({n.split("/")[-1] for n in reps if n.startswith(workload + "/")}, key=int)
+            rows = []
+            for x in sizes:
+                rows.append([label + x] + [cell("%s/%s/%s" % (workload, st, x)) for st in structures])
+                h = reps.get("%s/hybrid/%s" % (workload, x))
+                peer = [quantile(reps["%s/%s/%s" % (workload, p, x)], 0.75) for p in peers
+                        if "%s/%s/%s" % (workload, p, x) in reps]
+                if h and peer:
+                    r = quantile(h, 0.75) / min(peer)
+                    goal_rows.append(["hybrid against the fastest peer, " + label + x, "≤ 1.3×", "%.2f×" % r,
+                                      Cell("met" if r <= 1.3 else "NOT met", css="met" if r <= 1.3 else "not-met")])
+            if rows:
+                page.table(["workload"] + [STRUCTURE_NAMES[s] for s in structures], rows,
+                           "%s: median [range] and 75th percentile per operator" % workload)
+        imp = {int(n.split("/")[-1]): quantile(v, 0.75) for n, v in reps.items() if n.startswith("split_merge/implicit/")}
+        if len(imp) > 1:
+            spread = max(imp.values()) / min(imp.values())
+            goal_rows.append(["implicit split/merge from s = %d to %d: slowest over fastest" % (min(imp), max(imp)),
+                              "≤ 2×",
+                              "%.2f× (%s – %s at p75)" % (spread, fmt_time(min(imp.values())), fmt_time(max(imp.values()))),
+                              Cell("met" if spread <= 2 else "NOT met", css="met" if spread <= 2 else "not-met")])
+        if goal_rows:
+            page.table(["goal (75th percentile)", "target", "measured", "verdict"], goal_rows,
+                       "steady-state goals", css="goals text")
 
 
 def write_import(page, inp, mode):

@@ -222,6 +222,11 @@ class Adapter {
   /// reference dart (the corner after it) or an isolated vertex.
   virtual Applied insert_edge(EdgeId e, Corner c1, Corner c2) = 0;
   virtual Applied delete_edge(EdgeId e) = 0;
+  /// The library's own reclamation of deleted elements, for long runs (the benchmarks call
+  /// it now and then, as a long-lived application would): OpenMesh's garbage_collection(),
+  /// its id maps remapped. The default does nothing (a library that recycles as it goes, as
+  /// Surface_mesh does, needs none). The surface and every id stay the same.
+  virtual void collect_garbage() {}
 
   /// Conversion library → neutral form, with the id maps. A half-edge library implements
   /// this; a corner-based one implements corner_view() instead (the engine then derives the

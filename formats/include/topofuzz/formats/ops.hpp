@@ -38,9 +38,11 @@ struct OpsStatement {
   Dart hole_dart;  ///< the dart of `H` / `U`
   bool is_composite = false;
   CompositeOp composite;  ///< a composite statement (`split_edge 3`)
-  /// A minimal operator statement (not `?`, `H`, `U` or a composite).
+  /// `compact` (version 2): Mesh::compact(); the statements after it use the new ids.
+  bool is_compact = false;
+  /// A minimal operator statement (not `?`, `H`, `U`, a composite or `compact`).
   [[nodiscard]] bool is_op() const {
-    return !is_expectation && hole == HoleStatement::none && !is_composite;
+    return !is_expectation && hole == HoleStatement::none && !is_composite && !is_compact;
   }
   bool operator==(const OpsStatement&) const = default;
 };
@@ -55,12 +57,17 @@ struct OpsProgram {
   /// follow are kept as written and the first composite after it ends the script: a run
   /// stops at the rejected operator anyway. Hole flags (H and U statements, and the marks of
   /// composites such as make_hole) are carried on the scratch copy, as composites read them,
-  /// but a script holds none.
+  /// but a script holds none. `compact` statements are not in the script either: every id
+  /// after one is translated back to the id the element has without compaction (vertex and
+  /// edge ids in creation order, never reused), so the script builds the same surface with
+  /// the ids of a mesh that never compacts.
   [[nodiscard]] Script script() const { return script(nullptr); }
   /// The same, and per operator of the script the line of the statement it comes from.
   [[nodiscard]] Script script(std::vector<int>* lines) const;
   /// True when some statement is a composite.
   [[nodiscard]] bool has_composites() const;
+  /// True when some statement is `compact`.
+  [[nodiscard]] bool has_compactions() const;
 };
 
 /// Parses .ops text. Syntax errors (no header, unknown word, missing or extra fields, a

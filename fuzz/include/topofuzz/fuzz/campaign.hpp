@@ -42,9 +42,10 @@ struct Choice {
 struct Statement {
   Op op;
   std::optional<CompositeOp> composite;
+  bool compact = false;  ///< Mesh::compact() (`op` and `composite` unused then)
   bool operator==(const Statement&) const = default;
 };
-/// The .ops line: `E 0+ v1`, `split_edge 3`.
+/// The .ops line: `E 0+ v1`, `split_edge 3`, `compact`.
 [[nodiscard]] std::string to_string(const Statement& s);
 
 /// Relative weights of the four operators and of composite statements (docs/composites.md):
@@ -54,6 +55,9 @@ struct Statement {
 struct OperatorMix {
   unsigned create_vertex = 2, delete_vertex = 1, insert_edge = 6, delete_edge = 3;
   unsigned composite = 3;
+  /// `compact` statements (Mesh::compact(), then the ids it gives), drawn only when some id
+  /// is dead (a compaction that moves nothing is a minimal operator instead).
+  unsigned compact = 1;
 };
 
 /// Relative weights of the ways the second corner of an INSERTEDGE is drawn: the same gap as

@@ -158,16 +158,41 @@ struct DeleteEdge : rc::state::Command<Model, Sut<P>> {
   [[nodiscard]] Op op() const { return Op::delete_edge(EdgeId{static_cast<Index>(e)}); }
 };
 
+/// Mesh::compact(), when some id is dead: the kernel's renaming against the model's own
+/// compaction, every face id kept, then every oracle on the renumbered mesh. The commands
+/// after it draw the new ids from the compacted model.
+template <class P>
+struct Compact : rc::state::Command<Model, Sut<P>> {
+  explicit Compact(const Model& m) { RC_PRE(has_dead_id(m)); }
+  static bool has_dead_id(const Model& m) {
+    return m.vertex_bound() != m.vertex_count() || m.edge_bound() != m.edge_count();
+  }
+  void checkPreconditions(const Model& m) const override { RC_PRE(has_dead_id(m)); }
+  void apply(Model& m) const override { (void)m.compact(); }
+  void run(const Model& m, Sut<P>& sut) const override {
+    Model after = m;
+    const Model::Renumbering expected = after.compact();
+    FaceIds before;
+    if constexpr (P::stores_faces) record_face_ids(sut.mesh.rotations(), sut.mesh.faces(), before);
+    const Renaming r = sut.mesh.compact();
+    RC_ASSERT(!check_compaction(r, expected, sut.mesh.rotations()).has_value());
+    if constexpr (P::stores_faces)
+      RC_ASSERT(!check_face_ids_kept(before, r, sut.mesh.faces(), P::name.data()).has_value());
+    assert_oracles(sut, after);
+  }
+  void show(std::ostream& os) const override { os << "compact"; }
+};
+
 /// The stateful property: random command sequences from the empty mesh (inserts weighted
-/// three times, creations twice), every oracle after every command.
+/// three times, creations twice), every oracle after every command, a compaction now and then.
 template <class P>
 void stateful() {
   Model initial;
   Sut<P> sut;
   rc::state::check(initial, sut,
-                   rc::state::gen::execOneOfWithArgs<CreateVertex<P>, CreateVertex<P>, DeleteVertex<P>,
-                                                     InsertEdge<P>, InsertEdge<P>, InsertEdge<P>,
-                                                     DeleteEdge<P>>());
+                   rc::state::gen::execOneOfWithArgs<CreateVertex<P>, CreateVertex<P>,
+                                                     DeleteVertex<P>, InsertEdge<P>, InsertEdge<P>,
+                                                     InsertEdge<P>, DeleteEdge<P>, Compact<P>>());
 }
 
 }  // namespace topofuzz::properties

@@ -78,4 +78,14 @@ concept FacePolicy =
       { p.after_delete(rs, ctx, dp) } -> std::same_as<DeleteCase>;
     };
 
+    /// A policy that follows Mesh::compact(): prepare_compact(rs, r) on the state before (it may
+    /// allocate and throw), after_compact(rs, r) on the renumbered rotations (noexcept), which
+    /// moves every per-dart and per-vertex record to its new id and keeps every face id.
+    template <class P>
+    concept CompactablePolicy = FacePolicy<P> &&
+        requires(P p, const RotationSystem& rs, const Renaming& r) {
+      p.prepare_compact(rs, r);
+      p.after_compact(rs, r);
+    };
+
 }  // namespace topofuzz

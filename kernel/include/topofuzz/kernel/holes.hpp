@@ -15,6 +15,7 @@
 // The rule depends on the rotation system only, so every face policy gives the same flags.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -90,6 +91,23 @@ class HoleFlags {
       for_face(rs, d, [&](Dart x) { seen[x.value] = true; });
     }
     return holes;
+  }
+
+  /// Follows Mesh::compact(): each dart's flag moves to its new id.
+  void rename(const Renaming& r) {
+    if (TOPOFUZZ_MUTANT(86)) {
+      flag_.resize(2 * (r.edge.size() - std::count(r.edge.begin(), r.edge.end(), kNoIndex)));
+      return;
+    }
+    std::vector<bool> moved;
+    moved.reserve(flag_.size());
+    for (Index e = 0; e < r.edge.size(); ++e)
+      if (r.edge[e] != kNoIndex)
+        for (Index side = 0; side < 2; ++side) {
+          const Index d = 2 * e + side;
+          moved.push_back(d < flag_.size() && flag_[d]);
+        }
+    flag_ = std::move(moved);
   }
 
  private:

@@ -31,6 +31,9 @@ class ImplicitFaces {
     return DeleteCase::unknown;
   }
 
+  void prepare_compact(const RotationSystem&, const Renaming&) {}
+  void after_compact(const RotationSystem&, const Renaming&) noexcept {}
+
   bool operator==(const ImplicitFaces&) const = default;
 };
 

@@ -80,6 +80,9 @@ class LinearFaces {
   DeleteCase after_delete(const RotationSystem& rs, const DeleteContext& ctx,
                           DeletePlan& plan) noexcept;
 
+  void prepare_compact(const RotationSystem&, const Renaming&) {}
+  void after_compact(const RotationSystem& rs, const Renaming& r) noexcept;
+
   bool operator==(const LinearFaces&) const = default;
 
  private:

@@ -124,6 +124,23 @@ class Mesh {
     return std::nullopt;
   }
 
+  // ---- compaction -----------------------------------------------------------------------
+
+  /// Drops the slots of deleted vertices and edges and numbers the live ones densely in
+  /// their old order (as CGAL's collect_garbage): vertex ids 0 … V-1, edge ids 0 … E-1, each
+  /// edge keeping its orientation. Returns the old → new ids. Every rotation, face, face id
+  /// (face ids do not move) and count stays; the storage keeps its capacity, so a mesh under
+  /// insert/delete churn that compacts now and then stays within a fixed working set. The
+  /// next CREATEVERTEX gets id V and the next INSERTEDGE id E. O(V + E) (the DLFL trees are
+  /// rebuilt: O(E log s) expected). Only std::bad_alloc can throw, before anything changes.
+  Renaming compact() {
+    Renaming r = rot_.plan_compaction();
+    faces_.prepare_compact(rot_, r);
+    rot_.apply_compaction(r);
+    faces_.after_compact(rot_, r);
+    return r;
+  }
+
   // ---- queries ------------------------------------------------------------------------
   [[nodiscard]] const RotationSystem& rotations() const { return rot_; }
   [[nodiscard]] const Faces& faces() const { return faces_; }

@@ -161,6 +161,18 @@ inline constexpr Mutant kMutants[] = {
      "tree DELETEEDGE: the deleted darts keep their tree links (a dead slot not cleared)"},
     {81, "isolated_count_on_link_loop",
      "a self-loop on an isolated vertex lowers the isolated-vertex count twice"},
+    {82, "compact_prev_not_moved",
+     "compact(): each dart's prev is copied with its old id (next is renamed right)"},
+    {83, "compact_first_dart_not_moved",
+     "compact(): each vertex keeps its first dart's old id"},
+    {84, "linear_compact_rep_not_moved",
+     "compact(): the linear policy keeps each polygon face's representative dart under its old "
+     "id (point-spheres renamed right)"},
+    {85, "tree_compact_keeps_shape",
+     "compact(): the tree policies rename the nodes but keep each tree's shape, whose heap "
+     "order rests on the old ids' priorities"},
+    {86, "holes_compact_not_moved",
+     "compact(): the hole flags stay at the old dart ids"},
 };
 
 /// The active mutant (0: none). Set by `topofuzz mutants`; read only in mutation builds.

@@ -15,6 +15,7 @@
 #include "topofuzz/kernel/error.hpp"
 #include "topofuzz/kernel/handles.hpp"
 #include "topofuzz/kernel/mutation.hpp"
+#include "topofuzz/kernel/renaming.hpp"
 #include "topofuzz/kernel/walk_guard.hpp"
 
 namespace topofuzz {
@@ -170,6 +171,13 @@ class RotationSystem {
   /// when both corners are the same gap the rotation reads d, k+, k-, old next(d).
   EdgeId add_edge(Corner c1, Corner c2) noexcept;
   void remove_edge(EdgeId e) noexcept;
+
+  /// The renaming compaction would make (allocates; may throw std::bad_alloc).
+  [[nodiscard]] Renaming plan_compaction() const;
+  /// Moves every live vertex and edge to its id in `r` (from plan_compaction() on this
+  /// state) and drops the dead slots; the arrays keep their capacity, so the ids freed are
+  /// reused without allocation. O(V + E).
+  void apply_compaction(const Renaming& r) noexcept;
 
   void link_after(Dart d, Dart after, VertexId at) noexcept;
   void unlink(Dart d) noexcept;

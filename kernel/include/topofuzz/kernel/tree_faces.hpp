@@ -101,6 +101,11 @@ class TreeFaces {
   DeleteCase after_delete(const RotationSystem& rs, const DeleteContext& ctx,
                           DeletePlan& plan) noexcept;
 
+  void prepare_compact(const RotationSystem&, const Renaming&) {}
+  /// Moves the records to the new ids and rebuilds each face's tree from its boundary (the
+  /// priorities are a function of the dart id): O(darts) plus O(s log s) per tree face.
+  void after_compact(const RotationSystem& rs, const Renaming& r) noexcept;
+
   bool operator==(const TreeFaces& o) const;
 
  private:

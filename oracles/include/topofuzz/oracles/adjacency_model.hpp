@@ -48,6 +48,14 @@ class AdjacencyModel {
   /// `b` (after the first end when a and b are the same gap).
   int insert_edge(Gap a, Gap b);
   void delete_edge(int e);
+  /// Per old id, the id after compact(); -1 for an id that was deleted.
+  struct Renumbering {
+    std::vector<int> vertex, edge;
+  };
+  /// Collects garbage: the live vertices and edges numbered 0, 1, … in their old order, each
+  /// edge keeping its ends in order; the lists keep their cyclic order. Its own code, as
+  /// everything here: the kernel's compaction is compared with it.
+  Renumbering compact();
 
   [[nodiscard]] bool has_vertex(int v) const;
   [[nodiscard]] bool has_edge(int e) const;

@@ -14,6 +14,7 @@
 
 #include "topofuzz/kernel/kernel.hpp"
 #include "topofuzz/oracles/adjacency_model.hpp"
+#include "topofuzz/oracles/compaction.hpp"
 #include "topofuzz/oracles/euler.hpp"
 #include "topofuzz/oracles/exports.hpp"
 #include "topofuzz/oracles/facing.hpp"
@@ -93,6 +94,10 @@ class CheckedMesh {
   void delete_vertex(VertexId v);
   InsertResult insert_edge(Corner c1, Corner c2);
   DeleteResult delete_edge(EdgeId e);
+
+  /// Mesh::compact() on the kernel and the model's own compaction; checks the `compaction`
+  /// rules (the same renaming, dense ids, every face id kept) and then every oracle.
+  Renaming compact();
 
   /// Throws OracleFailure unless every oracle holds now.
   void check_now() const;

@@ -50,6 +50,20 @@ inline model::Gap to_gap(Corner c) {
 }
 
 template <class P>
+Renaming CheckedMesh<P>::compact() {
+  FaceIds before;
+  if constexpr (P::stores_faces) record_face_ids(mesh_.rotations(), mesh_.faces(), before);
+  const Renaming r = mesh_.compact();
+  const model::AdjacencyModel::Renumbering m = model_.compact();
+  if (auto v = check_compaction(r, m, mesh_.rotations())) throw OracleFailure(*v);
+  if constexpr (P::stores_faces)
+    if (auto v = check_face_ids_kept(before, r, mesh_.faces(), P::name.data()))
+      throw OracleFailure(*v);
+  check_now();
+  return r;
+}
+
+template <class P>
 void CheckedMesh<P>::check_now() const {
   if (auto v = check_everything(mesh_, model_)) throw OracleFailure(*v);
 }

@@ -34,6 +34,7 @@
 // check) for speed; reports/mutants.md measures the latency per mutant.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -79,6 +80,11 @@ class Lockstep {
   /// and returns the first policy's error code; nullopt when `op` is valid. Nothing is applied
   /// either way.
   [[nodiscard]] std::optional<ErrorCode> rejection(const Op& op);
+
+  /// Mesh::compact() in every policy and the model's own compaction; checks the `compaction`
+  /// rules (one renaming in every policy and the model, dense ids, face ids kept) and then
+  /// every whole-mesh oracle. Returns the renaming (hole flags follow it: HoleFlags::rename).
+  Renaming compact();
 
   /// The rotation system of the first policy (every policy's is the same).
   [[nodiscard]] const RotationSystem& rotations() const;
@@ -130,6 +136,7 @@ class Lockstep {
   std::uint64_t operators_ = 0, full_checks_ = 0, since_full_ = 0, visits_ = 0;
   bool last_was_complete_ = false;                   // the last whole check ran every level
   std::vector<Index> before_u_, before_w_, buffer_;  // reused
+  std::array<FaceIds, 3> face_ids_;                  // per stored policy, before compact()
 };
 
 }  // namespace topofuzz
