@@ -591,7 +591,10 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     kind = point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
   }
   for (Dart d : {plus, minus}) {
-    if (!TOPOFUZZ_MUTANT(80)) make_node(d.value);
+    // a plain-cycle dart's node is always clean (made so when the dart was created or its
+    // face flattened): only a tree dart's node is cleared, so that a delete on a plain cycle
+    // touches no tree node at all (a cache line and a page less per deleted dart)
+    if (dart_face_[d.value] == kInTree && !TOPOFUZZ_MUTANT(80)) make_node(d.value);
     dart_face_[d.value] = kNoIndex;
   }
   return kind;
