@@ -86,10 +86,12 @@ throughput: build-release
 	python3 reports/tools/throughput.py ./build/release/cli/topofuzz reports/throughput --seconds 10 --repeat 3
 
 # Steady state (issue 17): the churn benchmark (10^7 pairs on a 10^5-face torus, every policy
-# with and without compaction, CGAL, OpenMesh) and workloads 1 to 3 at s <= 8, the implicit
-# sweep and the quad tori with 5 repetitions, into reports/bench/churn.json and steady.json
-# (each written under build/ first, then moved into place); `make report` shows them.
-STEADY_FILTER = ^(split_merge|handle)/[a-z]+/(4|8)/|^split_merge/implicit/|^small_faces/quad/
+# with and without compaction, CGAL, OpenMesh) and, with 5 repetitions, workloads 1 to 3 at
+# s <= 8, the implicit sweeps, the triangle and quad tori, the balanced policy and the peers at
+# s = 2^20 and the validators (every goal of the report's summary), into reports/bench/churn.json
+# and steady.json (each written under build/ first, then moved into place); `make report` shows
+# them.
+STEADY_FILTER = ^(split_merge|handle)/[a-z]+/(4|8)/|^(split_merge|handle)/implicit/|^small_faces/|^(split_merge|handle)/(balanced|cgal|openmesh)/1048576/|^validate/
 steady: build-release
 	./build/release/bench/topofuzz_bench_churn > build/churn.json.part
 	./build/release/bench/topofuzz_bench_faces --benchmark_filter='$(STEADY_FILTER)' \

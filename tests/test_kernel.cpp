@@ -314,3 +314,57 @@ TEST(ReadmeExample, HoldsAsWritten) {
 
 }  // namespace
 }  // namespace topofuzz
+
+namespace topofuzz {
+namespace {
+
+using namespace test_names;
+
+// The hybrid stores tree nodes only once a face outgrows the threshold (issue 17: a mesh of
+// small faces keeps no cold per-dart array), and every oracle holds across the change: a
+// triangle with pendant edges grown from v0 until its outer face passes 64 darts, then cut
+// back, compacted, and grown again.
+TEST(HybridStorage, TreeNodesOnlyOnceAFaceOutgrowsTheThreshold) {
+  CheckedMesh<HybridFaces> m;
+  for (int i = 0; i < 3; ++i) m.create_vertex();
+  m.insert_edge(at(0), at(1));
+  m.insert_edge(after(M(0)), at(2));        // at v1 (M(0) leaves v1)
+  m.insert_edge(after(M(1)), after(P(0)));  // v2 back to v0: two triangles
+  EXPECT_EQ(m.mesh().faces().stored_tree_nodes(), 0u);
+  // pendant edges at v0, each adding two darts to one face: 6 + 2k darts
+  std::vector<EdgeId> pendants;
+  std::vector<VertexId> tips;
+  while (m.mesh().faces().stored_tree_nodes() == 0) {
+    tips.push_back(m.create_vertex());
+    pendants.push_back(m.insert_edge(after(P(0)), Corner::at_vertex(tips.back())).edge);
+    ASSERT_LT(pendants.size(), 40u);
+  }
+  EXPECT_EQ(3 + 2 * pendants.size(), 65u);  // the first face beyond 64 darts
+  EXPECT_EQ(m.mesh().faces().stored_tree_nodes(), m.mesh().rotations().dart_id_bound());
+  EXPECT_TRUE(m.mesh().faces().is_tree(m.mesh().faces().face_of(P(pendants.back().value))));
+  for (std::size_t k = 0; k < pendants.size(); ++k) {
+    m.delete_edge(pendants[k]);
+    m.delete_vertex(tips[k]);
+  }
+  for (Dart d : {P(0), M(0)}) EXPECT_FALSE(m.mesh().faces().is_tree(m.mesh().faces().face_of(d)));
+  const std::size_t stored = m.mesh().faces().stored_tree_nodes();
+  EXPECT_GT(stored, 0u);  // kept (clean) for the ids that were in a tree
+  m.compact();            // the stored nodes shrink with the ids, never grow
+  EXPECT_EQ(m.mesh().faces().stored_tree_nodes(), m.mesh().rotations().dart_id_bound());
+  EXPECT_LE(m.mesh().faces().stored_tree_nodes(), stored);
+  m.insert_edge(after(P(0)), after(M(1)));  // a small split: no node needed
+  EXPECT_EQ(m.mesh().faces().stored_tree_nodes() + 2, m.mesh().rotations().dart_id_bound());
+  m.check_now();
+}
+
+// The balanced policy holds every dart in a tree: a node for every dart id from the start.
+TEST(HybridStorage, BalancedStoresANodePerDart) {
+  CheckedMesh<BalancedFaces> m;
+  m.create_vertex();
+  m.create_vertex();
+  m.insert_edge(at(0), at(1));
+  EXPECT_EQ(m.mesh().faces().stored_tree_nodes(), m.mesh().rotations().dart_id_bound());
+}
+
+}  // namespace
+}  // namespace topofuzz

@@ -1,5 +1,6 @@
 #include "topofuzz/kernel/tree_faces.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "topofuzz/kernel/detail/reserve.hpp"
@@ -81,6 +82,24 @@ void TreeFaces<T>::make_node(Index d) noexcept {
   nodes_[d].left = nodes_[d].right = nodes_[d].parent = kNil;
   nodes_[d].size = 1;
   nodes_[d].root_face = kNoIndex;
+}
+
+template <Index T>
+void TreeFaces<T>::ensure_nodes(Index bound) {
+  if (nodes_.size() >= bound) return;
+  detail::reserve_more(nodes_, bound - nodes_.size());
+  for (Index d = static_cast<Index>(nodes_.size()); d < bound; ++d) {
+    nodes_.emplace_back();
+    nodes_.back().prio = priority_of(d);
+  }
+}
+
+template <Index T>
+typename TreeFaces<T>::Node TreeFaces<T>::node_or_clean(Index d) const noexcept {
+  if (d < nodes_.size()) return nodes_[d];
+  Node x;
+  x.prio = priority_of(d);
+  return x;
 }
 
 template <Index T>
@@ -363,8 +382,6 @@ void TreeFaces<T>::rebuild(const RotationSystem& rs) {
   *this = TreeFaces{};
   const Index n = rs.dart_id_bound();
   dart_face_.assign(n, kNoIndex);
-  nodes_.assign(n, Node{});
-  for (Index d = 0; d < n; ++d) nodes_[d].prio = priority_of(d);
   vertex_face_.assign(rs.vertex_id_bound(), kNoIndex);
   for (Index v = 0; v < rs.vertex_id_bound(); ++v)
     if (rs.is_isolated(VertexId{v})) {
@@ -382,7 +399,10 @@ void TreeFaces<T>::rebuild(const RotationSystem& rs) {
       ++degree;
     });
     make_list(f, start, degree);
-    if (degree > T) tree_from_list(rs, f, start);
+    if (degree > T) {
+      ensure_nodes(n);  // the first tree face: from here on every dart id has a node
+      tree_from_list(rs, f, start);
+    }
   }
 }
 
@@ -412,8 +432,15 @@ typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSys
   InsertPlan plan{face_of(rs, c1), face_of(rs, c2), c1.is_vertex() ? Dart{} : rs.next(c1.dart()),
                   c2.is_vertex() ? Dart{} : rs.next(c2.dart())};
   detail::reserve_more(dart_face_, 2);
-  detail::reserve_more(nodes_, 2);
-  if (plan.face1 == plan.face2) reserve_face();
+  // Tree nodes for every dart id the insert can put into a tree (the new edge's included):
+  // a tree face, a loop on a point-sphere (two 1-gon trees, flattened by the hybrid), or a
+  // plain cycle that may grow beyond the threshold. Plain cycles that stay plain need none.
+  const FaceId f1 = plan.face1, f2 = plan.face2;
+  const bool tree =
+      T == 0 || is_tree(f1) || is_tree(f2) ||
+      (f1 == f2 ? is_point_sphere(f1) || degree(f1) + 2 > T : degree(f1) + degree(f2) + 2 > T);
+  if (tree) ensure_nodes(rs.dart_id_bound() + 2);
+  if (f1 == f2) reserve_face();
   return plan;
 }
 
@@ -421,11 +448,8 @@ template <Index T>
 InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
                                       InsertPlan& plan) noexcept {
   const Dart plus = Dart::plus(e), minus = Dart::minus(e);
-  for (Dart d : {plus, minus}) {
-    dart_face_.push_back(kNoIndex);
-    nodes_.push_back(Node{});
-    nodes_.back().prio = priority_of(d.value);
-  }
+  dart_face_.push_back(kNoIndex);  // reserved; the nodes (if a tree needs them) are too
+  dart_face_.push_back(kNoIndex);
   const FaceId f1 = plan.face1, f2 = plan.face2;
   const bool had_point_sphere = is_point_sphere(f1) || is_point_sphere(f2);
   vertex_face_[rs.origin(plus).value] = kNoIndex;
@@ -490,11 +514,16 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
 // ---- DELETEEDGE -----------------------------------------------------------------------
 
 template <Index T>
-typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSystem&,
+typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSystem& rs,
                                                                const DeleteContext& ctx) {
   DeletePlan plan{face_of(Dart::plus(ctx.edge)), face_of(Dart::minus(ctx.edge)), FaceId{}, false,
                   DeleteCase::unknown};
-  if (plan.face_plus == plan.face_minus) reserve_face();
+  const FaceId fp = plan.face_plus, fm = plan.face_minus;
+  // A merge into a tree makes tree nodes of the plain side's darts (see before_delete); a
+  // split only cuts trees whose darts have nodes already.
+  if (fp != fm && (is_tree(fp) || is_tree(fm) || degree(fp) + degree(fm) - 2 > T))
+    ensure_nodes(rs.dart_id_bound());
+  if (fp == fm) reserve_face();
   return plan;
 }
 
@@ -602,14 +631,15 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
 
 template <Index T>
 std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
-  const Index n = static_cast<Index>(nodes_.size());
+  const Index n = static_cast<Index>(dart_face_.size());
   const auto dart = [](Index d) { return to_string(Dart{d}); };
   const auto face = [](Index f) { return to_string(FaceId{f}); };
-  if (dart_face_.size() != n || n < rs.dart_id_bound())
-    return "the per-dart arrays hold " + std::to_string(dart_face_.size()) + " labels and " +
-           std::to_string(n) + " nodes for " + std::to_string(rs.dart_id_bound()) + " dart ids";
+  if (n < rs.dart_id_bound() || nodes_.size() > n)
+    return "the per-dart arrays hold " + std::to_string(n) + " labels and " +
+           std::to_string(nodes_.size()) + " nodes for " + std::to_string(rs.dart_id_bound()) +
+           " dart ids";
   for (Index d = 0; d < n; ++d) {
-    const Node& x = nodes_[d];
+    const Node x = node_or_clean(d);
     const bool live = rs.has_dart(Dart{d});
     if (!live) {
       if (dart_face_[d] != kNoIndex || x.left != kNil || x.right != kNil || x.parent != kNil ||
@@ -620,7 +650,7 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
     if (x.prio != priority_of(d)) return "dart " + dart(d) + " has a changed tree priority";
     for (Index c : {x.left, x.right}) {
       if (c == kNil) continue;
-      if (c >= n || nodes_[c].parent != d)
+      if (c >= nodes_.size() || nodes_[c].parent != d)
         return "tree node " + dart(d) + " has a child whose parent link is not " + dart(d);
       if (nodes_[c].prio > x.prio)
         return "tree node " + dart(d) + " has a child of higher priority (heap order broken)";
@@ -629,7 +659,7 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
       return "tree node " + dart(d) + " records size " + std::to_string(x.size) +
              ", its subtrees hold " + std::to_string(sz(x.left) + sz(x.right)) + " + 1";
     if (x.parent != kNil &&
-        (x.parent >= n || (nodes_[x.parent].left != d && nodes_[x.parent].right != d)))
+        (x.parent >= nodes_.size() || (nodes_[x.parent].left != d && nodes_[x.parent].right != d)))
       return "tree node " + dart(d) + " names a parent that does not hold it";
     if (x.root_face != kNoIndex) {
       const Index f = x.root_face;
@@ -638,6 +668,7 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
         return "tree root " + dart(d) + " names " + face(f) + ", which does not hold it";
     }
     const Index label = dart_face_[d];
+    if (label == kInTree && d >= nodes_.size()) return "tree dart " + dart(d) + " has no tree node";
     if (label == kInTree) {
       // With the parent and child links consistent and the sizes adding up, the links form a
       // forest (a cycle of parent links would need sizes growing around it), every root of
@@ -661,7 +692,7 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
       return face(f) + " of " + std::to_string(r.degree) + " darts is held as a " +
              (r.tree ? "tree" : "plain cycle") + " (threshold " + std::to_string(T) + ")";
     if (!r.tree) continue;
-    if (r.rep >= n || nodes_[r.rep].parent != kNil || nodes_[r.rep].root_face != f)
+    if (r.rep >= nodes_.size() || nodes_[r.rep].parent != kNil || nodes_[r.rep].root_face != f)
       return "tree face " + face(f) + " names root " + dart(r.rep) + ", which does not name it";
     if (nodes_[r.rep].size != r.degree)
       return "tree face " + face(f) + " records degree " + std::to_string(r.degree) +
@@ -673,13 +704,17 @@ std::string TreeFaces<T>::internal_problem(const RotationSystem& rs) const {
 template <Index T>
 void TreeFaces<T>::after_compact(const RotationSystem& rs, const Renaming& r) noexcept {
   const auto moved = [&](Index d) { return d == kNil ? kNil : r(Dart{d}).value; };
+  // The stored nodes shrink with the ids (never grow: no allocation here). A new id below
+  // the new size whose old id had no stored node gets a clean one.
+  const Index node_count = std::min<Index>(static_cast<Index>(nodes_.size()), rs.dart_id_bound());
   // ids only move down: one forward pass moves every record after it has been read
   for (Index e = 0; e < r.edge.size(); ++e) {
     if (r.edge[e] == kNoIndex) continue;
     for (Index side = 0; side < 2; ++side) {
       const Index od = 2 * e + side, nd = 2 * r.edge[e] + side;
       dart_face_[nd] = dart_face_[od];
-      Node x = nodes_[od];
+      if (nd >= node_count) continue;  // then od >= nd lies beyond the stored nodes: clean
+      Node x = node_or_clean(od);
       x.left = moved(x.left);
       x.right = moved(x.right);
       x.parent = moved(x.parent);
@@ -688,7 +723,7 @@ void TreeFaces<T>::after_compact(const RotationSystem& rs, const Renaming& r) no
     }
   }
   dart_face_.resize(rs.dart_id_bound());
-  nodes_.resize(rs.dart_id_bound());
+  nodes_.resize(node_count);
   for (Index v = 0; v < r.vertex.size(); ++v)
     if (r.vertex[v] != kNoIndex) vertex_face_[r.vertex[v]] = vertex_face_[v];
   vertex_face_.resize(rs.vertex_id_bound());
@@ -712,8 +747,13 @@ void TreeFaces<T>::after_compact(const RotationSystem& rs, const Renaming& r) no
 
 template <Index T>
 bool TreeFaces<T>::operator==(const TreeFaces& o) const {
-  return dart_face_ == o.dart_face_ && nodes_ == o.nodes_ && vertex_face_ == o.vertex_face_ &&
-         faces_ == o.faces_ && free_faces_ == o.free_faces_ && live_faces_ == o.live_faces_;
+  // nodes beyond the stored ones are clean: two policies equal up to where they store nodes
+  // hold the same trees
+  const std::size_t n = std::max(nodes_.size(), o.nodes_.size());
+  for (Index d = 0; d < n; ++d)
+    if (!(node_or_clean(d) == o.node_or_clean(d))) return false;
+  return dart_face_ == o.dart_face_ && vertex_face_ == o.vertex_face_ && faces_ == o.faces_ &&
+         free_faces_ == o.free_faces_ && live_faces_ == o.live_faces_;
 }
 
 template class TreeFaces<0>;

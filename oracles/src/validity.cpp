@@ -197,13 +197,15 @@ Verdict e_validity(const WingedEdgeTable& t) {
   // References must name existing elements before anything is followed.
   for (std::size_t e = 0; e < m; ++e) {
     const auto& r = t.edges[e];
-    const std::string en = "edge node e" + num(static_cast<long long>(e));
+    const auto en = [&] {
+      return "edge node e" + num(static_cast<long long>(e));
+    };  // built only on failure
     if (!in_range(r.vstart, n) || !in_range(r.vend, n))
-      return fail("references_exist", en + " names a missing end vertex");
+      return fail("references_exist", en() + " names a missing end vertex");
     for (WingedRef x : {r.ncw, r.pcw, r.nccw, r.pccw})
-      if (!in_range(x.edge, m)) return fail("references_exist", en + " names a missing edge");
+      if (!in_range(x.edge, m)) return fail("references_exist", en() + " names a missing edge");
     if (!in_range(r.fcw, sz(t.face_count)) || !in_range(r.fccw, sz(t.face_count)))
-      return fail("references_exist", en + " names a missing face");
+      return fail("references_exist", en() + " names a missing face");
   }
   for (std::size_t v = 0; v < n; ++v)
     if (t.vertices[v].edge != -1 && !in_range(t.vertices[v].edge, m))
@@ -314,14 +316,16 @@ Verdict f_validity(const DlflStructure& D) {
   for (std::size_t e = 0; e < ne; ++e)
     for (int s = 0; s < 2; ++s) {
       const DlflPointer p = D.edges[e][sz(s)];
-      const std::string dn = num(static_cast<long long>(e)) + (s == 0 ? "+" : "-");
+      const auto dn = [&] {
+        return num(static_cast<long long>(e)) + (s == 0 ? "+" : "-");
+      };  // built only on failure
       if (!valid_item(p))
-        return fail("edge_has_two_directed_edges", "edge node " + num(static_cast<long long>(e)) +
-                                                       " points nowhere for " + dn);
+        return fail("edge_has_two_directed_edges",
+                    "edge node " + num(static_cast<long long>(e)) + " points nowhere for " + dn());
       const DlflItem& d = item_at(p);
       if (d.edge != static_cast<int>(e) || d.plus != (s == 0))
         return fail("edge_has_two_directed_edges", "edge node " + num(static_cast<long long>(e)) +
-                                                       " points for " + dn + " at " + where(p) +
+                                                       " points for " + dn() + " at " + where(p) +
                                                        ", which holds " + name(d));
     }
   for (std::size_t f = 0; f < nf; ++f) {
@@ -350,23 +354,29 @@ Verdict f_validity(const DlflStructure& D) {
                                       " has no boundary and names no vertex");
   }
   // Step 2: trace one rotation per vertex from its vertex list.
-  std::vector<std::vector<bool>> marked(nf);
-  for (std::size_t f = 0; f < nf; ++f) marked[f].assign(D.faces[f].boundary.size(), false);
+  // one flat array of marks, face after face (one allocation, not one per face)
+  std::vector<std::size_t> offset(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) offset[f + 1] = offset[f] + D.faces[f].boundary.size();
+  std::vector<char> marked(offset[nf], 0);
+  const auto mark = [&](DlflPointer p) -> char& {
+    return marked[offset[sz(p.face)] + sz(p.position)];
+  };
   for (std::size_t v = 0; v < nv; ++v) {
     const auto& list = D.vertices[v];
-    const std::string vn = "v" + num(static_cast<long long>(v));
-    if (list.empty()) return fail("vertex_list", vn + " has an empty vertex list");
+    const auto vn = [&] { return "v" + num(static_cast<long long>(v)); };  // built only on failure
+    if (list.empty()) return fail("vertex_list", vn() + " has an empty vertex list");
     if (list.front().position == -1) {  // an isolated vertex without edge
       const DlflPointer p = list.front();
       if (list.size() != 1 || !in_range(p.face, nf) || !D.faces[sz(p.face)].boundary.empty() ||
           D.faces[sz(p.face)].point_sphere != static_cast<int>(v))
-        return fail("point_sphere", vn + " is isolated but does not own exactly one point-sphere");
+        return fail("point_sphere",
+                    vn() + " is isolated but does not own exactly one point-sphere");
       continue;
     }
     for (const DlflPointer& p : list)
       if (!valid_item(p) || item_at(p).origin != static_cast<int>(v))
-        return fail("vertex_list", vn + "'s vertex list points at " + where(p) +
-                                       ", not at a directed edge leaving " + vn);
+        return fail("vertex_list", vn() + "'s vertex list points at " + where(p) +
+                                       ", not at a directed edge leaving " + vn());
     const DlflPointer start = list.front();
     auto rotation_next = [&](DlflPointer p) {  // the directed edge following rev(p) in a face
       const DlflItem& d = item_at(p);
@@ -374,19 +384,19 @@ Verdict f_validity(const DlflStructure& D) {
     };
     DlflPointer x = rotation_next(start);
     while (!(x == start)) {
-      if (marked[sz(x.face)][sz(x.position)])
+      if (mark(x))
         return fail("one_rotation_per_vertex", "directed edge " + name(item_at(x)) +
-                                                   " follows two directed edges at " + vn +
+                                                   " follows two directed edges at " + vn() +
                                                    ": not manifold");
-      marked[sz(x.face)][sz(x.position)] = true;
+      mark(x) = 1;
       x = rotation_next(x);
     }
-    marked[sz(start.face)][sz(start.position)] = true;
+    mark(start) = 1;
   }
   // Step 3: every directed edge was reached from its vertex's list.
   for (std::size_t f = 0; f < nf; ++f) {
-    for (std::size_t i = 0; i < marked[f].size(); ++i)
-      if (!marked[f][i]) {
+    for (std::size_t i = 0; i < D.faces[f].boundary.size(); ++i)
+      if (!marked[offset[f] + i]) {
         const DlflItem& d = D.faces[f].boundary[i];
         return fail("one_rotation_per_vertex",
                     "directed edge " + name(d) + " leaving v" + num(d.origin) +
@@ -412,75 +422,98 @@ Verdict validate_half_edge(const HalfEdgeStructure& H) {
   auto he = [](std::size_t h) { return "halfedge " + num(static_cast<long long>(h)); };
   if (H.prev.size() != nh || H.twin.size() != nh || H.origin.size() != nh || H.face.size() != nh)
     return fail("sizes", "the per-half-edge arrays have different lengths");
-  for (std::size_t h = 0; h < nh; ++h) {
-    if (!in_range(H.next[h], nh) || !in_range(H.prev[h], nh) || !in_range(H.twin[h], nh))
+  // The two per-half-edge passes test every rule at once without branching (one unsigned
+  // comparison covers "negative or too large"), and only a half-edge that fails some rule
+  // takes the slow path, which names the first rule it breaks in the order below.
+  const int *next = H.next.data(), *prev = H.prev.data(), *twin = H.twin.data();
+  const int *origin = H.origin.data(), *face = H.face.data();
+  const auto u = [](int i) { return static_cast<std::size_t>(static_cast<unsigned>(i)); };
+  const auto first_missing_reference = [&](std::size_t h) -> Verdict {
+    if (!in_range(next[h], nh) || !in_range(prev[h], nh) || !in_range(twin[h], nh))
       return fail("references_exist", he(h) + " links to a missing half-edge");
-    if (!in_range(H.origin[h], nv))
-      return fail("references_exist", he(h) + " leaves missing vertex " + num(H.origin[h]));
-    if (H.face[h] != HalfEdgeStructure::kBorder && !in_range(H.face[h], nf))
-      return fail("references_exist", he(h) + " names missing face " + num(H.face[h]));
-  }
-  for (std::size_t h = 0; h < nh; ++h) {
-    const int t = H.twin[h];
-    if (t == static_cast<int>(h))
-      return fail("twin_involution", he(h) + " is its own twin");
-    if (H.twin[sz(t)] != static_cast<int>(h))
-      return fail("twin_involution", "twin(twin(" + he(h) + ")) is " + num(H.twin[sz(t)]));
-    if (H.prev[sz(H.next[h])] != static_cast<int>(h))
-      return fail("prev_inverts_next", "prev(next(" + he(h) + ")) is " + num(H.prev[sz(H.next[h])]));
-    if (H.origin[sz(H.next[h])] != H.origin[sz(t)])
-      return fail("head_to_tail", he(h) + " ends at vertex " + num(H.origin[sz(t)]) +
-                                      " but next(" + num(static_cast<long long>(h)) + ") = " +
-                                      num(H.next[h]) + " leaves vertex " + num(H.origin[sz(H.next[h])]));
-    if (H.face[sz(H.next[h])] != H.face[h])
-      return fail("face_is_one_cycle", he(h) + " is on face " + num(H.face[h]) + " but next(" +
-                                           num(static_cast<long long>(h)) + ") is on face " +
-                                           num(H.face[sz(H.next[h])]));
-  }
-  // Each face is exactly one next-cycle.
+    if (!in_range(origin[h], nv))
+      return fail("references_exist", he(h) + " leaves missing vertex " + num(origin[h]));
+    return fail("references_exist", he(h) + " names missing face " + num(face[h]));
+  };
+  // references first (and the half-edges per face and per vertex, counted in the same pass)
   std::vector<std::size_t> per_face(nf, 0), per_vertex(nv, 0);
   for (std::size_t h = 0; h < nh; ++h) {
-    if (H.face[h] != HalfEdgeStructure::kBorder) ++per_face[sz(H.face[h])];
-    ++per_vertex[sz(H.origin[h])];
+    const int f = face[h];
+    const bool bad = (u(next[h]) >= nh) | (u(prev[h]) >= nh) | (u(twin[h]) >= nh) |
+                     (u(origin[h]) >= nv) | ((f != HalfEdgeStructure::kBorder) & (u(f) >= nf));
+    if (bad) return first_missing_reference(h);
+    if (f != HalfEdgeStructure::kBorder) ++per_face[u(f)];
+    ++per_vertex[u(origin[h])];
   }
+  const auto first_broken_link = [&](std::size_t h) -> Verdict {
+    const int t = twin[h];
+    if (t == static_cast<int>(h)) return fail("twin_involution", he(h) + " is its own twin");
+    if (twin[sz(t)] != static_cast<int>(h))
+      return fail("twin_involution", "twin(twin(" + he(h) + ")) is " + num(twin[sz(t)]));
+    if (prev[sz(next[h])] != static_cast<int>(h))
+      return fail("prev_inverts_next", "prev(next(" + he(h) + ")) is " + num(prev[sz(next[h])]));
+    if (origin[sz(next[h])] != origin[sz(t)])
+      return fail("head_to_tail", he(h) + " ends at vertex " + num(origin[sz(t)]) + " but next(" +
+                                      num(static_cast<long long>(h)) + ") = " + num(next[h]) +
+                                      " leaves vertex " + num(origin[sz(next[h])]));
+    return fail("face_is_one_cycle", he(h) + " is on face " + num(face[h]) + " but next(" +
+                                         num(static_cast<long long>(h)) + ") is on face " +
+                                         num(face[sz(next[h])]));
+  };
+  for (std::size_t h = 0; h < nh; ++h) {
+    const std::size_t t = u(twin[h]), n = u(next[h]);
+    const int self = static_cast<int>(h);
+    const bool bad = (t == h) | (twin[t] != self) | (prev[n] != self) | (origin[n] != origin[t]) |
+                     (face[n] != face[h]);
+    if (bad) return first_broken_link(h);
+  }
+  // Each face is exactly one next-cycle. The walks need no step limit: with prev inverting
+  // next everywhere, next is a permutation, and so is next(twin(.)) with twin an involution,
+  // so every walk comes back to its start.
   for (std::size_t f = 0; f < nf; ++f) {
     const int start = H.face_halfedge[f];
-    const std::string fn = "face " + num(static_cast<long long>(f));
+    const auto fn = [&] {
+      return "face " + num(static_cast<long long>(f));
+    };  // built only on failure
     if (!in_range(start, nh) || H.face[sz(start)] != static_cast<int>(f))
-      return fail("face_halfedge", fn + " names half-edge " + num(start) + ", which is not on it");
+      return fail("face_halfedge",
+                  fn() + " names half-edge " + num(start) + ", which is not on it");
     std::size_t len = 0;
     int h = start;
     do {
       ++len;
       h = H.next[sz(h)];
-    } while (h != start && len <= nh);
+    } while (h != start);
     if (len != per_face[f])
-      return fail("face_is_one_cycle", fn + " holds " + num(static_cast<long long>(per_face[f])) +
+      return fail("face_is_one_cycle", fn() + " holds " + num(static_cast<long long>(per_face[f])) +
                                            " half-edges but its cycle from " + num(start) +
                                            " has " + num(static_cast<long long>(len)));
   }
   // Each vertex: one fan holding all of its outgoing half-edges (Validity Rule 2).
   for (std::size_t v = 0; v < nv; ++v) {
     const int start = H.vertex_halfedge[v];
-    const std::string vn = "vertex " + num(static_cast<long long>(v));
+    const auto vn = [&] {
+      return "vertex " + num(static_cast<long long>(v));
+    };  // built only on failure
     if (start == -1) {
       if (per_vertex[v] != 0)
-        return fail("isolated_vertex", vn + " has no half-edge but " +
-                                           num(static_cast<long long>(per_vertex[v])) + " leave it");
+        return fail("isolated_vertex", vn() + " has no half-edge but " +
+                                           num(static_cast<long long>(per_vertex[v])) +
+                                           " leave it");
       continue;
     }
     if (!in_range(start, nh) || H.origin[sz(start)] != static_cast<int>(v))
-      return fail("vertex_halfedge", vn + " names half-edge " + num(start) +
-                                         ", which does not leave it");
+      return fail("vertex_halfedge",
+                  vn() + " names half-edge " + num(start) + ", which does not leave it");
     std::size_t fan = 0;
     int h = start;
     do {  // the next outgoing half-edge counter-clockwise: next(twin(h))
       ++fan;
       h = H.next[sz(H.twin[sz(h)])];
-    } while (h != start && fan <= nh);
+    } while (h != start);
     if (fan != per_vertex[v])
       return fail("one_fan_per_vertex",
-                  vn + " has " + num(static_cast<long long>(per_vertex[v])) +
+                  vn() + " has " + num(static_cast<long long>(per_vertex[v])) +
                       " outgoing half-edges but its fan from " + num(start) + " reaches " +
                       num(static_cast<long long>(fan)) + ": not manifold");
   }

@@ -321,17 +321,44 @@ def run_mode(run_input, pairs):
 # -- the goals of the benchmarking issue ----------------------------------------------------------
 
 # A goal: what is compared, the target as text, the measured ratio (nan: no data), whether the
-# ratio is within the target, and the raw benchmark ids it was computed from.
-Goal = namedtuple("Goal", "name target ratio within sources")
+# ratio is within the target, and the raw benchmark ids it was computed from; `note` says how the
+# ratio was formed when it is not from one run of faces.json, and `own_run` marks a goal measured
+# in a run of its own with repetitions (bench/steady.json: judged whatever faces.json's mode).
+Goal = namedtuple("Goal", "name target ratio within sources note own_run", defaults=("", False))
 
 
 def fmt_ratio(r):
     return "–" if r != r else ("%.0f×" % r if r >= 100 else "%.2f×" % r)
 
 
-def measure_goals(pairs, validate):
-    """The 14 goals, measured on whatever data there is (nan where a benchmark is missing)."""
+def measure_goals(pairs, validate, reps=None):
+    """The 14 goals, measured on whatever data there is (nan where a benchmark is missing).
+
+    `reps` (repetitions() of bench/steady.json, issue 17): the hybrid and implicit goals are then
+    taken from it at the 75th percentile of its repetitions, where it has the benchmarks."""
     nan = float("nan")
+    reps = reps or {}
+
+    def p75_goal(name, target, within, numerator, denominators, spread=False):
+        """A goal from the steady run: p75 of `numerator` over the least p75 of `denominators`
+        (spread: the slowest p75 of the numerator names over the fastest); None without data."""
+        if spread:
+            xs = [quantile(reps[n], 0.75) for n in numerator if n in reps]
+            meds = [quantile(reps[n], 0.5) for n in numerator if n in reps]
+            if len(xs) < 3:  # not a sweep (the steady run has only s = 4 and 8 of it)
+                return None
+            r, rm = max(xs) / min(xs), max(meds) / min(meds)
+            used = [n for n in numerator if n in reps]
+        else:
+            dens = [n for n in denominators if n in reps]
+            if numerator not in reps or not dens:
+                return None
+            r = quantile(reps[numerator], 0.75) / min(quantile(reps[n], 0.75) for n in dens)
+            rm = quantile(reps[numerator], 0.5) / min(quantile(reps[n], 0.5) for n in dens)
+            used = [numerator] + dens
+        count = min(len(reps[n]) for n in used)
+        return Goal(name, target, r, within(r), ["bench/steady.json: " + n for n in used],
+                    "p75 of %d repetitions, median %s" % (count, fmt_ratio(rm)), count >= 5)
 
     def point(w, s, x):
         return pairs.get(w, {}).get(s, {}).get(x)
@@ -346,15 +373,22 @@ def measure_goals(pairs, validate):
             p, b = point(w, peer, top), point(w, "balanced", top)
             r = ratio(p, b)
             at = "at the largest s (%d)" % top if top else "at the largest s"
-            goals.append(Goal("%s %s: %s / balanced policy, time per operator"
-                              % (WORKLOADS[w][0], at, STRUCTURE_NAMES[peer]),
-                              "≥ 1000×", r, r >= 1000, [x.raw_id for x in (p, b) if x]))
+            name = "%s %s: %s / balanced policy, time per operator" % (WORKLOADS[w][0], at, STRUCTURE_NAMES[peer])
+            steady = p75_goal(name, "≥ 1000×", lambda r: r >= 1000, "%s/%s/%d" % (w, peer, top),
+                              ["%s/balanced/%d" % (w, top)]) if top else None
+            goals.append(steady or Goal(name, "≥ 1000×", r, r >= 1000, [x.raw_id for x in (p, b) if x]))
     for w in ("split_merge", "handle"):
+        name = "%s: implicit policy, slowest / fastest over the sweep of s" % WORKLOADS[w][0]
+        steady = p75_goal(name, "≤ 2×", lambda r: r <= 2,
+                          sorted((n for n in reps if n.startswith(w + "/implicit/")), key=lambda n: int(n.split("/")[-1])),
+                          None, spread=True)
+        if steady:
+            goals.append(steady)
+            continue
         sweep = pairs.get(w, {}).get("implicit", {})
         times = [v.ns for v in sweep.values()]
         r = max(times) / min(times) if times and min(times) > 0 else nan
-        goals.append(Goal("%s: implicit policy, slowest / fastest over the sweep of s" % WORKLOADS[w][0],
-                          "≤ 2×", r, r <= 2, ["%s/implicit/*" % w] if sweep else []))
+        goals.append(Goal(name, "≤ 2×", r, r <= 2, ["%s/implicit/*" % w] if sweep else []))
     for w, x in (("split_merge", 4), ("split_merge", 8), ("handle", 4), ("handle", 8),
                  ("small_faces_tri", 1000), ("small_faces_quad", 1000)):
         peers = [p for p in (point(w, "cgal", x), point(w, "openmesh", x)) if p]
@@ -362,15 +396,27 @@ def measure_goals(pairs, validate):
         hybrid = point(w, "hybrid", x)
         r = ratio(hybrid, fastest)
         where = "s = %d" % x if w in ("split_merge", "handle") else "%d faces" % x
-        goals.append(Goal("%s at %s: hybrid policy / fastest peer" % (WORKLOADS[w][0], where), "≤ 1.3×",
-                          r, r <= 1.3, [p.raw_id for p in (hybrid, fastest) if p]))
+        name = "%s at %s: hybrid policy / fastest peer" % (WORKLOADS[w][0], where)
+        key = w.replace("small_faces_", "small_faces/")
+        steady = p75_goal(name, "≤ 1.3×", lambda r: r <= 1.3, "%s/hybrid/%d" % (key, x),
+                          ["%s/%s/%d" % (key, p, x) for p in ("cgal", "openmesh")])
+        goals.append(steady or Goal(name, "≤ 1.3×", r, r <= 1.3, [p.raw_id for p in (hybrid, fastest) if p]))
     cgal = validate.get("cgal_is_valid_polygon_mesh", {})
     for mine in ("topofuzz_rotation_system", "topofuzz_half_edge"):
+        name = "%s / CGAL::is_valid_polygon_mesh, darts per second (worst size)" % CHECKER_NAMES[mine]
+        # from the steady run: at each size CGAL's time over ours (the rate ratio, one torus per
+        # size) at the 75th percentile of both, the worst size kept
+        per_size = [p75_goal(name, "≥ 3×", lambda r: r >= 3, "validate/cgal_is_valid_polygon_mesh/%s" % x,
+                             ["validate/%s/%s" % (mine, x)])
+                    for x in sorted({n.split("/")[-1] for n in reps if n.startswith("validate/%s/" % mine)}, key=int)]
+        per_size = [g for g in per_size if g]
+        if per_size:
+            goals.append(min(per_size, key=lambda g: g.ratio))
+            continue
         ours = validate.get(mine, {})
         sizes = [x for x in ours if x in cgal and cgal[x][0] > 0]
         r = min((ours[x][0] / cgal[x][0] for x in sizes), default=nan)
-        goals.append(Goal("%s / CGAL::is_valid_polygon_mesh, darts per second (worst size)" % CHECKER_NAMES[mine],
-                          "≥ 3×", r, r >= 3, ["validate/%s/*" % mine, "validate/cgal_is_valid_polygon_mesh/*"]
+        goals.append(Goal(name, "≥ 3×", r, r >= 3, ["validate/%s/*" % mine, "validate/cgal_is_valid_polygon_mesh/*"]
                           if sizes else []))
     return goals
 
@@ -379,10 +425,11 @@ def verdict(goal, mode):
     """(measured text, verdict text, css class): no verdict on quick data, none without data."""
     if goal.ratio != goal.ratio:
         return "–", "no data", "no-data"
-    if not mode.judged:
+    measured = fmt_ratio(goal.ratio) + (" (%s)" % goal.note if goal.note else "")
+    if not (mode.judged or goal.own_run):
         why = "quick run" if mode.mode == "quick" else "run mode unknown"
-        return fmt_ratio(goal.ratio) + " (indicative)", "not judged: " + why, "not-judged"
-    return fmt_ratio(goal.ratio), "met" if goal.within else "NOT met", "met" if goal.within else "not-met"
+        return measured + " (indicative)", "not judged: " + why, "not-judged"
+    return measured, "met" if goal.within else "NOT met", "met" if goal.within else "not-met"
 
 
 # -- formatting -------------------------------------------------------------------------------------
@@ -632,7 +679,8 @@ def write_report(src, out, inputs):
     mutants, findings = inputs["mutants"].data, inputs["findings"].data
     pairs, validate = parse_faces(faces) if isinstance(faces, dict) else ({}, {})
     mode = run_mode(inputs["run"], pairs)
-    goals = measure_goals(pairs, validate)
+    steady = inputs["steady"].data
+    goals = measure_goals(pairs, validate, repetitions(steady) if isinstance(steady, dict) else None)
     bench_files = [inputs[k] for k in ("faces", "import")]
     no_bench = all(i.data is None for i in bench_files)
     if no_bench:
@@ -648,15 +696,21 @@ def write_report(src, out, inputs):
     page.section("Summary", "summary-title")
     write_mode_banner(page, mode, inputs, no_bench)
     judged = [verdict(g, mode)[1] for g in goals]
-    if mode.judged:
-        count = "%d of %d goals met, %d NOT met, %d without data." % (
-            judged.count("met"), len(goals), judged.count("NOT met"), judged.count("no data"))
+    if mode.judged or any(g.own_run for g in goals):
+        count = "%d of %d goals met, %d NOT met, %d without data%s." % (
+            judged.count("met"), len(goals), judged.count("NOT met"), judged.count("no data"),
+            "" if mode.judged else ", %d not judged (%s)" % (
+                sum(v.startswith("not judged") for v in judged),
+                "a quick run" if mode.mode == "quick" else "the run mode is unknown"))
     elif no_bench:
         count = "no goal judged: no benchmark data."
     else:
         count = "no goal judged: %s. The ratios are shown as indicative only." % (
             "a quick run" if mode.mode == "quick" else "the run mode is unknown")
-    page.text("Goals of the benchmarking issue (time per operator, same run): " + count)
+    page.text("Goals of the benchmarking issue (time per operator, same run): " + count +
+              (" A ratio marked \"p75 of N repetitions\" comes from bench/steady.json (make steady: a fixed "
+               "working set, every repetition in one run) at the 75th percentile, its median beside it; the "
+               "others from one run of bench/faces.json." if any(g.own_run for g in goals) else ""))
     rows = []
     for g in goals:
         measured, text, css = verdict(g, mode)
@@ -957,7 +1011,8 @@ def write_steady_state(page, churn, steady, out):
         goal_rows = []
         for workload, sizes, label in (("split_merge", ["4", "8"], "split/merge, s = "),
                                        ("handle", ["4", "8"], "handle, s = "),
-                                       ("small_faces/quad", None, "quad torus, faces = ")):
+                                       ("small_faces/quad", None, "quad torus, faces = "),
+                                       ("small_faces/tri", None, "triangle torus, faces = ")):
             if sizes is None:
                 sizes = sorted({n.split("/")[-1] for n in reps if n.startswith(workload + "/")}, key=int)
             rows = []

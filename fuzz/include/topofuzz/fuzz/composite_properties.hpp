@@ -1,7 +1,8 @@
 // RapidCheck stateful commands with composite operators: sequences that mix the four minimal
-// operators (properties.hpp) with every composite of the catalog that needs no hole, against
-// the adjacency-list model. A composite command draws one instance among every instance of its
-// kind on the current mesh (composite_checks::instances), runs it on the policy under test with
+// operators (properties.hpp) and compaction with every composite of the catalog that needs no
+// hole, against the adjacency-list model. A composite command draws one instance among every
+// instance of its kind on the current mesh (composite_checks::instances), runs it on the policy
+// under test with
 // its own postcondition (apply_composite: the prediction of counts, ids and faces) and then
 // every oracle against the model, which applies the composite's minimal-operator program. `show`
 // prints a composite as its .ops v2 statement, so a shrunk counterexample reads as .ops text.
@@ -114,19 +115,39 @@ struct CompositeStep : rc::state::Command<CompositeState, Sut<P>> {
   void show(std::ostream& os) const override { os << to_string(op); }
 };
 
+/// Mesh::compact() between composites (Compact of properties.hpp): the model and the
+/// reference compact alike (the live ids in their old order), so later composites are drawn
+/// on the new ids.
+template <class P>
+struct CompositeCompact : rc::state::Command<CompositeState, Sut<P>> {
+  explicit CompositeCompact(const CompositeState& s) { checkPreconditions(s); }
+  void checkPreconditions(const CompositeState& s) const override {
+    RC_PRE(Compact<P>::has_dead_id(s.model));
+  }
+  void apply(CompositeState& s) const override {
+    (void)s.model.compact();
+    (void)s.reference.compact();
+  }
+  void run(const CompositeState& s, Sut<P>& sut) const override {
+    Compact<P>(s.model).run(s.model, sut);
+  }
+  void show(std::ostream& os) const override { os << "compact"; }
+};
+
 /// The stateful property with composites: random sequences from the empty mesh of the four
-/// minimal operators and the composites (a composite as likely as an insertion), every oracle
-/// and each composite's postcondition after every command.
+/// minimal operators and the composites (a composite as likely as an insertion), a compaction
+/// now and then, every oracle and each composite's postcondition after every command.
 template <class P>
 void composite_stateful() {
   CompositeState initial;
   Sut<P> sut;
   rc::state::check(
       initial, sut,
-      rc::state::gen::execOneOfWithArgs<
-          Minimal<CreateVertex<P>, P>, Minimal<CreateVertex<P>, P>, Minimal<DeleteVertex<P>, P>,
-          Minimal<InsertEdge<P>, P>, Minimal<InsertEdge<P>, P>, Minimal<InsertEdge<P>, P>,
-          Minimal<DeleteEdge<P>, P>, CompositeStep<P>, CompositeStep<P>, CompositeStep<P>>());
+      rc::state::gen::execOneOfWithArgs<Minimal<CreateVertex<P>, P>, Minimal<CreateVertex<P>, P>,
+                                        Minimal<DeleteVertex<P>, P>, Minimal<InsertEdge<P>, P>,
+                                        Minimal<InsertEdge<P>, P>, Minimal<InsertEdge<P>, P>,
+                                        Minimal<DeleteEdge<P>, P>, CompositeStep<P>,
+                                        CompositeStep<P>, CompositeStep<P>, CompositeCompact<P>>());
 }
 
 }  // namespace topofuzz::properties

@@ -9,7 +9,8 @@
 // cycle of the rotation system with a face id on each dart (as LinearFaces, relabelling the
 // smaller side), and becomes a tree when it grows beyond Threshold; a tree face that shrinks
 // to Threshold / 2 darts or fewer becomes a plain cycle again. Small-face meshes pay no tree
-// overhead; large faces cost O(log s).
+// overhead, in time or memory (tree nodes are stored only up to the highest dart id that has
+// been in a tree); large faces cost O(log s).
 //
 // Identity: exactly as LinearFaces (the larger side keeps the id, with the same tie rules),
 // so all policies that store faces number them alike. Ids of dead faces are reused.
@@ -85,6 +86,9 @@ class TreeFaces {
   /// fewer), and every dead dart's record is cleared. Returns the first problem found, naming the dart or face; empty when there is
   /// none. Stale state in dead slots is harmless only as long as slots are never reused.
   [[nodiscard]] std::string internal_problem(const RotationSystem& rs) const;
+  /// Tree nodes stored (one per dart id up to the highest dart that has been in a tree; a
+  /// hybrid mesh whose faces all stayed at or below the threshold stores none).
+  [[nodiscard]] std::size_t stored_tree_nodes() const { return nodes_.size(); }
   [[nodiscard]] const CostCounters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
 
@@ -123,6 +127,15 @@ class TreeFaces {
     bool operator==(const FaceRecord&) const = default;
   };
 
+  /// A tree node per dart id, in one array (one allocation, one cache line), stored up to
+  /// the highest dart that has been in a tree (ensure_nodes); later darts' nodes are clean.
+  struct Node {
+    Index left = kNoIndex, right = kNoIndex, parent = kNoIndex, size = 1;
+    Index root_face = kNoIndex;  // at a root: the face the tree holds
+    std::uint32_t prio = 0;
+    bool operator==(const Node&) const = default;
+  };
+
   // face records
   void reserve_face();
   FaceId allocate_face() noexcept;
@@ -140,6 +153,13 @@ class TreeFaces {
   [[nodiscard]] Index position(Index x) const noexcept;
   Index rotate_to_front(Index root, Index x) noexcept;  // x becomes the first node
   void make_node(Index d) noexcept;
+  /// Makes sure every dart id below `bound` has a tree node (clean, with its priority). The
+  /// hybrid keeps nodes only up to the highest dart that ever was in a tree: a mesh of small
+  /// faces holds no tree nodes at all (16 bytes a dart less, no cold array to grow). May
+  /// allocate: called only before an operator changes anything.
+  void ensure_nodes(Index bound);
+  /// The node of `d`, or the clean node a dart beyond the stored ones has.
+  [[nodiscard]] Node node_or_clean(Index d) const noexcept;
   /// A tree of the phi-cycle from `first` up to (not including) `stop` (stop == first: all).
   Index tree_of_run(const RotationSystem& rs, Dart first, Dart stop) noexcept;
 
@@ -157,15 +177,8 @@ class TreeFaces {
   void assign_split(const RotationSystem& rs, FaceId old, Index root_a, Dart a, VertexId va,
                     Index root_b, Dart b, VertexId vb) noexcept;
 
-  /// A tree node per dart, in one array (one allocation, one cache line).
-  struct Node {
-    Index left = kNoIndex, right = kNoIndex, parent = kNoIndex, size = 1;
-    Index root_face = kNoIndex;  // at a root: the face the tree holds
-    std::uint32_t prio = 0;
-    bool operator==(const Node&) const = default;
-  };
   std::vector<Index> dart_face_;  // per dart: face id (plain cycle), kInTree, or kNoIndex
-  std::vector<Node> nodes_;       // per dart
+  std::vector<Node> nodes_;       // per dart id, up to the last one that was in a tree
   std::vector<Index> vertex_face_;
   std::vector<FaceRecord> faces_;
   std::vector<Index> free_faces_;
