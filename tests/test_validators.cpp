@@ -3,6 +3,10 @@
 // Fig. 19.3 that a plain winged-edge table accepts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <utility>
+
 #include "topofuzz/kernel/builders.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
@@ -197,6 +201,55 @@ TEST(HalfEdgeBorders, OpenMeshesAreAccepted) {
   }
   h.face_halfedge.erase(h.face_halfedge.begin() + hole);
   EXPECT_FALSE(validate_half_edge(h));
+}
+
+// validate_half_edge's fast path (no counts, one pass over the half-edges, walks without step
+// limits) and the rule-by-rule check agree, verdict and message, on random corruptions of every
+// known mesh's half-edges and of an open cube: one or two entries of any array set to a value
+// around its range, or swapped with another entry.
+TEST(HalfEdgeCorruptions, TheFastPathAgreesWithTheRuleByRuleCheck) {
+  std::vector<HalfEdgeStructure> bases;
+  for (const auto& km : known_meshes()) {
+    LinearMesh m;
+    apply_script(m, km.script);
+    bases.push_back(to_half_edge(m.rotations()));
+  }
+  HalfEdgeStructure open = cube_half_edges();  // one face turned into a border loop
+  const int hole = open.face[0];
+  for (int& f : open.face) f = f == hole ? HalfEdgeStructure::kBorder : f > hole ? f - 1 : f;
+  open.face_halfedge.erase(open.face_halfedge.begin() + hole);
+  bases.push_back(open);
+  std::mt19937 rng(17);
+  int rejected = 0, total = 0;
+  for (const HalfEdgeStructure& base : bases) {
+    ASSERT_FALSE(validate_half_edge(base));
+    ASSERT_FALSE(validate_half_edge_by_rule(base));
+    for (int trial = 0; trial < 300; ++trial) {
+      HalfEdgeStructure h = base;
+      std::vector<int>* arrays[] = {
+          &h.next, &h.prev, &h.twin, &h.origin, &h.face, &h.vertex_halfedge, &h.face_halfedge};
+      const std::size_t span =
+          std::max({h.next.size(), h.vertex_halfedge.size(), h.face_halfedge.size()}) + 4;
+      for (unsigned k = 0, edits = 1 + rng() % 2; k < edits; ++k) {
+        std::vector<int>& a = *arrays[rng() % 7];
+        if (a.empty()) continue;
+        const std::size_t i = rng() % a.size();
+        if (rng() % 2)
+          a[i] = static_cast<int>(rng() % span) - 2;
+        else
+          std::swap(a[i], a[rng() % a.size()]);
+      }
+      const Verdict fast = validate_half_edge(h), by_rule = validate_half_edge_by_rule(h);
+      ASSERT_EQ(fast.has_value(), by_rule.has_value())
+          << "trial " << trial << ": " << (fast ? fast->to_string() : by_rule->to_string());
+      if (fast) {
+        EXPECT_EQ(fast->to_string(), by_rule->to_string());
+        ++rejected;
+      }
+      ++total;
+    }
+  }
+  EXPECT_GT(rejected, total / 2);  // the corruptions do break rules
 }
 
 TEST(WingedEdgeCorruptions, EachIsCaughtByItsRule) {

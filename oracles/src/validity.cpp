@@ -414,7 +414,68 @@ Verdict f_validity(const DlflStructure& D) {
 
 // ---- half-edge ------------------------------------------------------------------------------
 
-Verdict validate_half_edge(const HalfEdgeStructure& H) {
+namespace {
+
+constexpr unsigned bit(bool b) { return b ? 1u : 0u; }
+std::size_t u(int i) { return static_cast<std::size_t>(static_cast<unsigned>(i)); }
+
+/// Whether every rule holds, in as few passes as there can be: one over the half-edges (the
+/// link rules at once, without branching: one unsigned comparison covers "negative or too
+/// large"), one walk per face and one fan per vertex, and no per-face or
+/// per-vertex counts. Those are not needed: faces' cycles are disjoint (a face is constant
+/// along next) and so are vertices' fans (an origin is constant along next(twin(.))), so each
+/// walk is at most its face's or vertex's share, and the walks add up to every half-edge on a
+/// face (every half-edge) exactly when each face is one cycle (each vertex one fan, and no
+/// isolated vertex has any). The walks need no step limit: with prev inverting next
+/// everywhere, next is a permutation, and so is next(twin(.)) with twin an involution.
+bool half_edge_rules_hold(const HalfEdgeStructure& H) {
+  const std::size_t nh = H.next.size(), nv = H.vertex_halfedge.size(), nf = H.face_halfedge.size();
+  const int *next = H.next.data(), *prev = H.prev.data(), *twin = H.twin.data();
+  const int *origin = H.origin.data(), *face = H.face.data();
+  constexpr int kBorder = HalfEdgeStructure::kBorder;
+  std::size_t on_faces = 0;
+  for (std::size_t h = 0; h < nh; ++h) {
+    const std::size_t t = u(twin[h]), n = u(next[h]);
+    const int f = face[h];
+    // Only next and twin are followed as indices here, so only they are range-checked; the
+    // other references are implied: prev[next[h]] == h everywhere makes next a bijection, so
+    // every prev is some h; a half-edge leaving a vertex >= nv is on no fan, one naming a face
+    // >= nf on no face walk, and either makes the walks fall short below.
+    if (bit(n >= nh) | bit(t >= nh)) return false;
+    const int self = static_cast<int>(h);
+    if (bit(t == h) | bit(twin[t] != self) | bit(prev[n] != self) | bit(origin[n] != origin[t]) |
+        bit(face[n] != f))
+      return false;
+    on_faces += bit(f != kBorder);
+  }
+  std::size_t walked = 0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const int start = H.face_halfedge[f];
+    if (u(start) >= nh || face[start] != static_cast<int>(f)) return false;
+    int h = start;
+    do {
+      ++walked;
+      h = next[h];
+    } while (h != start);
+  }
+  if (walked != on_faces) return false;
+  walked = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const int start = H.vertex_halfedge[v];
+    if (start == -1) continue;
+    if (u(start) >= nh || origin[start] != static_cast<int>(v)) return false;
+    int h = start;
+    do {  // the next outgoing half-edge counter-clockwise: next(twin(h))
+      ++walked;
+      h = next[twin[h]];
+    } while (h != start);
+  }
+  return walked == nh;
+}
+
+}  // namespace
+
+Verdict validate_half_edge_by_rule(const HalfEdgeStructure& H) {
   auto fail = [](const char* rule, std::string msg) {
     return violated("half_edge", rule, std::move(msg));
   };
@@ -422,62 +483,41 @@ Verdict validate_half_edge(const HalfEdgeStructure& H) {
   auto he = [](std::size_t h) { return "halfedge " + num(static_cast<long long>(h)); };
   if (H.prev.size() != nh || H.twin.size() != nh || H.origin.size() != nh || H.face.size() != nh)
     return fail("sizes", "the per-half-edge arrays have different lengths");
-  // The two per-half-edge passes test every rule at once without branching (one unsigned
-  // comparison covers "negative or too large"), and only a half-edge that fails some rule
-  // takes the slow path, which names the first rule it breaks in the order below.
-  const int *next = H.next.data(), *prev = H.prev.data(), *twin = H.twin.data();
-  const int *origin = H.origin.data(), *face = H.face.data();
-  const auto u = [](int i) { return static_cast<std::size_t>(static_cast<unsigned>(i)); };
-  const auto first_missing_reference = [&](std::size_t h) -> Verdict {
-    if (!in_range(next[h], nh) || !in_range(prev[h], nh) || !in_range(twin[h], nh))
-      return fail("references_exist", he(h) + " links to a missing half-edge");
-    if (!in_range(origin[h], nv))
-      return fail("references_exist", he(h) + " leaves missing vertex " + num(origin[h]));
-    return fail("references_exist", he(h) + " names missing face " + num(face[h]));
-  };
-  // references first (and the half-edges per face and per vertex, counted in the same pass)
   std::vector<std::size_t> per_face(nf, 0), per_vertex(nv, 0);
   for (std::size_t h = 0; h < nh; ++h) {
-    const int f = face[h];
-    const bool bad = (u(next[h]) >= nh) | (u(prev[h]) >= nh) | (u(twin[h]) >= nh) |
-                     (u(origin[h]) >= nv) | ((f != HalfEdgeStructure::kBorder) & (u(f) >= nf));
-    if (bad) return first_missing_reference(h);
-    if (f != HalfEdgeStructure::kBorder) ++per_face[u(f)];
-    ++per_vertex[u(origin[h])];
+    if (!in_range(H.next[h], nh) || !in_range(H.prev[h], nh) || !in_range(H.twin[h], nh))
+      return fail("references_exist", he(h) + " links to a missing half-edge");
+    if (!in_range(H.origin[h], nv))
+      return fail("references_exist", he(h) + " leaves missing vertex " + num(H.origin[h]));
+    if (H.face[h] != HalfEdgeStructure::kBorder && !in_range(H.face[h], nf))
+      return fail("references_exist", he(h) + " names missing face " + num(H.face[h]));
+    if (H.face[h] != HalfEdgeStructure::kBorder) ++per_face[sz(H.face[h])];
+    ++per_vertex[sz(H.origin[h])];
   }
-  const auto first_broken_link = [&](std::size_t h) -> Verdict {
-    const int t = twin[h];
-    if (t == static_cast<int>(h)) return fail("twin_involution", he(h) + " is its own twin");
-    if (twin[sz(t)] != static_cast<int>(h))
-      return fail("twin_involution", "twin(twin(" + he(h) + ")) is " + num(twin[sz(t)]));
-    if (prev[sz(next[h])] != static_cast<int>(h))
-      return fail("prev_inverts_next", "prev(next(" + he(h) + ")) is " + num(prev[sz(next[h])]));
-    if (origin[sz(next[h])] != origin[sz(t)])
-      return fail("head_to_tail", he(h) + " ends at vertex " + num(origin[sz(t)]) + " but next(" +
-                                      num(static_cast<long long>(h)) + ") = " + num(next[h]) +
-                                      " leaves vertex " + num(origin[sz(next[h])]));
-    return fail("face_is_one_cycle", he(h) + " is on face " + num(face[h]) + " but next(" +
-                                         num(static_cast<long long>(h)) + ") is on face " +
-                                         num(face[sz(next[h])]));
-  };
   for (std::size_t h = 0; h < nh; ++h) {
-    const std::size_t t = u(twin[h]), n = u(next[h]);
-    const int self = static_cast<int>(h);
-    const bool bad = (t == h) | (twin[t] != self) | (prev[n] != self) | (origin[n] != origin[t]) |
-                     (face[n] != face[h]);
-    if (bad) return first_broken_link(h);
+    const int t = H.twin[h];
+    if (t == static_cast<int>(h)) return fail("twin_involution", he(h) + " is its own twin");
+    if (H.twin[sz(t)] != static_cast<int>(h))
+      return fail("twin_involution", "twin(twin(" + he(h) + ")) is " + num(H.twin[sz(t)]));
+    if (H.prev[sz(H.next[h])] != static_cast<int>(h))
+      return fail("prev_inverts_next",
+                  "prev(next(" + he(h) + ")) is " + num(H.prev[sz(H.next[h])]));
+    if (H.origin[sz(H.next[h])] != H.origin[sz(t)])
+      return fail("head_to_tail", he(h) + " ends at vertex " + num(H.origin[sz(t)]) + " but next(" +
+                                      num(static_cast<long long>(h)) + ") = " + num(H.next[h]) +
+                                      " leaves vertex " + num(H.origin[sz(H.next[h])]));
+    if (H.face[sz(H.next[h])] != H.face[h])
+      return fail("face_is_one_cycle", he(h) + " is on face " + num(H.face[h]) + " but next(" +
+                                           num(static_cast<long long>(h)) + ") is on face " +
+                                           num(H.face[sz(H.next[h])]));
   }
   // Each face is exactly one next-cycle. The walks need no step limit: with prev inverting
-  // next everywhere, next is a permutation, and so is next(twin(.)) with twin an involution,
-  // so every walk comes back to its start.
+  // next everywhere, next is a permutation, and so is next(twin(.)) with twin an involution.
   for (std::size_t f = 0; f < nf; ++f) {
     const int start = H.face_halfedge[f];
-    const auto fn = [&] {
-      return "face " + num(static_cast<long long>(f));
-    };  // built only on failure
+    const std::string fn = "face " + num(static_cast<long long>(f));
     if (!in_range(start, nh) || H.face[sz(start)] != static_cast<int>(f))
-      return fail("face_halfedge",
-                  fn() + " names half-edge " + num(start) + ", which is not on it");
+      return fail("face_halfedge", fn + " names half-edge " + num(start) + ", which is not on it");
     std::size_t len = 0;
     int h = start;
     do {
@@ -485,26 +525,24 @@ Verdict validate_half_edge(const HalfEdgeStructure& H) {
       h = H.next[sz(h)];
     } while (h != start);
     if (len != per_face[f])
-      return fail("face_is_one_cycle", fn() + " holds " + num(static_cast<long long>(per_face[f])) +
+      return fail("face_is_one_cycle", fn + " holds " + num(static_cast<long long>(per_face[f])) +
                                            " half-edges but its cycle from " + num(start) +
                                            " has " + num(static_cast<long long>(len)));
   }
   // Each vertex: one fan holding all of its outgoing half-edges (Validity Rule 2).
   for (std::size_t v = 0; v < nv; ++v) {
     const int start = H.vertex_halfedge[v];
-    const auto vn = [&] {
-      return "vertex " + num(static_cast<long long>(v));
-    };  // built only on failure
+    const std::string vn = "vertex " + num(static_cast<long long>(v));
     if (start == -1) {
       if (per_vertex[v] != 0)
-        return fail("isolated_vertex", vn() + " has no half-edge but " +
+        return fail("isolated_vertex", vn + " has no half-edge but " +
                                            num(static_cast<long long>(per_vertex[v])) +
                                            " leave it");
       continue;
     }
     if (!in_range(start, nh) || H.origin[sz(start)] != static_cast<int>(v))
       return fail("vertex_halfedge",
-                  vn() + " names half-edge " + num(start) + ", which does not leave it");
+                  vn + " names half-edge " + num(start) + ", which does not leave it");
     std::size_t fan = 0;
     int h = start;
     do {  // the next outgoing half-edge counter-clockwise: next(twin(h))
@@ -512,12 +550,23 @@ Verdict validate_half_edge(const HalfEdgeStructure& H) {
       h = H.next[sz(H.twin[sz(h)])];
     } while (h != start);
     if (fan != per_vertex[v])
-      return fail("one_fan_per_vertex",
-                  vn() + " has " + num(static_cast<long long>(per_vertex[v])) +
-                      " outgoing half-edges but its fan from " + num(start) + " reaches " +
-                      num(static_cast<long long>(fan)) + ": not manifold");
+      return fail("one_fan_per_vertex", vn + " has " + num(static_cast<long long>(per_vertex[v])) +
+                                            " outgoing half-edges but its fan from " + num(start) +
+                                            " reaches " + num(static_cast<long long>(fan)) +
+                                            ": not manifold");
   }
   return std::nullopt;
+}
+
+Verdict validate_half_edge(const HalfEdgeStructure& H) {
+  const std::size_t nh = H.next.size();
+  if (H.prev.size() != nh || H.twin.size() != nh || H.origin.size() != nh || H.face.size() != nh)
+    return violated("half_edge", "sizes", "the per-half-edge arrays have different lengths");
+  if (half_edge_rules_hold(H)) return std::nullopt;
+  if (Verdict v = validate_half_edge_by_rule(H)) return v;
+  // the two paths test the same rules (see half_edge_rules_hold); this line is a guard
+  return violated("half_edge", "consistency",
+                  "the fast check rejected the structure but no rule names an element");
 }
 
 }  // namespace topofuzz

@@ -115,6 +115,13 @@ struct HalfEdgeStructure {
 /// vertex's outgoing half-edges form exactly one fan, isolated vertices have none.
 /// Correct on self-loops, multi-edges, 1-gons, 2-gons, point-spheres and faces on both
 /// sides of an edge.
+/// O(m) in three passes without allocating; a structure it rejects is checked again by
+/// validate_half_edge_by_rule, which names the element.
 Verdict validate_half_edge(const HalfEdgeStructure& mesh);
+
+/// The same rules checked one by one in their order (references, twin, prev, head to tail,
+/// faces, vertices), with per-face and per-vertex counts: validate_half_edge's message on a
+/// structure it rejects. Tests compare the two on corruptions.
+Verdict validate_half_edge_by_rule(const HalfEdgeStructure& mesh);
 
 }  // namespace topofuzz
