@@ -72,6 +72,29 @@ TEST(Validators, UnusualConfigurations) {
 
 // ---- Fig. 19.3 --------------------------------------------------------------------------
 
+// export_all into one set of buffers, reused across every state of every known mesh and its
+// dismantling (the meshes grow and shrink, point-spheres come and go), gives exactly the
+// one-shot exports: no entry of an earlier, larger state survives in the buffers.
+TEST(Validators, ReusedExportBuffersGiveTheOneShotExports) {
+  ExportBuffers reused;
+  int states = 0;
+  for (const auto& km : known_meshes()) {
+    SCOPED_TRACE(km.name);
+    LinearMesh m;
+    apply_script(m, km.script);
+    for (Index e = 0; e < m.rotations().edge_id_bound(); ++e) {
+      const auto& rs = m.rotations();
+      export_all(rs, reused);
+      EXPECT_EQ(reused.winged_edge, to_winged_edge(rs));
+      EXPECT_EQ(reused.dlfl, to_dlfl(rs));
+      EXPECT_EQ(reused.half_edge, to_half_edge(rs));
+      ++states;
+      if (rs.has_edge(EdgeId{e})) m.delete_edge(EdgeId{e});
+    }
+  }
+  EXPECT_GT(states, 50);
+}
+
 TEST(Figure19_3, PlainWingedEdgeChecksAcceptIt) {
   WingedEdgeTable t = to_winged_edge(figure_19_3_spheres().rotations());
   for (auto& e : t.edges) {  // glue v2' (index 7) onto v2 (index 1)

@@ -100,6 +100,18 @@ void AdjacencyModel::delete_edge(int e) {
 std::vector<std::vector<End>> AdjacencyModel::faces(std::vector<int>* point_spheres) const {
   std::vector<std::vector<End>> result;
   std::vector<bool> seen(static_cast<std::size_t>(2 * edge_bound()), false);
+  // next() of every directed edge, read off the lists in one pass (next() alone searches the
+  // list: O(valence) a step); an end no list holds at its place keeps edge -1 and falls back
+  // to next()
+  std::vector<End> after(static_cast<std::size_t>(2 * edge_bound()), End{-1, true});
+  for (const auto& list : data_.lists) {
+    if (!list) continue;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const End d = (*list)[i];
+      if (d.edge >= 0 && d.edge < edge_bound())
+        after[static_cast<std::size_t>(key(d))] = (*list)[(i + 1) % list->size()];
+    }
+  }
   for (int e = 0; e < edge_bound(); ++e) {
     if (!has_edge(e)) continue;
     for (End start : {End{e, true}, End{e, false}}) {
@@ -109,7 +121,9 @@ std::vector<std::vector<End>> AdjacencyModel::faces(std::vector<int>* point_sphe
       do {  // the face successor of d is the directed edge after its reverse
         seen[static_cast<std::size_t>(key(d))] = true;
         walk.push_back(d);
-        d = next(End{d.edge, !d.plus});
+        const End rev{d.edge, !d.plus};
+        const End a = after[static_cast<std::size_t>(key(rev))];
+        d = a.edge >= 0 ? a : next(rev);
       } while (!(d == start));
       result.push_back(std::move(walk));
     }

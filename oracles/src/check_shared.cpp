@@ -43,7 +43,7 @@ Verdict compare_model_rotations(const RotationSystem& rs, const model::Adjacency
 }  // namespace
 
 Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& model,
-                     SharedTruth& truth, SharedLevel level) {
+                     SharedTruth& truth, SharedLevel level, ExportBuffers* exports) {
   if (auto v = check_rotation_system(rs)) return v;
   if (auto v = validate_adjacency(model.lists())) return v;
   if (auto v = compare_model_rotations(rs, model)) return v;
@@ -59,9 +59,12 @@ Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& mode
       return v;
   }
   if (level.exports) {
-    if (auto v = e_validity(to_winged_edge(rs))) return v;
-    if (auto v = f_validity(to_dlfl(rs))) return v;
-    if (auto v = validate_half_edge(to_half_edge(rs))) return v;
+    ExportBuffers local;
+    ExportBuffers& x = exports ? *exports : local;
+    export_all(rs, x);
+    if (auto v = e_validity(x.winged_edge)) return v;
+    if (auto v = f_validity(x.dlfl)) return v;
+    if (auto v = validate_half_edge(x.half_edge)) return v;
   }
   const EulerSummary euler = euler_summary(rs);
   if (auto v = check_euler(euler)) return v;

@@ -732,7 +732,7 @@ void Lockstep::check_whole(SharedLevel level) {
                " policy differ from the first policy's");
   });
   SharedTruth truth;
-  if (auto v = check_shared(rs, model_, truth, level)) throw OracleFailure(*v);
+  if (auto v = check_shared(rs, model_, truth, level, &exports_)) throw OracleFailure(*v);
   bool first = true;  // component_count() reads only the rotations, equal in every policy
   each([&](auto& m) {
     if (auto v = check_policy(m, truth, first)) throw OracleFailure(*v);

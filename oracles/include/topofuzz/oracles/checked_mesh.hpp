@@ -67,9 +67,10 @@ bool same_model_rotation(const RotationSystem& rs, const model::AdjacencyModel& 
 /// once per state, whatever the number of policies): the kernel's arrays, §4.2.1 on the
 /// model, the rotations of kernel and model, Facing against the model's faces, E-Validity,
 /// F-Validity and the half-edge validator on exports, Euler per component, and the model's
-/// counts. Fills `truth` for check_policy.
+/// counts. Fills `truth` for check_policy. `exports`: storage for the exports kept by the
+/// caller from check to check (null: built for this call).
 Verdict check_shared(const RotationSystem& rs, const model::AdjacencyModel& model,
-                     SharedTruth& truth, SharedLevel level = {});
+                     SharedTruth& truth, SharedLevel level = {}, ExportBuffers* exports = nullptr);
 
 /// The whole-mesh oracles of one policy: its stored faces against Facing, and its count
 /// queries against the Euler counts (without `component_query`, not component_count(), which

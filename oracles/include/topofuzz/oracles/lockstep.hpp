@@ -137,6 +137,7 @@ class Lockstep {
   bool last_was_complete_ = false;                   // the last whole check ran every level
   std::vector<Index> before_u_, before_w_, buffer_;  // reused
   std::array<FaceIds, 3> face_ids_;                  // per stored policy, before compact()
+  ExportBuffers exports_;                            // the whole checks' exports, reused
 };
 
 }  // namespace topofuzz

@@ -49,6 +49,7 @@ struct WingedEdgeRecord {
   int vstart = -1, vend = -1;
   int fcw = -1, fccw = -1;
   WingedRef ncw, pcw, nccw, pccw;
+  bool operator==(const WingedEdgeRecord&) const = default;
 };
 
 struct WingedEdgeTable {
@@ -57,6 +58,7 @@ struct WingedEdgeTable {
   std::vector<WingedRef> vertices;
   /// Faces are numbered 0 … face_count-1 (point-spheres are implied by isolated vertices).
   int face_count = 0;
+  bool operator==(const WingedEdgeTable&) const = default;
 };
 
 /// Algorithm E-Validity (Fig. 4.2), then the prev and face components.
@@ -69,6 +71,7 @@ struct DlflItem {
   int edge = -1;
   bool plus = true;
   int origin = -1;
+  bool operator==(const DlflItem&) const = default;
 };
 
 struct DlflFace {
@@ -76,6 +79,7 @@ struct DlflFace {
   std::vector<DlflItem> boundary;
   /// The vertex of a point-sphere face, -1 otherwise.
   int point_sphere = -1;
+  bool operator==(const DlflFace&) const = default;
 };
 
 /// A pointer into the face list.
@@ -92,6 +96,7 @@ struct DlflStructure {
   /// Per vertex: pointers to the directed edges leaving it in the face list, or a single
   /// pointer to its point-sphere face when it is isolated.
   std::vector<std::vector<DlflPointer>> vertices;
+  bool operator==(const DlflStructure&) const = default;
 };
 
 /// Algorithm F-Validity (Fig. 4.4).
@@ -107,6 +112,7 @@ struct HalfEdgeStructure {
   std::vector<int> vertex_halfedge;
   /// Per face: a half-edge on it.
   std::vector<int> face_halfedge;
+  bool operator==(const HalfEdgeStructure&) const = default;
 };
 
 /// Every invariant of a half-edge structure that represents an oriented 2-manifold (with
