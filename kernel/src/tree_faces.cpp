@@ -436,9 +436,8 @@ typename TreeFaces<T>::InsertPlan TreeFaces<T>::prepare_insert(const RotationSys
   // a tree face, a loop on a point-sphere (two 1-gon trees, flattened by the hybrid), or a
   // plain cycle that may grow beyond the threshold. Plain cycles that stay plain need none.
   const FaceId f1 = plan.face1, f2 = plan.face2;
-  const bool tree =
-      T == 0 || is_tree(f1) || is_tree(f2) ||
-      (f1 == f2 ? is_point_sphere(f1) || degree(f1) + 2 > T : degree(f1) + degree(f2) + 2 > T);
+  const bool tree = f1 == f2 ? is_tree(f1) || is_point_sphere(f1) || degree(f1) + 2 > T
+                             : merge_is_tree(f1, f2, degree(f1) + degree(f2) + 2);
   if (tree) ensure_nodes(rs.dart_id_bound() + 2);
   if (f1 == f2) reserve_face();
   return plan;
@@ -477,8 +476,8 @@ InsertCase TreeFaces<T>::after_insert(const RotationSystem& rs, EdgeId e,
   const Index d1 = faces_[f1.value].degree, d2 = faces_[f2.value].degree;
   const bool keep1 = d1 >= d2;
   const FaceId kept = keep1 ? f1 : f2, gone = keep1 ? f2 : f1;
-  const bool tree = faces_[f1.value].tree || faces_[f2.value].tree ||
-                    (d1 + d2 + 2 > T && !(TOPOFUZZ_MUTANT(77) && T > 0));
+  const bool tree = merge_is_tree(f1, f2, d1 + d2 + 2) &&
+                    !(TOPOFUZZ_MUTANT(77) && T > 0 && !is_tree(f1) && !is_tree(f2));
   if (!tree) {
     if (keep1)
       relabel_run(rs, rs.phi(plus), minus, kept);
@@ -521,7 +520,7 @@ typename TreeFaces<T>::DeletePlan TreeFaces<T>::prepare_delete(const RotationSys
   const FaceId fp = plan.face_plus, fm = plan.face_minus;
   // A merge into a tree makes tree nodes of the plain side's darts (see before_delete); a
   // split only cuts trees whose darts have nodes already.
-  if (fp != fm && (is_tree(fp) || is_tree(fm) || degree(fp) + degree(fm) - 2 > T))
+  if (fp != fm && merge_is_tree(fp, fm, degree(fp) + degree(fm) - 2))
     ensure_nodes(rs.dart_id_bound());
   if (fp == fm) reserve_face();
   return plan;
@@ -536,7 +535,7 @@ void TreeFaces<T>::before_delete(const RotationSystem& rs, const DeleteContext& 
     const Index dp = faces_[fp.value].degree, dm = faces_[fm.value].degree;
     const bool keep_plus = dp >= dm;
     plan.kept = keep_plus ? fp : fm;
-    const bool tree = faces_[fp.value].tree || faces_[fm.value].tree || dp + dm - 2 > T;
+    const bool tree = merge_is_tree(fp, fm, dp + dm - 2);
     if (!tree) {  // as LinearFaces: relabel the smaller face while it is still its own orbit
       const Dart start = keep_plus ? minus : plus;
       dart_face_[start.value] = plan.kept.value;
@@ -620,8 +619,8 @@ DeleteCase TreeFaces<T>::after_delete(const RotationSystem& rs, const DeleteCont
     kind = point_sphere ? DeleteCase::split_component : DeleteCase::split_face;
   }
   for (Dart d : {plus, minus}) {
-    // a plain-cycle dart's node is always clean (made so when the dart was created or its
-    // face flattened): only a tree dart's node is cleared, so that a delete on a plain cycle
+    // a plain-cycle dart's node is clean or not stored (made clean when its face was
+    // flattened): only a tree dart's node is cleared, so that a delete on a plain cycle
     // touches no tree node at all (a cache line and a page less per deleted dart)
     if (dart_face_[d.value] == kInTree && !TOPOFUZZ_MUTANT(80)) make_node(d.value);
     dart_face_[d.value] = kNoIndex;

@@ -167,6 +167,12 @@ class TreeFaces {
   void relabel_run(const RotationSystem& rs, Dart first, Dart stop, FaceId f) noexcept;
   bool list_split(const RotationSystem& rs, FaceId old, Dart a, VertexId va, Dart b, VertexId vb,
                   Index total) noexcept;
+  /// Whether two faces merged into one of `merged` darts are held as a tree: the one rule
+  /// that the merges (after_insert, before_delete) follow and that their prepare_* steps
+  /// allocate tree nodes for.
+  [[nodiscard]] bool merge_is_tree(FaceId a, FaceId b, std::size_t merged) const noexcept {
+    return is_tree(a) || is_tree(b) || merged > Threshold;
+  }
   /// Hybrid: a tree face of few darts becomes a plain cycle, a plain cycle of many a tree.
   void normalise(const RotationSystem& rs, FaceId f) noexcept;
   /// Makes f a tree whose sequence starts at `start` (f must be a plain cycle).
