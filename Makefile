@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report throughput steady coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report throughput steady coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick remesh-diff remesh-diff-quick exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -104,6 +104,22 @@ builders: build-release
 	./build/release/cli/topofuzz builders --against all --seed 1 --seconds 120 \
 	  --out reports/builders --work build/builders-work || test $$? -eq 1
 
+# The schemes against the libraries' subdivision (docs/schemes.md, "The libraries"): every
+# closed mesh of the CGAL data set up to 200,000 faces, the known meshes and 200 random
+# polygon meshes; the committed report is reports/schemes/. remesh-diff-quick (in `make test`)
+# runs the known and 40 random meshes.
+remesh-diff: build-release
+	mkdir -p build/cgal-data reports/schemes
+	tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C build/cgal-data data/meshes
+	./build/release/cli/topofuzz remesh-diff --known --random 200 --quiet \
+	  $$(ls build/cgal-data/data/meshes/*.off build/cgal-data/data/meshes/*.obj build/cgal-data/data/meshes/*.ply 2>/dev/null) \
+	  --json build/remesh-diff.jsonl.part --report build/remesh-diff.md.part
+	mv build/remesh-diff.jsonl.part reports/schemes/differential.jsonl
+	mv build/remesh-diff.md.part reports/schemes/differential.md
+
+remesh-diff-quick: build-release
+	./build/release/cli/topofuzz remesh-diff --known --random 40 --quiet --report build/remesh-diff-quick.md
+
 # Robustness mode (docs/native-operators.md): instances outside each library's documented
 # domain; the committed report is reports/native/robustness/.
 native-robustness: build-release
@@ -197,7 +213,7 @@ mutants-source-sample: build-release
 fuzz-smoke-cfl: fuzz-cfl
 	TOPOFUZZ_FUZZ_BIN=build/cfl-test/out fuzz/run-smoke.sh $(FUZZ_SECONDS)
 
-test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick builders-quick exhaust-quick
+test: test-release test-debug fuzz-smoke-cfl mutants-quick mutants-source-sample diff-quick native-quick builders-quick remesh-diff-quick exhaust-quick
 	./build/release/cli/topofuzz fuzz --seconds 20 --check-every 1 --out build/fuzz-findings
 
 format:

@@ -5,7 +5,7 @@ find_package(nlohmann_json REQUIRED)
 # The commands as a library (topofuzz::cli::run), so the command-line fuzz target and the
 # tests run them in-process; the executable is main.cpp around it.
 add_library(topofuzz_cli STATIC app.cpp bench.cpp builders.cpp check.cpp convert.cpp demo.cpp diff.cpp exhaust.cpp fuzz.cpp
-            load.cpp mutants.cpp native.cpp replay.cpp source_mutants.cpp source_mutants_gen.cpp)
+            load.cpp mutants.cpp native.cpp remesh.cpp replay.cpp source_mutants.cpp source_mutants_gen.cpp)
 target_include_directories(topofuzz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_cli PUBLIC topofuzz::oracles topofuzz::formats topofuzz::fuzz topofuzz::diff
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PRIVATE topofuzz_warnings)

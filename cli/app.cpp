@@ -66,6 +66,8 @@ int run(int argc, char** argv) {
   add_builders(app, exit_code);
   add_exhaust(app, exit_code);
   add_bench(app, exit_code);
+  add_remesh(app, exit_code);
+  add_remesh_diff(app, exit_code);
   add_demo(app, exit_code);
   app.footer(
       "Exit status of every command: 0 every check held, 1 a check failed (an invalid mesh, an "

@@ -5,11 +5,10 @@
 #include <iostream>
 
 #include "topofuzz/formats/holes.hpp"
+#include "topofuzz/formats/output.hpp"
 #include "topofuzz/formats/repair.hpp"
 
 namespace topofuzz::cli {
-
-namespace {
 
 /// The whole-mesh oracles that need only the rotation system: the kernel's arrays, Facing,
 /// E-Validity, F-Validity and the half-edge validator on exports, Euler per component.
@@ -29,6 +28,8 @@ Verdict check_rotations(const RotationSystem& rs, std::uint64_t& work) {
                          std::to_string(euler.totals.F)};
   return std::nullopt;
 }
+
+namespace {
 
 /// After a whole-mesh check failed at statement `failed_at` (an index into the program),
 /// replays the program with every oracle after every statement to name the first statement
@@ -124,8 +125,8 @@ void load_ops(Loaded& l) {
           (st.is_composite ? to_string(st.composite) : to_string(st.op)) + ": " + e.what()});
       break;
     } catch (const OracleFailure& e) {
-      l.problems.push_back(SoupProblem{"oracle_violation", st.line,
-                                       to_string(st.composite) + ": " + e.what()});
+      l.problems.push_back(
+          SoupProblem{"oracle_violation", st.line, to_string(st.composite) + ": " + e.what()});
       break;
     }
     last_op = i;
@@ -228,6 +229,49 @@ Loaded load(const std::string& file, bool repair, const std::string& format_over
                                      "--format names it for a path without one)"});
   }
   return l;
+}
+
+std::string checked_output(const char* command, const std::string& out,
+                           const std::vector<std::string>& inputs, bool force) {
+  const std::string format = format_of_path(out);
+  if (format.empty() || format == "stl") {
+    std::cerr << printable(out, std::string::npos)
+              << ": cannot write this format (write .ops, .off, .obj or .ply)\n";
+    return "";
+  }
+  try {
+    check_output_file(out, inputs, force);
+  } catch (const OutputError& e) {
+    std::cerr << command << ": " << printable(e.what(), std::string::npos) << "\n";
+    return "";
+  }
+  return format;
+}
+
+int write_mesh(const char* command, const std::string& out, const std::string& format,
+               const RotationSystem& rs, const PolygonExport& extra,
+               const std::vector<bool>* hole_dart) {
+  std::string text;
+  try {
+    if (format == "ops")
+      text = write_rebuild_ops(rs, nullptr, nullptr, nullptr, hole_dart);
+    else if (format == "off")
+      text = write_off(rs, extra);
+    else if (format == "obj")
+      text = write_obj(rs, extra);
+    else
+      text = write_ply(rs, extra);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << printable(out, std::string::npos) << ": " << e.what() << "\n";
+    return 1;
+  }
+  try {
+    write_file_atomically(out, text);
+  } catch (const OutputError& e) {
+    std::cerr << command << ": " << printable(e.what(), std::string::npos) << "\n";
+    return 2;
+  }
+  return 0;
 }
 
 void print_diagnostics(const Loaded& l) {

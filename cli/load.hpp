@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "topofuzz/formats/text.hpp"
 #include "topofuzz/formats/export.hpp"
 #include "topofuzz/formats/manifold.hpp"
 #include "topofuzz/formats/ops.hpp"
+#include "topofuzz/formats/text.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/composite_check.hpp"
 
@@ -44,6 +44,25 @@ struct Loaded {
 /// `format` ("ops", "off", "obj", "ply", "stl") overrides the file's extension, for paths
 /// without one such as /dev/stdin or a shell's <(…).
 Loaded load(const std::string& file, bool repair, const std::string& format = "");
+
+/// The whole-mesh oracles that need only the rotation system: the kernel's arrays, Facing,
+/// E-Validity, F-Validity and the half-edge validator on exports, Euler per component.
+/// O(V + E); adds the elements it looked at to `work`.
+Verdict check_rotations(const RotationSystem& rs, std::uint64_t& work);
+
+/// The polygon or .ops format of an output path after checking, before any work, that it
+/// can be written, is no folder and none of `inputs` (unless `force`); "" after printing why
+/// to stderr as `command: reason` (the caller exits 2).
+std::string checked_output(const char* command, const std::string& out,
+                           const std::vector<std::string>& inputs, bool force);
+
+/// Writes `rs` to `out` atomically in `format` (from checked_output): .ops rebuilds every
+/// rotation (with H statements when `hole_dart` is given), OFF, OBJ and PLY from `extra`.
+/// Returns the exit status: 0 written, 1 not representable in that format (said on stderr),
+/// 2 the write failed.
+int write_mesh(const char* command, const std::string& out, const std::string& format,
+               const RotationSystem& rs, const PolygonExport& extra,
+               const std::vector<bool>* hole_dart = nullptr);
 
 /// Prints a file's problems to stderr as FILE:LINE: kind: message (the first 20, then how
 /// many more: `check --json` lists every one) and its notes.

@@ -4,7 +4,7 @@
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(topofuzz_diff STATIC src/builders.cpp src/campaign.cpp src/compare.cpp src/engine.cpp src/exhaust.cpp src/native.cpp src/plugin.cpp
-            src/shrink.cpp src/worker.cpp)
+            src/shrink.cpp src/subdivision.cpp src/worker.cpp)
 add_library(topofuzz::diff ALIAS topofuzz_diff)
 set_target_properties(topofuzz_diff PROPERTIES EXPORT_NAME diff)
 target_include_directories(topofuzz_diff PUBLIC

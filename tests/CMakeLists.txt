@@ -24,6 +24,7 @@ add_executable(topofuzz_tests
   test_properties.cpp
   test_random_sequences.cpp
   test_readers.cpp
+  test_schemes.cpp
   test_third_party.cpp
   test_validators.cpp)
 target_link_libraries(topofuzz_tests PRIVATE topofuzz::oracles topofuzz::formats topofuzz::fuzz

@@ -72,7 +72,7 @@ r = run("check")
 check("check without files is a usage error", r.returncode == 2, r.returncode)
 r = run("frobnicate")
 check("unknown subcommand is a usage error", r.returncode == 2, r.returncode)
-for sub in ("check", "replay", "convert", "demo", "fuzz", "mutants"):
+for sub in ("check", "replay", "convert", "demo", "fuzz", "mutants", "remesh"):
     r = run(sub, "--help")
     check(f"{sub} --help", r.returncode == 0 and "Usage" in r.stdout, r.stdout[:200])
 
@@ -89,6 +89,30 @@ row = json.loads(r.stdout)
 check("obj keeps the cube", (row["vertices"], row["edges"], row["faces"]) == (8, 12, 6), row)
 r = run("convert", good, os.path.join(work, "loop.off"))
 check("a self-loop cannot be written as OFF (exit 1)", r.returncode == 1, r.returncode)
+
+# remesh (docs/schemes.md): a scheme's counts on the cube, two levels, the output readable
+# again with the formula's counts; domain and usage errors exit 2 and write nothing
+out_cc = os.path.join(work, "cube-cc.off")
+r = run("remesh", "--scheme", "catmull_clark", "--levels", "2", cube, out_cc)
+check("remesh catmull_clark x2 on the cube", r.returncode == 0 and "reference isomorphic" in r.stdout, r.stdout + r.stderr)
+r = run("check", "--json", out_cc)
+row = json.loads(r.stdout)
+check("remesh output has the formula's counts (98 192 96)",
+      (row["vertices"], row["edges"], row["faces"], row["genus"]) == (98, 192, 96, 0), row)
+out_loop = os.path.join(work, "cube-loop.off")
+r = run("remesh", "--scheme", "loop", cube, out_loop)
+check("remesh loop on quads names the face (exit 2)",
+      r.returncode == 2 and "needs triangles" in r.stderr and "has 4 sides" in r.stderr and not os.path.exists(out_loop),
+      r.stderr)
+r = run("remesh", "--scheme", "nonsense", cube, out_loop)
+check("remesh unknown scheme lists the schemes (exit 2)", r.returncode == 2 and "catmull_clark" in r.stderr, r.stderr)
+r = run("remesh", "--scheme", "dual", cube, cube)
+check("remesh never writes over its input (exit 2)", r.returncode == 2, r.stderr)
+out_ops2 = os.path.join(work, "loop-dual.ops")
+r = run("remesh", "--scheme", "doo_sabin_2", good, out_ops2)
+check("remesh on a self-loop mesh writes .ops", r.returncode == 0, r.stdout + r.stderr)
+r = run("replay", out_ops2)
+check("remesh's .ops replays", r.returncode == 0, r.stderr)
 
 r1 = run("fuzz", "-n", "1000", "-s", "5")
 r2 = run("fuzz", "-n", "1000", "-s", "5")

@@ -4,6 +4,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/subdivision_method_3.h>
 #include <CGAL/version.h>
 
 #include <iostream>
@@ -172,6 +173,21 @@ struct Live {
   bool live(V v) const { return v.is_valid() && v.idx() < m.num_vertices() && !m.is_removed(v); }
 };
 
+/// The soup's vertices in order, then its faces one by one (Surface_mesh::add_face, or with
+/// `euler` CGAL::Euler::add_face): per face, whether it was made.
+std::vector<bool> add_soup(SM& m, const diff::PolygonSoup& soup, bool euler) {
+  std::vector<V> vs;
+  for (const auto& p : soup.positions) vs.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+  std::vector<bool> added;
+  for (const auto& f : soup.faces) {
+    std::vector<V> face;
+    for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
+    const F made = euler ? CGAL::Euler::add_face(face, m) : m.add_face(face);
+    added.push_back(made != SM::null_face());
+  }
+  return added;
+}
+
 class CgalAdapter final : public diff::Adapter {
  public:
   CgalAdapter(bool workarounds, bool collect_at_random)
@@ -322,16 +338,58 @@ class CgalAdapter final : public diff::Adapter {
       // BGL's reader, without the repair of Polygon_mesh_processing's read_polygon_mesh
       captured([&] { b.read = CGAL::IO::read_polygon_mesh(soup.off_path, m); });
     } else {
-      std::vector<V> vs;
-      for (const auto& p : soup.positions) vs.push_back(m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-      for (const auto& f : soup.faces) {
-        std::vector<V> face;
-        for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
-        const F made = builder == "CGAL::Euler::add_face" ? CGAL::Euler::add_face(face, m)
-                                                          : m.add_face(face);
-        b.added.push_back(made != SM::null_face());
-      }
+      b.added = add_soup(m, soup, builder == "CGAL::Euler::add_face");
     }
+    b.mesh = view_of(m);
+    b.verdicts = verdicts_of(m);
+    return b;
+  }
+
+  // Subdivision_method_3 (CGAL 5.5): the four methods, on a Surface_mesh built face by face.
+  std::vector<diff::SubdivisionMethod> subdivision_methods() const override {
+    return {{"CGAL::Subdivision_method_3::CatmullClark_subdivision", "catmull_clark"},
+            {"CGAL::Subdivision_method_3::DooSabin_subdivision", "doo_sabin"},
+            {"CGAL::Subdivision_method_3::Loop_subdivision", "loop"},
+            {"CGAL::Subdivision_method_3::Sqrt3_subdivision", "sqrt3"}};
+  }
+  std::string subdivision_precondition(const std::string& method,
+                                       const diff::PolygonSoup& soup) const override {
+    // The reference manual of CGAL 5.5 writes "\pre `pmesh` must be a triangle mesh." under
+    // CatmullClark_subdivision and Sqrt3_subdivision, none under Loop_subdivision and
+    // DooSabin_subdivision; the namespace's documentation names Loop's refinement host "the
+    // primal triangle quadrisection (PTQ)". The comparison takes those words as the domains
+    // (the user manual has Catmull-Clark work on "arbitrary polygonal meshes": docs/schemes.md).
+    if (method.find("DooSabin") != std::string::npos) return "";
+    for (std::size_t i = 0; i < soup.faces.size(); ++i)
+      if (soup.faces[i].size() != 3)
+        return "face " + std::to_string(i) + " has " + std::to_string(soup.faces[i].size()) +
+               " sides; " +
+               (method.find("Loop") != std::string::npos
+                    ? std::string("Subdivision_method_3's documentation: Loop's refinement host is "
+                                  "\"the primal triangle quadrisection (PTQ)\"")
+                    : std::string(
+                          "the reference manual: \"\\pre `pmesh` must be a triangle mesh.\""));
+    return "";
+  }
+  diff::SoupBuild subdivide(const std::string& method, const diff::PolygonSoup& soup,
+                            unsigned levels) override {
+    diff::SoupBuild b;
+    SM m;
+    b.added = add_soup(m, soup, false);
+    if (std::find(b.added.begin(), b.added.end(), false) != b.added.end()) return b;  // not built
+    namespace S = CGAL::Subdivision_method_3;
+    const auto np = CGAL::parameters::number_of_iterations(levels);
+    if (method == "CGAL::Subdivision_method_3::CatmullClark_subdivision")
+      S::CatmullClark_subdivision(m, np);
+    else if (method == "CGAL::Subdivision_method_3::DooSabin_subdivision")
+      S::DooSabin_subdivision(m, np);
+    else if (method == "CGAL::Subdivision_method_3::Loop_subdivision")
+      S::Loop_subdivision(m, np);
+    else if (method == "CGAL::Subdivision_method_3::Sqrt3_subdivision")
+      S::Sqrt3_subdivision(m, np);
+    else
+      throw std::invalid_argument("CGAL has no subdivision method " + method);
+    m.collect_garbage();
     b.mesh = view_of(m);
     b.verdicts = verdicts_of(m);
     return b;

@@ -3,7 +3,7 @@
 find_package(OpenMesh CONFIG REQUIRED)
 # Another OpenMesh: -DOpenMesh_DIR=<the folder with its OpenMeshConfig.cmake>.
 message(STATUS "topofuzz: OpenMesh from ${OpenMesh_DIR} (its version, from OM_VERSION, heads every report)")
-add_library(topofuzz_openmesh STATIC openmesh.cpp openmesh_tri.cpp)
+add_library(topofuzz_openmesh STATIC openmesh.cpp openmesh_tri.cpp subdivision.cpp)
 add_library(topofuzz::openmesh ALIAS topofuzz_openmesh)
 target_include_directories(topofuzz_openmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topofuzz_openmesh PUBLIC topofuzz::diff PRIVATE OpenMeshCore OpenMeshTools topofuzz_warnings)

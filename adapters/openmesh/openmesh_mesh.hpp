@@ -23,6 +23,13 @@
 
 namespace topofuzz::openmesh::detail {
 
+/// The subdividers of OpenMesh::Subdivider::Uniform this version has (subdivision.cpp), their
+/// documented domains, and a run on a fresh mesh built from a soup.
+std::vector<diff::SubdivisionMethod> om_subdivision_methods();
+std::string om_subdivision_precondition(const std::string& method, const diff::PolygonSoup& soup);
+diff::SoupBuild om_subdivide(const std::string& method, const diff::PolygonSoup& soup,
+                             unsigned levels);
+
 // Internal linkage, as when this was one translation unit: a crash's signature names the
 // library's frames only (the crash namer sees no symbol of an adapter's own code).
 namespace {
@@ -198,6 +205,21 @@ struct Live {
            !m.status(v).deleted();
   }
 };
+
+/// The soup's vertices in order, then its faces one by one with add_face: per face, whether
+/// it was made.
+template <class Mesh>
+std::vector<bool> add_soup(Mesh& m, const diff::PolygonSoup& soup) {
+  std::vector<V> vs;
+  for (const auto& p : soup.positions) vs.push_back(m.add_vertex(typename Mesh::Point(p[0], p[1], p[2])));
+  std::vector<bool> added;
+  for (const auto& f : soup.faces) {
+    std::vector<V> face;
+    for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
+    added.push_back(m.add_face(face).is_valid());
+  }
+  return added;
+}
 
 /// The adapter on a PolyMesh or a TriMesh. PolyConnectivity's insert_edge and split_edge are
 /// called qualified: TriConnectivity hides the first and turns the second into its 2-to-4 split.
@@ -596,18 +618,23 @@ class OpenMeshAdapterT : public diff::Adapter {
     if (builder == "OpenMesh::IO::read_mesh (OFF)") {
       b.read = OpenMesh::IO::read_mesh(m, soup.off_path);
     } else {
-      std::vector<V> vs;
-      for (const auto& p : soup.positions)
-        vs.push_back(m.add_vertex(typename PM::Point(p[0], p[1], p[2])));
-      for (const auto& f : soup.faces) {
-        std::vector<V> face;
-        for (long long i : f) face.push_back(vs.at(static_cast<std::size_t>(i)));
-        b.added.push_back(m.add_face(face).is_valid());
-      }
+      b.added = add_soup(m, soup);
     }
     b.mesh = view_of(m);
     b.verdicts = verdicts_of(m);
     return b;
+  }
+
+  std::vector<diff::SubdivisionMethod> subdivision_methods() const override {
+    return om_subdivision_methods();
+  }
+  std::string subdivision_precondition(const std::string& method,
+                                       const diff::PolygonSoup& soup) const override {
+    return om_subdivision_precondition(method, soup);
+  }
+  diff::SoupBuild subdivide(const std::string& method, const diff::PolygonSoup& soup,
+                            unsigned levels) override {
+    return om_subdivide(method, soup, levels);
   }
 
   diff::RawJudgement judge(const diff::HalfEdgeView& raw) const override {

@@ -106,6 +106,14 @@ std::string cycles_difference(const std::vector<VertexCycle>& expected,
                              (extra.size() > 1 ? fmt::format(" and {} more", extra.size() - 1) : "");
 }
 
+PolygonSoup without_face(const PolygonSoup& soup, std::size_t i) {
+  PolygonSoup s = soup;
+  s.faces.erase(s.faces.begin() + static_cast<std::ptrdiff_t>(i));
+  return s;
+}
+
+}  // namespace
+
 nlohmann::json build_json(const SoupBuild& b) {
   nlohmann::json verdicts = nlohmann::json::array();
   for (const LibraryVerdict& v : b.verdicts)
@@ -140,14 +148,6 @@ SoupBuild build_of(const nlohmann::json& j) {
     b.verdicts.push_back(LibraryVerdict{v.at("check"), v.at("valid"), v.at("message")});
   return b;
 }
-
-PolygonSoup without_face(const PolygonSoup& soup, std::size_t i) {
-  PolygonSoup s = soup;
-  s.faces.erase(s.faces.begin() + static_cast<std::ptrdiff_t>(i));
-  return s;
-}
-
-}  // namespace
 
 std::string soup_polygon_problem(const PolygonSoup& soup) {
   const long long n = static_cast<long long>(soup.positions.size());

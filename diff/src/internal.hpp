@@ -21,6 +21,9 @@ Event event_of(const nlohmann::json& j);
 /// The crash, hang or leak event of a worker that did not finish (statement and op unset);
 /// `phase` says what it was doing.
 Event death_event(const WorkerExit& w, unsigned timeout_seconds, const std::string& phase);
+/// What a builder or a subdivision made, as JSON for a worker's pipe, and back.
+nlohmann::json build_json(const SoupBuild& b);
+SoupBuild build_of(const nlohmann::json& j);
 /// A finding and an adapter's statistics as JSON, and back: what a forked share reports.
 nlohmann::json finding_json(const Finding& f);
 Finding finding_of(const nlohmann::json& j);

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -38,6 +39,32 @@ std::vector<std::vector<Index>> export_polygons(const RotationSystem& rs, const 
     if (!hole) polygons.push_back(std::move(polygon));
   }
   return polygons;
+}
+
+std::string polygon_mesh_problem(const RotationSystem& rs) {
+  try {
+    (void)export_polygons(rs, PolygonExport{});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  if (rs.isolated_vertex_count()) return "it has an isolated vertex (a point-sphere)";
+  std::vector<bool> traced(rs.dart_id_bound(), false);
+  std::vector<Index> seen;
+  for (Index i = 0; i < rs.dart_id_bound(); ++i) {
+    if (!rs.has_dart(Dart{i}) || traced[i]) continue;
+    seen.clear();
+    rs.for_each_dart_of_face(Dart{i}, [&](Dart d) {
+      traced[d.value] = true;
+      seen.push_back(rs.origin(d).value);
+    });
+    if (seen.size() < 3)
+      return "the face of dart " + to_string(Dart{i}) + " has " + std::to_string(seen.size()) +
+             " sides";
+    std::sort(seen.begin(), seen.end());
+    if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
+      return "the face of dart " + to_string(Dart{i}) + " passes a vertex twice";
+  }
+  return "";
 }
 
 namespace {

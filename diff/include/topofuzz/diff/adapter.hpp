@@ -193,6 +193,14 @@ struct SoupBuild {
   std::vector<LibraryVerdict> verdicts;
 };
 
+/// One of a library's subdivision methods and the topofuzz scheme (schemes/, docs/schemes.md)
+/// whose connectivity its result must have.
+struct SubdivisionMethod {
+  std::string
+      name;  ///< the library's function, e.g. "CGAL::Subdivision_method_3::Loop_subdivision"
+  std::string scheme;  ///< the scheme's name, e.g. "loop"
+};
+
 /// One mesh library under test.
 class Adapter {
  public:
@@ -316,6 +324,26 @@ class Adapter {
   virtual SoupBuild build_soup(const std::string& builder, const PolygonSoup& soup) {
     (void)soup;
     throw std::invalid_argument("this adapter has no builder " + builder);
+  }
+
+  // ---- the library's subdivision methods (docs/schemes.md, "The libraries") ------------
+  [[nodiscard]] virtual std::vector<SubdivisionMethod> subdivision_methods() const { return {}; }
+  /// The method's documented domain on `soup`, a closed polygon mesh ("" inside, else the rule
+  /// it breaks, quoted from the library's documentation). The comparison runs outside too,
+  /// and reports there only what the library does, as an observation.
+  [[nodiscard]] virtual std::string subdivision_precondition(const std::string& method,
+                                                             const PolygonSoup& soup) const {
+    (void)method;
+    (void)soup;
+    return "";
+  }
+  /// Builds a fresh mesh from `soup` face by face, applies `method` `levels` times, and gives
+  /// what the library then holds (id maps empty) with its checkers' verdicts. May crash: the
+  /// engine calls it in a forked worker.
+  virtual SoupBuild subdivide(const std::string& method, const PolygonSoup& soup, unsigned levels) {
+    (void)soup;
+    (void)levels;
+    throw std::invalid_argument("this adapter has no subdivision method " + method);
   }
 
   /// Makes the library hold `raw` (which may be corrupt) and runs its checkers. May crash or

@@ -24,6 +24,12 @@ struct PolygonExport {
 /// edges between the same pair of vertices.
 std::vector<std::vector<Index>> export_polygons(const RotationSystem& rs, const PolygonExport& extra);
 
+/// What keeps `rs` from being a polygon mesh of simple polygons, as face-by-face builders and
+/// most libraries want one: a self-loop, two edges between one pair of vertices, a face of
+/// fewer than 3 sides or one that passes a vertex twice, an isolated vertex; "" when none.
+/// O(V + E log E).
+std::string polygon_mesh_problem(const RotationSystem& rs);
+
 std::string write_off(const RotationSystem& rs, const PolygonExport& extra);
 std::string write_obj(const RotationSystem& rs, const PolygonExport& extra);
 std::string write_ply(const RotationSystem& rs, const PolygonExport& extra);

@@ -48,7 +48,7 @@ class HoleFlags {
       apply_op(mesh, op);
       return;
     }
-    const RotationSystem& rs = rotations_of(mesh);
+    const RotationSystem& rs = rotations_of_mesh(mesh);
     switch (op.kind) {
       case OpKind::insert_edge: {
         const bool h1 = corner_hole(rs, op.c1), h2 = corner_hole(rs, op.c2);
@@ -111,13 +111,6 @@ class HoleFlags {
   }
 
  private:
-  template <class M>
-  static const RotationSystem& rotations_of(const M& m) {
-    if constexpr (requires { m.rotations(); })
-      return m.rotations();
-    else
-      return m.mesh().rotations();
-  }
   /// The flag of the face a corner lies on: the face of next(d) for the corner after d.
   bool corner_hole(const RotationSystem& rs, Corner c) const {
     if (c.is_vertex()) return false;

@@ -188,4 +188,14 @@ class Mesh {
   Faces faces_;
 };
 
+/// The rotation system of anything the operators run on: a Mesh, or an engine that holds one
+/// and has `mesh()` (CheckedMesh) or its own `rotations()` (Lockstep).
+template <class M>
+const RotationSystem& rotations_of_mesh(const M& mesh) {
+  if constexpr (requires { mesh.mesh().rotations(); })
+    return mesh.mesh().rotations();
+  else
+    return mesh.rotations();
+}
+
 }  // namespace topofuzz

@@ -21,15 +21,6 @@ Verdict check_composite(const RotationSystem& before, const RotationSystem& afte
                         const HoleFlags& holes_before = HoleFlags{},
                         const HoleFlags& holes_after = HoleFlags{});
 
-/// The rotation system of a Mesh or a CheckedMesh.
-template <class M>
-const RotationSystem& rotations_of_mesh(const M& mesh) {
-  if constexpr (requires { mesh.mesh().rotations(); })
-    return mesh.mesh().rotations();
-  else
-    return mesh.rotations();
-}
-
 /// Applies `op` to `mesh` (a Mesh<P> or CheckedMesh<P>, whose own oracles run after every
 /// minimal operator of the program) with the hole flags `holes`, and checks the
 /// postcondition, throwing OracleFailure when it does not hold. A failed precondition throws
