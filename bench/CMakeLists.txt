@@ -14,3 +14,6 @@ add_executable(topofuzz_bench_native bench_native.cpp)
 target_link_libraries(topofuzz_bench_native PRIVATE topofuzz::oracles topofuzz::diff topofuzz::cgal
                       topofuzz::cgal_polyhedron topofuzz::cgal_lcc topofuzz::openmesh benchmark::benchmark
                       topofuzz_warnings)
+add_executable(topofuzz_bench_schemes bench_schemes.cpp)
+target_link_libraries(topofuzz_bench_schemes PRIVATE topofuzz::oracles topofuzz::diff topofuzz::cgal
+                      topofuzz::openmesh benchmark::benchmark topofuzz_warnings)

@@ -86,6 +86,34 @@ inline RotationSystem torus(Index n, bool triangles) {
   return from_target(rotations_from_polygons(n * n, faces));
 }
 
+/// The same tori built directly from arrays in O(n^2) (torus() goes through the polygon
+/// reader's maps: seconds at 10^6 faces): vertex (x, y) = y n + x; per vertex the edges east
+/// (k = c v), north (c v + 1) and, for triangles, north-east (c v + 2), c = 2 or 3; the
+/// rotation at each vertex counter-clockwise: east, north-east, north, west, south-west, south.
+inline RotationSystem torus_direct(Index n, bool triangles) {
+  const Index c = triangles ? 3 : 2, V = n * n;
+  std::vector<Index> origin(2 * std::size_t{c} * V), next(origin.size());
+  auto at = [n](Index x, Index y) { return (y % n) * n + (x % n); };
+  auto plus = [c](Index v, Index k) { return 2 * (c * v + k); };
+  for (Index y = 0; y < n; ++y)
+    for (Index x = 0; x < n; ++x) {
+      const Index v = at(x, y);
+      for (Index k = 0; k < c; ++k) {
+        origin[plus(v, k)] = v;
+        const Index to = k == 0 ? at(x + 1, y) : k == 1 ? at(x, y + 1) : at(x + 1, y + 1);
+        origin[plus(v, k) + 1] = to;
+      }
+      std::vector<Index> ring{plus(v, 0)};
+      if (triangles) ring.push_back(plus(v, 2));
+      ring.push_back(plus(v, 1));
+      ring.push_back(plus(at(x + n - 1, y), 0) + 1);
+      if (triangles) ring.push_back(plus(at(x + n - 1, y + n - 1), 2) + 1);
+      ring.push_back(plus(at(x, y + n - 1), 1) + 1);
+      for (std::size_t i = 0; i < ring.size(); ++i) next[ring[i]] = ring[(i + 1) % ring.size()];
+    }
+  return RotationSystem::from_arrays(V, std::move(origin), std::move(next));
+}
+
 /// `pairs` random DELETEEDGE + re-INSERTEDGE pairs on `rs` (the edge goes back where it was,
 /// under a new id), computed once on the implicit kernel so every structure replays the
 /// same operators.

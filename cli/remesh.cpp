@@ -305,7 +305,9 @@ std::string markdown_report(const std::vector<diff::SubdivisionOutcome>& all,
       "| library method | scheme | agrees | differs | invalid | crash/hang | refused | outside: "
       "agrees | outside: other |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [key, n] : table) {
+  for (const auto& entry : table) {
+    const auto& key = entry.first;
+    const auto& n = entry.second;
     auto at = [&](const std::string& k) {
       auto it = n.find(k);
       return it == n.end() ? std::size_t{0} : it->second;

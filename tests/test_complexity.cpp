@@ -12,6 +12,9 @@
 
 #include "fixtures.hpp"
 #include "native_rounds.hpp"
+#include "test_helpers.hpp"
+#include "topofuzz/oracles/canonical.hpp"
+#include "topofuzz/schemes/schemes.hpp"
 
 namespace topofuzz {
 namespace {
@@ -186,6 +189,63 @@ TEST(ComplexityGate, VertexSplitsGrowWithTheValenceFlipsDoNot) {
   for (double y : flips.y) EXPECT_EQ(y, 2.0);
   const Sweep flip_visits = native_sweep<LinearFaces>("flip_flip", 3, 9, true);
   for (double y : flip_visits.y) EXPECT_EQ(y, flip_visits.y.front());
+}
+
+/// A mesh that counts the minimal operators run on it.
+template <class P>
+struct CountingMesh {
+  Mesh<P> inner;
+  std::uint64_t operators = 0;
+  VertexId create_vertex() { return ++operators, inner.create_vertex(); }
+  void delete_vertex(VertexId v) { ++operators, inner.delete_vertex(v); }
+  InsertResult insert_edge(Corner a, Corner b) { return ++operators, inner.insert_edge(a, b); }
+  DeleteResult delete_edge(EdgeId e) { return ++operators, inner.delete_edge(e); }
+  [[nodiscard]] const Mesh<P>& mesh() const { return inner; }
+};
+
+// Every scheme is O(E): on quad and triangle tori from 10^2 to 10^5 faces (10^6 outside the
+// sanitizers), the minimal operators of the implicit-policy program and the darts the linear
+// policy steps over both grow linearly in the output's darts (log-log slope 1 +- 0.05, and no
+// size more than 10% off the first size's cost per output dart).
+TEST(ComplexityGate, EverySchemeCostsLinearInItsOutput) {
+  std::vector<Index> sides{10, 32, 100, 316};
+  if (!test_scale::kSanitized) sides.push_back(1000);
+  for (const SchemeSpec& spec : scheme_catalog()) {
+    std::vector<double> out, ops, visits;
+    for (Index n : sides) {
+      const RotationSystem t = bench::torus_direct(n, spec.triangles_only);
+      CountingMesh<ImplicitFaces> implicit{ImplicitMesh(t)};
+      apply_scheme(implicit, spec.kind);
+      out.push_back(static_cast<double>(implicit.inner.rotations().dart_count()));
+      ops.push_back(static_cast<double>(implicit.operators));
+      if (n <= 316) {  // the linear policy's relabelling on the smaller sizes (its cost counters)
+        LinearMesh linear(t);
+        linear.reset_cost_counters();
+        apply_scheme(linear, spec.kind);
+        visits.push_back(bench::visits_of(linear));
+      }
+    }
+    const double slope = loglog_slope(out, ops);
+    EXPECT_NEAR(slope, 1.0, 0.05) << spec.name << ": operators against output darts";
+    for (std::size_t i = 0; i < out.size(); ++i)
+      EXPECT_NEAR(ops[i] / out[i], ops[0] / out[0], 0.1 * ops[0] / out[0])
+          << spec.name << " n=" << sides[i];
+    std::vector<double> small(out.begin(),
+                              out.begin() + static_cast<std::ptrdiff_t>(visits.size()));
+    EXPECT_NEAR(loglog_slope(small, visits), 1.0, 0.05) << spec.name << ": linear policy's visits";
+  }
+}
+
+// The direct tori are the polygon-built ones up to isomorphism (the gate and the scheme
+// benchmark use them).
+TEST(ComplexityGate, DirectToriAreThePolygonTori) {
+  for (bool triangles : {false, true})
+    for (Index n : {3u, 4u, 7u}) {
+      const RotationSystem a = bench::torus_direct(n, triangles), b = bench::torus(n, triangles);
+      EXPECT_EQ(count_faces(a), count_faces(b));
+      EXPECT_EQ(genus(a), 1u);
+      EXPECT_TRUE(isomorphic(a, b)) << n << (triangles ? " triangles" : " quads");
+    }
 }
 
 }  // namespace

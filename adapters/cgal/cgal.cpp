@@ -7,6 +7,7 @@
 #include <CGAL/subdivision_method_3.h>
 #include <CGAL/version.h>
 
+#include <chrono>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -379,6 +380,7 @@ class CgalAdapter final : public diff::Adapter {
     if (std::find(b.added.begin(), b.added.end(), false) != b.added.end()) return b;  // not built
     namespace S = CGAL::Subdivision_method_3;
     const auto np = CGAL::parameters::number_of_iterations(levels);
+    const auto start = std::chrono::steady_clock::now();
     if (method == "CGAL::Subdivision_method_3::CatmullClark_subdivision")
       S::CatmullClark_subdivision(m, np);
     else if (method == "CGAL::Subdivision_method_3::DooSabin_subdivision")
@@ -389,6 +391,7 @@ class CgalAdapter final : public diff::Adapter {
       S::Sqrt3_subdivision(m, np);
     else
       throw std::invalid_argument("CGAL has no subdivision method " + method);
+    b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     m.collect_garbage();
     b.mesh = view_of(m);
     b.verdicts = verdicts_of(m);

@@ -11,6 +11,8 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
 // clang-format on
 
+#include <chrono>
+
 namespace topofuzz::openmesh::detail {
 
 namespace {
@@ -49,9 +51,11 @@ diff::SoupBuild run(const diff::PolygonSoup& soup, unsigned levels) {
   b.added = add_soup(m, soup);
   if (std::find(b.added.begin(), b.added.end(), false) != b.added.end()) return b;  // not built
   Subdivider s;
+  const auto start = std::chrono::steady_clock::now();
   s.attach(m);
   b.read = s(levels);  // the subdivider's own success flag
   s.detach();
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.garbage_collection();
   b.mesh = view_of(m);
   b.verdicts = verdicts_of(m);

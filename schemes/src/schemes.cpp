@@ -101,6 +101,21 @@ SchemeInput read_scheme_input(const RotationSystem& rs) {
   return in;
 }
 
+SchemeGrowth scheme_growth(SchemeKind kind, const SchemeInput& in) {
+  const std::size_t E = in.edges.size(), F = in.face_count();
+  switch (kind) {
+    case SchemeKind::dual:
+    case SchemeKind::sqrt3: return {F, 3 * E};  // spokes (2E), flipped edges (E)
+    case SchemeKind::mid_edge:
+    case SchemeKind::loop: return {E, 4 * E};  // SUBDIV (2 per edge), face polygons (2E)
+    case SchemeKind::catmull_clark: return {E + F, 4 * E};      // SUBDIV, spokes (2E)
+    case SchemeKind::vertex_truncation: return {2 * E, 6 * E};  // SUBDIV twice, polygons (2E)
+    case SchemeKind::doo_sabin: return {2 * E, 8 * E};    // SUBDIV twice, face and vertex polygons
+    case SchemeKind::doo_sabin_2: return {2 * E, 4 * E};  // face manifolds (2E), vertex edges (2E)
+  }
+  return {};
+}
+
 void require_scheme_domain(const RotationSystem& rs, SchemeKind kind) {
   const SchemeSpec& spec = scheme_spec(kind);
   if (!spec.triangles_only) return;

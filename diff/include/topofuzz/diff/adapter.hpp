@@ -191,6 +191,9 @@ struct SoupBuild {
   bool read = true;   ///< a reader: whether it reported success
   HalfEdgeView mesh;  ///< what the library holds afterwards (the id maps empty)
   std::vector<LibraryVerdict> verdicts;
+  /// subdivide(): the seconds the library's method took (the build, the view and the verdicts
+  /// left out), for the benchmarks.
+  double seconds = 0;
 };
 
 /// One of a library's subdivision methods and the topofuzz scheme (schemes/, docs/schemes.md)

@@ -68,6 +68,11 @@ class LinearFaces {
   // ---- policy hooks (see face_policy.hpp) -----------------------------------------------
   /// Labels every face of `rs` from scratch, O(V + E).
   void rebuild(const RotationSystem& rs);
+  /// Room for the per-id records of ids below these bounds (Mesh::reserve).
+  void reserve(std::size_t vertex_bound, std::size_t edge_bound) {
+    dart_face_.reserve(2 * edge_bound);
+    vertex_face_.reserve(vertex_bound);
+  }
   void prepare_vertex(const RotationSystem& rs);
   void after_create_vertex(const RotationSystem& rs, VertexId v) noexcept;
   void before_delete_vertex(const RotationSystem& rs, VertexId v) noexcept;

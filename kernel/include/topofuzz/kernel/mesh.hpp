@@ -124,6 +124,15 @@ class Mesh {
     return std::nullopt;
   }
 
+  /// Makes room for vertex ids below `vertex_bound` and edge ids below `edge_bound` in the
+  /// rotations and in the policy's per-id records (policies that keep any); nothing else
+  /// changes. May throw std::bad_alloc.
+  void reserve(std::size_t vertex_bound, std::size_t edge_bound) {
+    rot_.reserve(vertex_bound, edge_bound);
+    if constexpr (requires(Faces f) { f.reserve(vertex_bound, edge_bound); })
+      faces_.reserve(vertex_bound, edge_bound);
+  }
+
   // ---- compaction -----------------------------------------------------------------------
 
   /// Drops the slots of deleted vertices and edges and numbers the live ones densely in

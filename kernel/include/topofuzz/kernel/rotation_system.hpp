@@ -139,6 +139,17 @@ class RotationSystem {
   /// 0 for a dead dart.
   [[nodiscard]] std::size_t face_degree_by_tracing(Dart d) const;
 
+  /// Makes room for vertex ids below `vertex_bound` and edge ids below `edge_bound` without
+  /// creating any: a program that knows how far it will grow (a remeshing scheme) avoids the
+  /// arrays' regrowth. Only the capacity changes; may throw std::bad_alloc.
+  void reserve(std::size_t vertex_bound, std::size_t edge_bound) {
+    first_.reserve(vertex_bound);
+    valence_.reserve(vertex_bound);
+    next_.reserve(2 * edge_bound);
+    prev_.reserve(2 * edge_bound);
+    origin_.reserve(2 * edge_bound);
+  }
+
   // ---- the raw arrays, read-only, for validators that must be fast ---------------------
   /// Per dart id: rotation successor, predecessor, origin (kNoIndex for a deleted edge).
   [[nodiscard]] const std::vector<Index>& raw_next() const { return next_; }

@@ -96,6 +96,13 @@ struct SchemeInput {
 /// O(V + E).
 [[nodiscard]] SchemeInput read_scheme_input(const RotationSystem& rs);
 
+/// How many vertex and edge ids one level of `kind`'s program creates on a mesh whose input
+/// is `in` (so the mesh can reserve its arrays once).
+struct SchemeGrowth {
+  std::size_t vertices = 0, edges = 0;
+};
+[[nodiscard]] SchemeGrowth scheme_growth(SchemeKind kind, const SchemeInput& in);
+
 /// The positions of what a scheme creates, computed from the old mesh before it changes:
 /// per face index, per edge id, per dart id (corner and truncation points) and per vertex id
 /// (the old vertices' new places). Only the arrays the scheme uses are filled.
@@ -120,6 +127,10 @@ class SchemeRun {
       if (pos_->size() < rs().vertex_id_bound()) pos_->resize(rs().vertex_id_bound());
       points_ = scheme_points(rs(), in_, kind, *pos_, options);
     }
+    const SchemeGrowth g = scheme_growth(kind, in_);
+    if constexpr (requires { mesh.reserve(std::size_t{}, std::size_t{}); })
+      mesh.reserve(rs().vertex_id_bound() + g.vertices, rs().edge_id_bound() + g.edges);
+    if (pos_) pos_->reserve(rs().vertex_id_bound() + g.vertices);
     const std::size_t n = in_.dart_bound;
     toward_.assign(n, Dart{});
     away_.assign(n, Dart{});
