@@ -66,35 +66,28 @@ std::optional<ErrorCode> RotationSystem::check_corner(Corner c) const noexcept {
   return std::nullopt;
 }
 
-void RotationSystem::require_vertex(VertexId v) const {
+void RotationSystem::fail_vertex(VertexId v) const {
   const auto bad = check_vertex(v);
-  if (!bad) return;
   throw TopologyError(*bad, *bad == ErrorCode::no_such_vertex
                                 ? "vertex " + to_string(v) + " does not exist"
                                 : "vertex " + to_string(v) + " was deleted");
 }
 
-void RotationSystem::require_edge(EdgeId e) const {
+void RotationSystem::fail_edge(EdgeId e) const {
   const auto bad = check_edge(e);
-  if (!bad) return;
   throw TopologyError(*bad, *bad == ErrorCode::no_such_edge
                                 ? "edge " + std::to_string(e.value) + " does not exist"
                                 : "edge " + std::to_string(e.value) + " was deleted");
 }
 
-void RotationSystem::require_dart(Dart d) const {
+void RotationSystem::fail_dart(Dart d) const {
   const auto bad = check_dart(d);
-  if (!bad) return;
   throw TopologyError(*bad, *bad == ErrorCode::no_such_edge
                                 ? "dart " + to_string(d) + " does not exist (no such edge)"
                                 : "dart " + to_string(d) + " belongs to a deleted edge");
 }
 
-void RotationSystem::require_corner(Corner c) const {
-  if (!c.is_vertex()) {
-    require_dart(c.dart());
-    return;
-  }
+void RotationSystem::require_isolated_corner(Corner c) const {
   require_vertex(c.vertex());
   if (check_corner(c))
     throw TopologyError(ErrorCode::corner_not_isolated,
@@ -153,7 +146,7 @@ std::size_t RotationSystem::face_degree_by_tracing(Dart d) const {
   return n;
 }
 
-void RotationSystem::reserve_vertex() {
+void RotationSystem::grow_vertices() {
   if (first_.size() >= kDeadVertex)
     throw TopologyError(ErrorCode::id_space_exhausted, "no more vertex ids");
   detail::reserve_more(first_, 1);
@@ -175,11 +168,7 @@ void RotationSystem::remove_vertex(VertexId v) noexcept {
   if (!TOPOFUZZ_MUTANT(74)) --isolated_vertices_;
 }
 
-bool RotationSystem::edge_ids_exhausted() const noexcept {
-  return next_.size() + 2 >= std::numeric_limits<Index>::max();
-}
-
-void RotationSystem::reserve_edge() {
+void RotationSystem::grow_edges() {
   if (edge_ids_exhausted()) throw TopologyError(ErrorCode::id_space_exhausted, "no more edge ids");
   detail::reserve_more(next_, 2);
   detail::reserve_more(prev_, 2);

@@ -128,6 +128,7 @@ INPUTS = [
     ("mutants", "mutants.json", "build/mutants/cli/topofuzz mutants"),
     ("findings", "findings/index.json", "topofuzz diff"),
     ("exhaust", "exhaust/reference-6.json", "make exhaust"),
+    ("schemes_bench", "bench/schemes.json", "topofuzz_bench_schemes"),
 ]
 
 # One measured point: time per operator (ns), cost counter per operator, raw benchmark id.
@@ -754,6 +755,7 @@ def write_report(src, out, inputs):
         write_exhaust(page, inputs["exhaust"], src)
     if fuzz:
         write_fuzz(page, inputs["fuzz"], mode)
+    write_schemes(page, inputs["schemes_bench"], src)
 
     html_page = """<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>topofuzz results%s</title>
@@ -1155,6 +1157,75 @@ def write_exhaust(page, inp, src):
     if rows:
         page.table(["library", "adapter", "instances (N = 4)", "operators", "findings"], rows,
                    "the libraries on every instance up to 4 edges", css="text")
+
+
+# The one-level count formulas of docs/schemes.md (P point-spheres, T = F - P triangles).
+SCHEME_FORMULAS = [
+    ("dual", "V' = F, E' = E, F' = V"),
+    ("mid_edge", "V' = E + P, E' = 2E, F' = V + F - P"),
+    ("catmull_clark", "V' = V + E + F - P, E' = 4E, F' = 2E + P"),
+    ("doo_sabin", "V' = 2E + P, E' = 4E, F' = V + E + F - P (remeshing algorithm 1)"),
+    ("doo_sabin_2", "as doo_sabin (remeshing algorithm 2, CREATEFACEMANIFOLD)"),
+    ("vertex_truncation", "V' = 2E + P, E' = 3E, F' = F + V - P"),
+    ("loop", "V' = V + E, E' = 4E, F' = 4T + P (triangles)"),
+    ("sqrt3", "V' = V + T, E' = 3E, F' = 3T + P (triangles)"),
+]
+
+
+def write_schemes(page, bench_inp, src):
+    """The remeshing schemes: formulas, the libraries' methods against them, the 10^6-face timings."""
+    path = os.path.join(src, "schemes", "differential.jsonl")
+    rows_in = []
+    if os.path.isfile(path):
+        with open(path) as f:
+            rows_in = [json.loads(line) for line in f if line.strip()]
+    if not rows_in and not bench_inp.data:
+        return
+    page.section("Remeshing schemes", "schemes")
+    page.text("Each scheme is a program of the four minimal operators (docs/schemes.md), checked after every "
+              "application against its count formula and a reference construction built from the darts, up to "
+              "isomorphism. The libraries' subdivision methods ran on the same closed meshes (`make remesh-diff`: "
+              "schemes/differential.md); \"inside\" counts the comparisons inside the method's documented domain.")
+    by_scheme = {}
+    for r in rows_in:
+        d = by_scheme.setdefault(r["scheme"], {})
+        m = d.setdefault(r["method"], [0, 0, 0])
+        if r.get("outside"):
+            m[2] += 1
+        else:
+            m[1] += 1
+            m[0] += r["outcome"] == "agrees"
+    rows = []
+    for name, formula in SCHEME_FORMULAS:
+        methods = by_scheme.get(name, {})
+        agree = "; ".join("%s: %d of %d inside agree, %d outside" % (k.split("::")[-1], v[0], v[1], v[2])
+                          for k, v in sorted(methods.items())) or "no library method"
+        rows.append([name, formula, agree])
+    page.table(["scheme", "one level", "libraries (agree / inside, outside)"], rows,
+               "schemes and the libraries' methods", css="text")
+    bench = bench_inp.data
+    if isinstance(bench, dict):
+        med = {}
+        for b in bench.get("benchmarks", []):
+            if b.get("aggregate_name") != "median":
+                continue
+            parts = b["run_name"].split("/")
+            if len(parts) >= 3:
+                med[(parts[1], parts[2])] = b["real_time"]  # ms (manual time)
+        rows = []
+        for scheme in ("catmull_clark", "doo_sabin", "loop"):
+            t = {k: med.get((scheme, k)) for k in ("implicit", "balanced", "cgal", "openmesh")}
+            peers = [v for k, v in t.items() if k in ("cgal", "openmesh") and v]
+            if not t["implicit"] or not peers:
+                continue
+            fastest = min(peers)
+            cell = lambda v: "%.0f ms" % v if v else "–"
+            rows.append([scheme, cell(t["implicit"]), cell(t["balanced"]), cell(t["cgal"]), cell(t["openmesh"]),
+                         "%.2fx" % (t["implicit"] / fastest), "%.2fx" % (t["balanced"] / fastest) if t["balanced"] else "–"])
+        page.dated(bench_inp, "; one level on a 10^6-face torus, the medians of 3 repetitions (goal: implicit no "
+                              "slower than the faster library, balanced within 2x)")
+        page.table(["scheme", "topofuzz implicit", "topofuzz balanced", "CGAL", "OpenMesh", "implicit / fastest",
+                    "balanced / fastest"], rows, "one level on 10^6 faces", css="text")
 
 
 def write_fuzz(page, inp, mode):

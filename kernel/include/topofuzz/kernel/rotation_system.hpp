@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -82,7 +83,9 @@ class RotationSystem {
     return d == kDeadVertex ? Dart{} : Dart{d};
   }
   /// No further edge id fits (dart ids 2k + 1 must stay below kNoIndex).
-  [[nodiscard]] bool edge_ids_exhausted() const noexcept;
+  [[nodiscard]] bool edge_ids_exhausted() const noexcept {
+    return next_.size() + 2 >= std::numeric_limits<Index>::max();
+  }
   /// A live vertex without darts (a point-sphere).
   [[nodiscard]] bool is_isolated(VertexId v) const {
     return at(first_, v.value) == kNoDartAtVertex && has_vertex(v);
@@ -105,11 +108,29 @@ class RotationSystem {
   [[nodiscard]] std::optional<ErrorCode> check_corner(Corner c) const noexcept;
 
   // ---- argument checks: throw TopologyError naming the element --------------------------
-  void require_vertex(VertexId v) const;
-  void require_edge(EdgeId e) const;
-  void require_dart(Dart d) const;
+  // (the checks inline, the messages out of line: every operator runs them)
+  void require_vertex(VertexId v) const {
+    if (v.value < first_.size() && first_[v.value] != kDeadVertex) [[likely]]
+      return;
+    fail_vertex(v);
+  }
+  void require_edge(EdgeId e) const {
+    if (e.value < edge_id_bound() && origin_[2 * std::size_t{e.value}] != kNoIndex) [[likely]]
+      return;
+    fail_edge(e);
+  }
+  void require_dart(Dart d) const {
+    if (d.value < next_.size() && origin_[d.value] != kNoIndex) [[likely]]
+      return;
+    fail_dart(d);
+  }
   /// A corner must name an isolated live vertex or a live dart.
-  void require_corner(Corner c) const;
+  void require_corner(Corner c) const {
+    if (!c.is_vertex()) [[likely]]
+      require_dart(c.dart());
+    else
+      require_isolated_corner(c);
+  }
 
   // ---- ranges -------------------------------------------------------------------------
   /// Visits the darts of the rotation at `v`, starting at first_dart(v).
@@ -174,10 +195,26 @@ class RotationSystem {
 
   // Unchecked mutations, called by Mesh after validation. Each either throws before
   // changing anything (allocation) or cannot fail.
-  void reserve_vertex();
+  void reserve_vertex() {
+    if (first_.size() < first_.capacity() && valence_.size() < valence_.capacity() &&
+        first_.size() < kDeadVertex) [[likely]]
+      return;
+    grow_vertices();
+  }
   VertexId add_vertex() noexcept;
   void remove_vertex(VertexId v) noexcept;
-  void reserve_edge();
+  void reserve_edge() {
+    if (next_.size() + 2 <= next_.capacity() && prev_.size() + 2 <= prev_.capacity() &&
+        origin_.size() + 2 <= origin_.capacity() && !edge_ids_exhausted()) [[likely]]
+      return;
+    grow_edges();
+  }
+  void grow_vertices();
+  void grow_edges();
+  [[noreturn]] void fail_vertex(VertexId v) const;
+  [[noreturn]] void fail_edge(EdgeId e) const;
+  [[noreturn]] void fail_dart(Dart d) const;
+  void require_isolated_corner(Corner c) const;
   /// Splices a new edge: k+ right after the dart of c1, k- right after the dart of c2;
   /// when both corners are the same gap the rotation reads d, k+, k-, old next(d).
   EdgeId add_edge(Corner c1, Corner c2) noexcept;
