@@ -2,7 +2,7 @@
 # whole suite. Both install missing Debian packages first (scripts/install-deps.sh).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps demo report throughput steady coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick remesh-diff remesh-diff-quick exhaust exhaust-quick findings format clean
+.PHONY: all deps demo report throughput steady coverage test test-release test-debug test-clang fuzz-build fuzz-smoke fuzz-smoke-cfl fuzz-cfl fuzz-afl mutants-quick mutants-source mutants-source-sample diff-quick native native-quick native-robustness builders builders-quick remesh-diff remesh-diff-quick scheme-pictures exhaust exhaust-quick findings format clean
 # keep the configured build trees between runs
 .PRECIOUS: build/%/build.ninja
 
@@ -116,6 +116,11 @@ remesh-diff: build-release
 	  --json build/remesh-diff.jsonl.part --report build/remesh-diff.md.part
 	mv build/remesh-diff.jsonl.part reports/schemes/differential.jsonl
 	mv build/remesh-diff.md.part reports/schemes/differential.md
+
+# The meshes behind the report's scheme pictures (reports/schemes/pictures/): the cube and a
+# torus before and after one level of each scheme, by `topofuzz remesh`; `make report` draws them.
+scheme-pictures: build-release
+	python3 reports/tools/scheme_pictures.py build/release/cli/topofuzz reports/schemes/pictures
 
 remesh-diff-quick: build-release
 	./build/release/cli/topofuzz remesh-diff --known --random 40 --quiet --report build/remesh-diff-quick.md

@@ -755,7 +755,7 @@ def write_report(src, out, inputs):
         write_exhaust(page, inputs["exhaust"], src)
     if fuzz:
         write_fuzz(page, inputs["fuzz"], mode)
-    write_schemes(page, inputs["schemes_bench"], src)
+    write_schemes(page, inputs["schemes_bench"], src, out)
 
     html_page = """<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>topofuzz results%s</title>
@@ -1172,7 +1172,60 @@ SCHEME_FORMULAS = [
 ]
 
 
-def write_schemes(page, bench_inp, src):
+def read_off_mesh(path):
+    """(positions, faces) of a plain OFF file as topofuzz writes it."""
+    with open(path) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    assert words[0] == "OFF"
+    nv, nf = int(words[1]), int(words[2])
+    pos = [tuple(float(x) for x in words[4 + 3 * i:7 + 3 * i]) for i in range(nv)]
+    faces, at = [], 4 + 3 * nv
+    for _ in range(nf):
+        k = int(words[at])
+        faces.append([int(x) for x in words[at + 1:at + 1 + k]])
+        at += 1 + k
+    return pos, faces
+
+
+def plot_schemes(name, folder, schemes, out_dir, title):
+    """The mesh `name` before and after one level of each scheme, from the OFF files that
+    reports/tools/scheme_pictures.py wrote with `topofuzz remesh`; returns (svg, png)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    matplotlib.rcParams["svg.hashsalt"] = "topofuzz"
+    import matplotlib.pyplot as plt
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    panels = [(name, "before")] + [("%s-%s" % (name, s), s) for s in schemes]
+    cols = 4
+    rows = (len(panels) + cols - 1) // cols
+    fig = plt.figure(figsize=(3.0 * cols, 3.0 * rows))
+    for k, (stem, label) in enumerate(panels):
+        pos, faces = read_off_mesh(os.path.join(folder, stem + ".off"))
+        ax = fig.add_subplot(rows, cols, k + 1, projection="3d")
+        polys = [[pos[i] for i in f] for f in faces]
+        ax.add_collection3d(Poly3DCollection(polys, facecolor="#9ecae1", edgecolor="#08306b", linewidths=0.4,
+                                             alpha=0.9))
+        xs, ys, zs = zip(*pos)
+        span = max(max(xs) - min(xs), max(ys) - min(ys), max(zs) - min(zs)) / 2 or 1
+        for setter, v in ((ax.set_xlim, xs), (ax.set_ylim, ys), (ax.set_zlim, zs)):
+            mid = (max(v) + min(v)) / 2
+            setter(mid - span, mid + span)
+        ax.view_init(elev=28, azim=35)
+        ax.set_axis_off()
+        ax.set_title("%s (F = %d)" % (label, len(faces)), fontsize=9)
+    fig.suptitle(title, fontsize=11)
+    names = []
+    for ext in ("svg", "png"):
+        rel = "plots/schemes_%s.%s" % (name, ext)
+        fig.savefig(os.path.join(out_dir, rel), dpi=90, bbox_inches="tight",
+                    metadata={"Date": None} if ext == "svg" else None)
+        names.append(rel)
+    plt.close(fig)
+    return names
+
+
+def write_schemes(page, bench_inp, src, out):
     """The remeshing schemes: formulas, the libraries' methods against them, the 10^6-face timings."""
     path = os.path.join(src, "schemes", "differential.jsonl")
     rows_in = []
@@ -1226,6 +1279,18 @@ def write_schemes(page, bench_inp, src):
                               "slower than the faster library, balanced within 2x)")
         page.table(["scheme", "topofuzz implicit", "topofuzz balanced", "CGAL", "OpenMesh", "implicit / fastest",
                     "balanced / fastest"], rows, "one level on 10^6 faces", css="text")
+    pictures = os.path.join(src, "schemes", "pictures")
+    if os.path.isfile(os.path.join(pictures, "cube.off")):
+        page.text("The cube and a triangulated torus before and after one level of each scheme, drawn from the "
+                  "positions the programs carry (schemes/pictures/, written by `make scheme-pictures` with "
+                  "`topofuzz remesh`, every result checked against its formula and reference).")
+        for name, schemes, title in (
+                ("cube", ["dual", "mid_edge", "catmull_clark", "doo_sabin", "vertex_truncation"],
+                 "The cube, one level of each scheme"),
+                ("torus", ["dual", "mid_edge", "catmull_clark", "doo_sabin", "vertex_truncation", "loop", "sqrt3"],
+                 "A triangulated torus, one level of each scheme")):
+            if all(os.path.isfile(os.path.join(pictures, "%s-%s.off" % (name, sch))) for sch in schemes):
+                page.figure(plot_schemes(name, pictures, schemes, out, title), title)
 
 
 def write_fuzz(page, inp, mode):
