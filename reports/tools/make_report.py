@@ -583,10 +583,15 @@ def plot_curves(name, series, out_dir, title, xlabel, ylabel):
     ax.set_title(title, fontsize=11)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
+    return save_figure(plt, fig, name, out_dir, 110)
+
+
+def save_figure(plt, fig, name, out_dir, dpi):
+    """plots/NAME.svg (no date: a rerun changes no byte) and plots/NAME.png; returns both paths."""
     names = []
     for ext in ("svg", "png"):
         rel = "plots/%s.%s" % (name, ext)
-        fig.savefig(os.path.join(out_dir, rel), dpi=110, bbox_inches="tight",
+        fig.savefig(os.path.join(out_dir, rel), dpi=dpi, bbox_inches="tight",
                     metadata={"Date": None} if ext == "svg" else None)
         names.append(rel)
     plt.close(fig)
@@ -1215,14 +1220,7 @@ def plot_schemes(name, folder, schemes, out_dir, title):
         ax.set_axis_off()
         ax.set_title("%s (F = %d)" % (label, len(faces)), fontsize=9)
     fig.suptitle(title, fontsize=11)
-    names = []
-    for ext in ("svg", "png"):
-        rel = "plots/schemes_%s.%s" % (name, ext)
-        fig.savefig(os.path.join(out_dir, rel), dpi=90, bbox_inches="tight",
-                    metadata={"Date": None} if ext == "svg" else None)
-        names.append(rel)
-    plt.close(fig)
-    return names
+    return save_figure(plt, fig, "schemes_" + name, out_dir, 90)
 
 
 def write_schemes(page, bench_inp, src, out):
