@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,14 @@
 #include "topofuzz/diff/subdivision.hpp"
 #include "topofuzz/formats/export.hpp"
 #include "topofuzz/formats/manifold.hpp"
+#include "topofuzz/formats/soup.hpp"
 #include "topofuzz/fuzz/random_ops.hpp"
 #include "topofuzz/fuzz/random_polygon_mesh.hpp"
 #include "topofuzz/kernel/kernel.hpp"
 #include "topofuzz/oracles/canonical.hpp"
 #include "topofuzz/oracles/checked_mesh.hpp"
 #include "topofuzz/oracles/known_meshes.hpp"
+#include "topofuzz/oracles/lockstep.hpp"
 #include "topofuzz/oracles/scheme_reference.hpp"
 #include "topofuzz/schemes/schemes.hpp"
 
@@ -179,6 +182,26 @@ TEST(Schemes, EveryOracleHoldsAfterEveryOperatorHybrid) {
   every_oracle_after_every_operator<HybridFaces>();
 }
 
+// The campaign's engine: the four policies and the model in lockstep, whole-mesh oracles
+// every 8 operators and at the end, through every scheme's program.
+TEST(Schemes, EveryOracleHoldsInTheLockstepOfTheFourPolicies) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Script script = random_script(seed, 30, 10);
+    const RotationSystem before = built(script).rotations();
+    for (const SchemeSpec& s : scheme_catalog()) {
+      if (!in_domain(before, s.kind)) continue;
+      LockstepOptions o;
+      o.check_every = 8;
+      Lockstep lock({"implicit", "linear", "balanced", "hybrid"}, o);
+      apply_script(lock, script);
+      ASSERT_NO_THROW(apply_scheme(lock, s.kind)) << "seed " << seed << " / " << s.name;
+      ASSERT_NO_THROW(lock.finish()) << "seed " << seed << " / " << s.name;
+      const Verdict v = check_scheme(before, lock.rotations(), s.kind);
+      ASSERT_FALSE(v) << "seed " << seed << " / " << s.name << ": " << v->to_string();
+    }
+  }
+}
+
 // Both remeshing algorithms of §11.5 give the same mesh (the book's claim), with the back
 // corner chosen as the reading guide says; the tetrahedron gives F = 14 and genus 0.
 TEST(Schemes, TheTwoCornerCuttingAlgorithmsAgree) {
@@ -275,6 +298,27 @@ TEST(Schemes, PositionsFollowTheNewVertices) {
         }
       }
     }
+  }
+}
+
+// High genus from real data: cheese.off of the CGAL data set (genus 133, holes none), every
+// scheme its domain allows, counts and surface, and (outside the sanitizers) the reference.
+TEST(Schemes, CheeseOfGenus133) {
+  const char* dir = std::getenv("TOPOFUZZ_CGAL_MESHES");
+  if (!dir)
+    GTEST_SKIP() << "TOPOFUZZ_CGAL_MESHES is not set (ctest sets it to the unpacked data/meshes of "
+                    "libcgal-demo; make test fails on any skip)";
+  auto m = analyse_soup(read_soup_file(std::string(dir) + "/cheese.off"));
+  ASSERT_TRUE(m.valid);
+  ASSERT_EQ(m.holes, 0u);
+  const RotationSystem rs = bulk_build(std::move(m));
+  ASSERT_EQ(genus(rs), 133u);
+  for (const SchemeSpec& s : scheme_catalog()) {
+    if (!in_domain(rs, s.kind)) continue;
+    const RotationSystem after = schemed(rs, s.kind);
+    const Verdict v = check_scheme(rs, after, s.kind, 1, !test_scale::kSanitized);
+    EXPECT_FALSE(v) << s.name << ": " << v->to_string();
+    EXPECT_EQ(genus(after), 133u) << s.name;
   }
 }
 
