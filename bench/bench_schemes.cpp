@@ -1,5 +1,6 @@
 // One level of Catmull-Clark, Doo-Sabin and Loop on a 10^6-face torus: the schemes' programs
-// (schemes/) under the implicit and the balanced policy against CGAL's Subdivision_method_3
+// (schemes/) under the implicit, the balanced and the hybrid policy (and Doo-Sabin by remeshing
+// algorithm 2 as well) against CGAL's Subdivision_method_3
 // and OpenMesh's subdividers, driven through the adapter API (the library's own call timed,
 // its mesh built outside the timing). Positions are carried on both sides.
 //
@@ -93,7 +94,7 @@ void register_all() {
   struct Row {
     const char* scheme;
     SchemeKind kind;
-    const char* cgal;
+    const char* cgal;      // empty: no CGAL method (doo_sabin_2: compare with doo_sabin's)
     const char* openmesh;  // empty: OpenMesh has no such subdivider
   };
   const Row rows[] = {
@@ -101,15 +102,16 @@ void register_all() {
        "CGAL::Subdivision_method_3::CatmullClark_subdivision",
        "OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh>"},
       {"doo_sabin", SchemeKind::doo_sabin, "CGAL::Subdivision_method_3::DooSabin_subdivision", ""},
+      {"doo_sabin_2", SchemeKind::doo_sabin_2, "", ""},
       {"loop", SchemeKind::loop, "CGAL::Subdivision_method_3::Loop_subdivision",
        "OpenMesh::Subdivider::Uniform::LoopT<TriMesh>"},
+  };
+  auto timed = [](benchmark::internal::Benchmark* b) {
+    b->UseManualTime()->Iterations(3)->Repetitions(3)->Unit(benchmark::kMillisecond);
   };
   for (const Row& r : rows) {
     const bool tri = scheme_spec(r.kind).triangles_only;
     const std::string base = std::string("scheme/") + r.scheme + "/";
-    auto timed = [](benchmark::internal::Benchmark* b) {
-      b->UseManualTime()->Iterations(3)->Repetitions(3)->Unit(benchmark::kMillisecond);
-    };
     timed(benchmark::RegisterBenchmark(
         (base + "implicit").c_str(),
         [k = r.kind](benchmark::State& s) { ours<ImplicitFaces>(s, k); }));
@@ -117,13 +119,13 @@ void register_all() {
         (base + "balanced").c_str(),
         [k = r.kind](benchmark::State& s) { ours<BalancedFaces>(s, k); }));
     timed(benchmark::RegisterBenchmark(
-        (base + "cgal").c_str(),
-        [m = std::string(r.cgal), tri](benchmark::State& s) { peer(s, "cgal", m, tri); }));
-    if (*r.openmesh)
-      timed(benchmark::RegisterBenchmark((base + "openmesh").c_str(),
-                                         [m = std::string(r.openmesh), tri](benchmark::State& s) {
-                                           peer(s, "openmesh", m, tri);
-                                         }));
+        (base + "hybrid").c_str(), [k = r.kind](benchmark::State& s) { ours<HybridFaces>(s, k); }));
+    for (const auto& [library, method] :
+         {std::pair{"cgal", r.cgal}, std::pair{"openmesh", r.openmesh}})
+      if (*method)
+        timed(benchmark::RegisterBenchmark((base + library).c_str(),
+                                           [lib = std::string(library), m = std::string(method),
+                                            tri](benchmark::State& s) { peer(s, lib, m, tri); }));
   }
 }
 

@@ -1264,19 +1264,24 @@ def write_schemes(page, bench_inp, src, out):
             if len(parts) >= 3:
                 med[(parts[1], parts[2])] = b["real_time"]  # ms (manual time)
         rows = []
-        for scheme in ("catmull_clark", "doo_sabin", "loop"):
-            t = {k: med.get((scheme, k)) for k in ("implicit", "balanced", "cgal", "openmesh")}
-            peers = [v for k, v in t.items() if k in ("cgal", "openmesh") and v]
+        for scheme, peers_of in (("catmull_clark", "catmull_clark"), ("doo_sabin", "doo_sabin"),
+                                 ("doo_sabin_2", "doo_sabin"), ("loop", "loop")):
+            t = {k: med.get((scheme, k)) for k in ("implicit", "balanced", "hybrid")}
+            t.update({k: med.get((peers_of, k)) for k in ("cgal", "openmesh")})
+            peers = [t[k] for k in ("cgal", "openmesh") if t[k]]
             if not t["implicit"] or not peers:
                 continue
             fastest = min(peers)
             cell = lambda v: "%.0f ms" % v if v else "–"
-            rows.append([scheme, cell(t["implicit"]), cell(t["balanced"]), cell(t["cgal"]), cell(t["openmesh"]),
-                         "%.2fx" % (t["implicit"] / fastest), "%.2fx" % (t["balanced"] / fastest) if t["balanced"] else "–"])
+            ratio = lambda v: "%.2fx" % (v / fastest) if v else "–"
+            rows.append([scheme, cell(t["implicit"]), cell(t["balanced"]), cell(t["hybrid"]), cell(t["cgal"]),
+                         cell(t["openmesh"]), ratio(t["implicit"]), ratio(t["balanced"]), ratio(t["hybrid"])])
         page.dated(bench_inp, "; one level on a 10^6-face torus, the medians of 3 repetitions (goal: implicit no "
-                              "slower than the faster library, balanced within 2x)")
-        page.table(["scheme", "topofuzz implicit", "topofuzz balanced", "CGAL", "OpenMesh", "implicit / fastest",
-                    "balanced / fastest"], rows, "one level on 10^6 faces", css="text")
+                              "slower than the faster library, balanced within 2x); doo_sabin_2 is remeshing "
+                              "algorithm 2, against the libraries' Doo-Sabin")
+        page.table(["scheme", "topofuzz implicit", "topofuzz balanced", "topofuzz hybrid", "CGAL", "OpenMesh",
+                    "implicit / fastest", "balanced / fastest", "hybrid / fastest"], rows,
+                   "one level on 10^6 faces", css="text")
     pictures = os.path.join(src, "schemes", "pictures")
     if os.path.isfile(os.path.join(pictures, "cube.off")):
         page.text("The cube and a triangulated torus before and after one level of each scheme, drawn from the "
