@@ -245,7 +245,7 @@ class SchemeRun {
       const Dart first = rs_before_first_[v.value];
       Dart d = first;
       do {
-        const Dart n{rs_before_next_[d.value]};
+        const Dart n = old_next(d);
         edge(Corner::after(away_[d.value]), Corner::after(toward_[n.value]));
         d = n;
       } while (d != first);
@@ -324,8 +324,11 @@ class SchemeRun {
     move_old_vertices();
   }
 
+  /// The old rotation successor, from the old face successors: next(d) = phi(rev(d)).
+  [[nodiscard]] Dart old_next(Dart d) const { return Dart{in_.phi[d.rev().value]}; }
+
+  /// A dart at each old vertex, read before the program changes the rotations.
   void remember_rotations() {
-    rs_before_next_ = rs().raw_next();
     rs_before_first_.assign(rs().vertex_id_bound(), Dart{});
     for (VertexId v : in_.vertices) rs_before_first_[v.value] = rs().first_dart(v);
   }
@@ -375,7 +378,7 @@ class SchemeRun {
       }
     }
     for (Dart x : in_.face_darts) {
-      const Dart y{rs_before_next_[x.value]};
+      const Dart y = old_next(x);
       edge(Corner::after(to_next_[x.value]), Corner::after(rs().prev(to_prev_[y.value])));
     }
     for (EdgeId e : in_.edges) m_.delete_edge(e);
@@ -389,7 +392,6 @@ class SchemeRun {
   std::vector<Dart> toward_, away_, out_, spoke_, to_next_, to_prev_;
   std::vector<EdgeId> middle_;
   std::vector<VertexId> corner_point_;
-  std::vector<Index> rs_before_next_;
   std::vector<Dart> rs_before_first_;
 };
 
